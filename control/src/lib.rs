@@ -1,0 +1,4 @@
+//! Simulator and controllers on symdyn robot models.
+
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]

@@ -1,0 +1,4 @@
+//! symdyn's symbolic engine.
+
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
