@@ -2,3 +2,8 @@
 
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
+
+pub mod environment;
+pub mod integrate;
+pub mod log;
+pub mod trajectory;
