@@ -1,17 +1,34 @@
 //! Robot description, validation and scalar-generic model algorithms.
 //!
-//! Stages, with plain data between them: a front end ([`toml_spec`],
-//! [`urdf`], or the derive macro) produces a [`Spec`]; [`Spec::validate`]
+//! Stages, with plain data between them: a front end (`toml_spec`,
+//! `urdf`, or the derive macro) produces a [`Spec`]; [`Spec::validate`]
 //! checks it; a [`Chain`] (fixed placements and joint axes) is built from it
 //! over a [`Scalar`] (`f64` or `symdyn_expr::Expr`); the generic algorithms
-//! run on the chain.
+//! ([`kinematics`], [`jacobian`], [`rne`], [`crba`], [`energy`]) run on the
+//! chain. [`NumericModel`] is the `f64` reference behind the [`RobotModel`]
+//! trait; `symbolic::derive` is the `Expr` run for code generation.
 
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod chain;
+pub mod crba;
+pub mod energy;
+pub mod error;
+pub mod jacobian;
+pub mod kinematics;
+pub mod numeric;
+pub mod rne;
+pub mod robot_model;
+pub mod scalar;
 pub mod spec;
 pub mod validate;
 
+pub use chain::{Chain, PARAMS_PER_LINK, Pose};
+pub use error::ModelError;
+pub use numeric::NumericModel;
+pub use robot_model::{RegressorModel, RobotModel, solve_spd};
+pub use scalar::Scalar;
 pub use spec::{
     Angle, BodyAxis, Convention, Drive, Geometry, Joint, JointKind, Limits, Link, MAX_DOF, Spec,
     Transform,

@@ -1,0 +1,65 @@
+//! Composite-rigid-body algorithm for the joint-space inertia matrix `B(q)`,
+//! with spatial quantities in world axes about the world origin, so that
+//! composite inertias are plain sums (Featherstone §6.2).
+
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+
+use crate::chain::Chain;
+use crate::kinematics::forward_kinematics;
+use crate::scalar::Scalar;
+use crate::spec::JointKind;
+
+/// Skew-symmetric cross-product matrix `[v]×`.
+fn skew<S: Scalar>(v: &Vector3<S>) -> Matrix3<S> {
+    let z = S::zero();
+    Matrix3::new(z, -v.z, v.y, v.z, z, -v.x, -v.y, v.x, z)
+}
+
+/// `B(q)`: `B_ij = S_iᵀ I^c_{max(i,j)} S_j` plus the armature on the diagonal.
+///
+/// A link with origin `p`, first moment `h` and origin inertia `I_p` (world
+/// axes) has about the world origin `h_O = m p + h` and
+/// `I_O = I_p − [h]×[p]× − [p]×[h]× − m [p]×[p]×`; the composite of links
+/// `k..N` sums them. Joint `i`'s motion about the origin is `S_i = (z_i, p_i × z_i)`
+/// (revolute) or `(0, z_i)` (prismatic); the composite's momentum for motion
+/// `(ω, v)` is `L = m v + ω × h_O`, `H = I_O ω + h_O × v`, and `B_ij = ω_iᵀ H + v_iᵀ L`.
+pub fn mass_matrix<S: Scalar, const N: usize>(
+    chain: &Chain<S, N>,
+    q: &SVector<S, N>,
+) -> SMatrix<S, N, N> {
+    let kin = forward_kinematics(chain, q);
+    let zero = Vector3::<S>::zeros();
+    let motion: [(Vector3<S>, Vector3<S>); N] = std::array::from_fn(|i| {
+        let z = kin.joint_axes[i];
+        match chain.joints[i].kind {
+            JointKind::Revolute => (z, kin.joint_origins[i].cross(&z)),
+            JointKind::Prismatic => (zero, z),
+        }
+    });
+    let mut b = SMatrix::<S, N, N>::zeros();
+    let mut mass = S::zero();
+    let mut h_o = zero;
+    let mut i_o = Matrix3::<S>::zeros();
+    for k in (0..N).rev() {
+        let link = &chain.links[k];
+        let pose = &kin.links[k];
+        let p = pose.translation;
+        let h = pose.rotation * link.first_moment;
+        let i_p = pose.rotation * link.inertia * pose.rotation.transpose();
+        let (sp, sh) = (skew(&p), skew(&h));
+        mass += link.mass;
+        h_o += p * link.mass + h;
+        i_o += i_p - sh * sp - sp * sh - sp * sp * link.mass;
+        let (omega, v) = motion[k];
+        let linear = v * mass + omega.cross(&h_o);
+        let angular = i_o * omega + h_o.cross(&v);
+        for i in 0..=k {
+            let (omega_i, v_i) = motion[i];
+            let b_ik = omega_i.dot(&angular) + v_i.dot(&linear);
+            b[(i, k)] = b_ik;
+            b[(k, i)] = b_ik;
+        }
+        b[(k, k)] += chain.joints[k].armature;
+    }
+    b
+}

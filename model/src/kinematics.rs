@@ -1,0 +1,79 @@
+//! Forward kinematics: the world pose of every link frame and of the end
+//! effector, `T_i = T_base · Π_k (pre_k · M_k(q_k) · post_k)`, `T_E = T_N · T_tool`.
+
+use nalgebra::{SVector, Vector3};
+
+use crate::chain::{Chain, Pose};
+use crate::scalar::Scalar;
+use crate::spec::JointKind;
+
+/// Every frame of the chain at one configuration, in world coordinates.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Kinematics<S: Scalar, const N: usize> {
+    /// Pose of link frame `i`.
+    pub links: [Pose<S>; N],
+    /// Origin of joint `i`'s frame (a point on its axis).
+    pub joint_origins: [Vector3<S>; N],
+    /// Unit axis `z_i` of joint `i`.
+    pub joint_axes: [Vector3<S>; N],
+    /// Pose of the end effector.
+    pub end_effector: Pose<S>,
+}
+
+/// Forward kinematics of all frames.
+pub fn forward_kinematics<S: Scalar, const N: usize>(
+    chain: &Chain<S, N>,
+    q: &SVector<S, N>,
+) -> Kinematics<S, N> {
+    let mut pose = chain.base;
+    let mut links = [Pose::identity(); N];
+    let mut joint_origins = [Vector3::zeros(); N];
+    let mut joint_axes = [Vector3::zeros(); N];
+    for (i, joint) in chain.joints.iter().enumerate() {
+        let at_joint = joint.pre.advance(&pose);
+        let z = at_joint.rotation * joint.axis.unit();
+        let moved = match joint.kind {
+            JointKind::Revolute => {
+                let (s, c) = chain.joint_angle(i, q[i]);
+                Pose {
+                    rotation: joint.axis.rotation(s, c).right_multiply(&at_joint.rotation),
+                    translation: at_joint.translation,
+                }
+            }
+            JointKind::Prismatic => Pose {
+                rotation: at_joint.rotation,
+                translation: at_joint.translation + z * (q[i] + joint.offset),
+            },
+        };
+        joint_origins[i] = at_joint.translation;
+        joint_axes[i] = z;
+        pose = joint.post.advance(&moved);
+        links[i] = pose;
+    }
+    Kinematics {
+        links,
+        joint_origins,
+        joint_axes,
+        end_effector: pose.compose(&chain.tool),
+    }
+}
+
+/// The end-effector pose `T_E(q)`.
+pub fn end_effector<S: Scalar, const N: usize>(chain: &Chain<S, N>, q: &SVector<S, N>) -> Pose<S> {
+    forward_kinematics(chain, q).end_effector
+}
+
+impl<S: Scalar, const N: usize> Kinematics<S, N> {
+    /// World position of link `i`'s centre of mass, `p_i + R_i h / m`; a
+    /// massless link's centre is taken at its frame origin.
+    pub fn com(&self, chain: &Chain<S, N>, i: usize) -> Vector3<S> {
+        let link = &chain.links[i];
+        let pose = &self.links[i];
+        let r_c = if link.mass == S::zero() {
+            Vector3::zeros()
+        } else {
+            link.first_moment / link.mass
+        };
+        pose.translation + pose.rotation * r_c
+    }
+}

@@ -1,0 +1,186 @@
+//! The numeric reference model: the generic algorithms on `f64`.
+
+use nalgebra::{Matrix4, SMatrix, SVector};
+
+use crate::chain::{Chain, ChainLink, PARAMS_PER_LINK};
+use crate::error::ModelError;
+use crate::kinematics::{Kinematics, forward_kinematics};
+use crate::robot_model::{RegressorModel, RobotModel};
+use crate::spec::Spec;
+use crate::{crba, energy, jacobian, rne};
+
+/// An `N`-joint robot evaluated numerically. Built once from a [`Spec`]
+/// (validated); every method is fixed-size and allocation-free.
+#[derive(Clone, Debug)]
+pub struct NumericModel<const N: usize> {
+    chain: Chain<f64, N>,
+    spec: Spec,
+}
+
+impl<const N: usize> NumericModel<N> {
+    /// Validate the spec and compile it; `Err` when invalid or when `N` is
+    /// not its DOF.
+    pub fn new(spec: &Spec) -> Result<Self, ModelError> {
+        spec.validate()?;
+        Ok(NumericModel {
+            chain: Chain::from_spec(spec)?,
+            spec: spec.clone(),
+        })
+    }
+
+    /// The chain the algorithms run on.
+    pub fn chain(&self) -> &Chain<f64, N> {
+        &self.chain
+    }
+
+    /// The spec it was built from (names, limits).
+    pub fn spec(&self) -> &Spec {
+        &self.spec
+    }
+
+    /// All frames at `q`.
+    pub fn kinematics(&self, q: &SVector<f64, N>) -> Kinematics<f64, N> {
+        forward_kinematics(&self.chain, q)
+    }
+
+    /// World pose of every link frame.
+    pub fn frame_poses(&self, q: &SVector<f64, N>) -> [Matrix4<f64>; N] {
+        self.kinematics(q).links.map(|p| p.to_homogeneous())
+    }
+
+    /// Geometric Jacobian of link `link`'s centre of mass.
+    pub fn com_jacobian(&self, q: &SVector<f64, N>, link: usize) -> SMatrix<f64, 6, N> {
+        jacobian::com_jacobian(&self.chain, q, link)
+    }
+
+    /// `RNE(q, q̇, q̈)` with gravity: `B q̈ + C q̇ + g`, without friction.
+    pub fn rne(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        qdd: &SVector<f64, N>,
+    ) -> SVector<f64, N> {
+        rne::rne(&self.chain, q, qd, qdd, true)
+    }
+}
+
+impl<const N: usize> RobotModel<N> for NumericModel<N> {
+    fn fkine(&self, q: &SVector<f64, N>) -> Matrix4<f64> {
+        self.kinematics(q).end_effector.to_homogeneous()
+    }
+
+    fn jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, 6, N> {
+        jacobian::jacobian(&self.chain, q)
+    }
+
+    fn jacobian_dot(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> SMatrix<f64, 6, N> {
+        jacobian::jacobian_dot(&self.chain, q, qd)
+    }
+
+    fn mass_matrix(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
+        crba::mass_matrix(&self.chain, q)
+    }
+
+    /// Column `j` is the symmetric bilinear form of the velocity terms,
+    /// `C e_j = ½ (R(q̇ + e_j) − R(q̇) − R(e_j))` with `R(v) = RNE(q, v, 0)`
+    /// without gravity; its coefficients are the Christoffel symbols.
+    fn coriolis(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> SMatrix<f64, N, N> {
+        let zero = SVector::<f64, N>::zeros();
+        let velocity_terms = |v: &SVector<f64, N>| rne::rne(&self.chain, q, v, &zero, false);
+        let r_qd = velocity_terms(qd);
+        let mut c = SMatrix::<f64, N, N>::zeros();
+        for j in 0..N {
+            let e_j = SVector::<f64, N>::from_fn(|i, _| if i == j { 1.0 } else { 0.0 });
+            let column = (velocity_terms(&(qd + e_j)) - r_qd - velocity_terms(&e_j)) * 0.5;
+            c.set_column(j, &column);
+        }
+        c
+    }
+
+    fn coriolis_torque(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> SVector<f64, N> {
+        rne::rne(&self.chain, q, qd, &SVector::zeros(), false)
+    }
+
+    fn gravity(&self, q: &SVector<f64, N>) -> SVector<f64, N> {
+        let zero = SVector::zeros();
+        rne::rne(&self.chain, q, &zero, &zero, true)
+    }
+
+    fn friction(&self, qd: &SVector<f64, N>) -> SVector<f64, N> {
+        SVector::from_fn(|i, _| {
+            let drive = &self.chain.drives[i];
+            let coulomb = if qd[i] > 0.0 {
+                drive.coulomb[0]
+            } else if qd[i] < 0.0 {
+                drive.coulomb[1]
+            } else {
+                0.0
+            };
+            drive.viscous * qd[i] + coulomb
+        })
+    }
+
+    fn inverse_dynamics(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        qdd: &SVector<f64, N>,
+    ) -> SVector<f64, N> {
+        self.rne(q, qd, qdd) + self.friction(qd)
+    }
+
+    fn kinetic_energy(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> f64 {
+        energy::kinetic_energy(&self.chain, q, qd)
+    }
+
+    fn potential_energy(&self, q: &SVector<f64, N>) -> f64 {
+        energy::potential_energy(&self.chain, q)
+    }
+}
+
+impl<const N: usize> NumericModel<N> {
+    /// Column `k` of `Y` is the rigid-body RNE of the chain whose only
+    /// non-zero parameter is `π_k = 1` (τ is linear in `π`).
+    fn regressor_columns<const P: usize>(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        qdd: &SVector<f64, N>,
+    ) -> SMatrix<f64, N, P> {
+        let mut unit = self.chain.clone();
+        for joint in &mut unit.joints {
+            joint.armature = 0.0;
+        }
+        let zero_link = ChainLink::from_parameters(&[0.0; PARAMS_PER_LINK]);
+        let mut y = SMatrix::<f64, N, P>::zeros();
+        for k in 0..P.min(N * PARAMS_PER_LINK) {
+            let mut p = [0.0; PARAMS_PER_LINK];
+            p[k % PARAMS_PER_LINK] = 1.0;
+            unit.links = [zero_link; N];
+            unit.links[k / PARAMS_PER_LINK] = ChainLink::from_parameters(&p);
+            y.set_column(k, &rne::rne(&unit, q, qd, qdd, true));
+        }
+        y
+    }
+}
+
+macro_rules! regressor_model {
+    ($($n:literal => $p:literal),*) => {$(
+        impl RegressorModel<$n, $p> for NumericModel<$n> {
+            fn regressor(
+                &self,
+                q: &SVector<f64, $n>,
+                qd: &SVector<f64, $n>,
+                qdd: &SVector<f64, $n>,
+            ) -> SMatrix<f64, $n, $p> {
+                self.regressor_columns(q, qd, qdd)
+            }
+            fn parameters(&self) -> SVector<f64, $p> {
+                self.chain.parameters()
+            }
+        }
+    )*};
+}
+
+regressor_model!(1 => 10, 2 => 20, 3 => 30, 4 => 40, 5 => 50, 6 => 60, 7 => 70, 8 => 80,
+    9 => 90, 10 => 100, 11 => 110, 12 => 120);

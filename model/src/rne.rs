@@ -1,0 +1,106 @@
+//! Recursive Newton–Euler inverse dynamics, every quantity in the link's own
+//! frame (Luh–Walker–Paul; Siciliano §7.5, Featherstone's first-moment form).
+
+use nalgebra::{SVector, Vector3};
+
+use crate::chain::{Chain, Rotation};
+use crate::scalar::Scalar;
+use crate::spec::JointKind;
+
+/// `τ = RNE(q, q̇, q̈)`: the rigid-body torques plus the armature term
+/// `I_a,i q̈_i` (= `B(q) q̈ + C(q, q̇) q̇ + g(q)`), without friction. With
+/// `gravity = false` the base does not accelerate upwards.
+///
+/// Forward, base to tip, through `pre`, the joint motion and `post`:
+/// `ω_i = Rᵀ ω_{i−1} + q̇_i u`, `ω̇_i = Rᵀ ω̇_{i−1} + q̈_i u + (Rᵀ ω_{i−1}) × q̇_i u`,
+/// and for a rigid offset `r`: `v̇' = Rᵀ v̇ + ω̇' × r + ω' × (ω' × r)`, with
+/// `v̇_0 = −g`. Link wrench about its frame origin from the first moment
+/// `h = m r_c` and the origin inertia `I_o`:
+/// `F_i = m v̇_i + ω̇_i × h + ω_i × (ω_i × h)`, `N_i = I_o ω̇_i + ω_i × I_o ω_i + h × v̇_i`.
+/// Backward: `f_i = F_i + R f_{i+1}`, `n_i = N_i + R (n_{i+1} + r × f_{i+1})`,
+/// `τ_i = uᵀ n_i` (revolute) or `uᵀ f_i` (prismatic).
+pub fn rne<S: Scalar, const N: usize>(
+    chain: &Chain<S, N>,
+    q: &SVector<S, N>,
+    qd: &SVector<S, N>,
+    qdd: &SVector<S, N>,
+    gravity: bool,
+) -> SVector<S, N> {
+    let zero = Vector3::<S>::zeros();
+    let mut omega = zero;
+    let mut omega_dot = zero;
+    let mut v_dot = if gravity {
+        -chain.gravity_in_base()
+    } else {
+        zero
+    };
+    let mut motion = [Rotation::<S>::identity(); N];
+    let mut wrench = [(zero, zero); N];
+    for (i, joint) in chain.joints.iter().enumerate() {
+        let r_p = joint.pre.offset;
+        omega = joint.pre.to_destination(&omega);
+        omega_dot = joint.pre.to_destination(&omega_dot);
+        v_dot = joint.pre.to_destination(&v_dot)
+            + omega_dot.cross(&r_p)
+            + omega.cross(&omega.cross(&r_p));
+        let u = joint.axis.unit();
+        match joint.kind {
+            JointKind::Revolute => {
+                let (s, c) = chain.joint_angle(i, q[i]);
+                let r = joint.axis.rotation(s, c);
+                motion[i] = r;
+                let omega_in = r.apply_transpose(&omega);
+                let spin = u * qd[i];
+                omega = omega_in + spin;
+                omega_dot = r.apply_transpose(&omega_dot) + u * qdd[i] + omega_in.cross(&spin);
+                v_dot = r.apply_transpose(&v_dot);
+            }
+            JointKind::Prismatic => {
+                let delta = u * (q[i] + joint.offset);
+                let slide = u * qd[i];
+                v_dot += omega_dot.cross(&delta)
+                    + omega.cross(&omega.cross(&delta))
+                    + omega.cross(&slide) * S::from_f64(2.0)
+                    + u * qdd[i];
+            }
+        }
+        let r_q = joint.post.offset;
+        omega = joint.post.to_destination(&omega);
+        omega_dot = joint.post.to_destination(&omega_dot);
+        v_dot = joint.post.to_destination(&v_dot)
+            + omega_dot.cross(&r_q)
+            + omega.cross(&omega.cross(&r_q));
+        let link = &chain.links[i];
+        let h = link.first_moment;
+        let f = v_dot * link.mass + omega_dot.cross(&h) + omega.cross(&omega.cross(&h));
+        let n = link.inertia * omega_dot + omega.cross(&(link.inertia * omega)) + h.cross(&v_dot);
+        wrench[i] = (f, n);
+    }
+    let mut tau = SVector::<S, N>::zeros();
+    let (mut f_child, mut n_child) = (zero, zero);
+    for i in (0..N).rev() {
+        let joint = &chain.joints[i];
+        let f = wrench[i].0 + f_child;
+        let n = wrench[i].1 + n_child;
+        let f_m = joint.post.to_source(&f);
+        let n_m = joint.post.to_source(&(n + joint.post.offset.cross(&f)));
+        let u = joint.axis.unit();
+        let (f_j, n_j) = match joint.kind {
+            JointKind::Revolute => {
+                tau[i] = u.dot(&n_m);
+                (motion[i].apply(&f_m), motion[i].apply(&n_m))
+            }
+            JointKind::Prismatic => {
+                tau[i] = u.dot(&f_m);
+                let delta = u * (q[i] + joint.offset);
+                (f_m, n_m + delta.cross(&f_m))
+            }
+        };
+        tau[i] += joint.armature * qdd[i];
+        if i > 0 {
+            f_child = joint.pre.to_source(&f_j);
+            n_child = joint.pre.to_source(&(n_j + joint.pre.offset.cross(&f_j)));
+        }
+    }
+    tau
+}
