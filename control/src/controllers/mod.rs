@@ -1,0 +1,113 @@
+//! The study's nine control schemes, each a struct holding its gains and
+//! state, written once against [`RobotModel`](symdyn_model::RobotModel) so it
+//! runs on the numeric model and on every generated robot.
+//!
+//! A controller is sampled: the simulator calls [`Controller::step`] once per
+//! control period with a [`Measurement`] and holds the returned torque until
+//! the next call (zero-order hold). `step` is fixed-size and allocation-free.
+
+pub mod adaptive;
+pub mod admittance;
+pub mod compliance;
+pub mod force;
+pub mod inverse_dynamics;
+pub mod joint_pd;
+pub mod op_space_id;
+pub mod op_space_pd;
+pub mod parallel;
+
+pub use adaptive::{Adaptive, OneLinkRegressor, PolarizedRegressor, SlotineLiRegressor};
+pub use admittance::Admittance;
+pub use compliance::Compliance;
+pub use force::{ForceControl, ForceLaw};
+pub use inverse_dynamics::{InverseDynamics, PerturbedModel};
+pub use joint_pd::{GravityCompensation, JointPd};
+pub use op_space_id::OpSpaceInverseDynamics;
+pub use op_space_pd::OpSpacePd;
+pub use parallel::ParallelForcePosition;
+
+use nalgebra::{SVector, Vector3, Vector6};
+use std::fmt;
+use symdyn_model::ModelError;
+
+/// What a controller sees at a sampling instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Measurement<const N: usize> {
+    /// Sampling time [s].
+    pub t: f64,
+    /// Time since the previous sample (the control period) [s].
+    pub dt: f64,
+    /// Joint positions.
+    pub q: SVector<f64, N>,
+    /// Joint velocities.
+    pub qd: SVector<f64, N>,
+    /// Force-sensor reading: the wrench `[f; μ]` the end effector exerts on
+    /// the environment, base axes (zero out of contact).
+    pub h_e: Vector6<f64>,
+}
+
+/// The references a controller tracked at its last step, for the log.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Desired<const N: usize> {
+    /// Joint position reference q_d.
+    pub q: Option<SVector<f64, N>>,
+    /// Joint velocity reference q̇_d.
+    pub qd: Option<SVector<f64, N>>,
+    /// End-effector position reference x_d.
+    pub position: Option<Vector3<f64>>,
+    /// Orientation reference (ZYZ Euler angles).
+    pub orientation: Option<Vector3<f64>>,
+    /// Compliant reference x_t (admittance control).
+    pub compliant: Option<Vector3<f64>>,
+    /// Force reference f_d.
+    pub force: Option<Vector3<f64>>,
+}
+
+/// Why a controller could not compute a torque.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ControlError {
+    /// The model it uses failed (a singular inertia matrix, ...).
+    Model(ModelError),
+    /// A Jacobian it must invert is singular (`what` says which).
+    SingularJacobian(String),
+    /// The Euler-angle representation of the orientation is singular.
+    RepresentationSingularity(String),
+    /// The computed torque is NaN or infinite.
+    NonFinite(String),
+}
+
+impl fmt::Display for ControlError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ControlError::Model(e) => write!(f, "model: {e}"),
+            ControlError::SingularJacobian(w) => write!(f, "singular Jacobian: {w}"),
+            ControlError::RepresentationSingularity(w) => {
+                write!(f, "Euler-angle representation singularity: {w}")
+            }
+            ControlError::NonFinite(w) => write!(f, "non-finite value: {w}"),
+        }
+    }
+}
+
+impl std::error::Error for ControlError {}
+
+impl From<ModelError> for ControlError {
+    fn from(e: ModelError) -> Self {
+        ControlError::Model(e)
+    }
+}
+
+/// A sampled-data controller.
+pub trait Controller<const N: usize> {
+    /// One control step: the joint torques/forces to hold until the next
+    /// sample. Allocation-free.
+    fn step(&mut self, m: &Measurement<N>) -> Result<SVector<f64, N>, ControlError>;
+
+    /// The references of the last step (for logging).
+    fn desired(&self) -> Desired<N>;
+
+    /// Current parameter estimates (adaptive controllers; empty otherwise).
+    fn estimates(&self) -> &[f64] {
+        &[]
+    }
+}

@@ -1,0 +1,344 @@
+//! The sampled-data simulator: a plant (any [`RobotModel`], by default the
+//! numeric model, so generated code in a controller is checked against an
+//! independent plant), optional extra viscous friction, an optional contact
+//! surface, and a controller run at its own rate with zero-order hold.
+//!
+//! Between two control samples the torque is held and the plant
+//! B q̈ + C q̇ + g + τ_f + F_v q̇ = τ − Jᵀ h_e is integrated by fixed-step RK4
+//! or adaptive Dormand–Prince 5(4). The contact wrench is physics, so it is
+//! evaluated inside the integrator at every stage; the controller sees it
+//! only as the force-sensor reading at the sampling instants.
+
+use nalgebra::{SVector, Vector3, Vector6};
+use std::fmt;
+use symdyn_model::{ModelError, RobotModel};
+
+use crate::controllers::{ControlError, Controller, Measurement};
+use crate::environment::PlanarSurface;
+use crate::integrate::{Dopri5, Dopri5Options, IntegrateError, OdeState, rk4};
+use crate::log::{Log, Series};
+use crate::operational::zyz_angles;
+
+/// The plant's state (q, q̇).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RobotState<const N: usize> {
+    /// Joint positions.
+    pub q: SVector<f64, N>,
+    /// Joint velocities.
+    pub qd: SVector<f64, N>,
+}
+
+impl<const N: usize> OdeState for RobotState<N> {
+    const LEN: usize = 2 * N;
+    fn axpy(&self, a: f64, x: &Self) -> Self {
+        RobotState {
+            q: self.q + x.q * a,
+            qd: self.qd + x.qd * a,
+        }
+    }
+    fn scale(&self, a: f64) -> Self {
+        RobotState {
+            q: self.q * a,
+            qd: self.qd * a,
+        }
+    }
+    fn component(&self, i: usize) -> f64 {
+        if i < N { self.q[i] } else { self.qd[i - N] }
+    }
+}
+
+/// How the plant is integrated between control samples.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Integrator {
+    /// Classical RK4 with this many equal steps per control period.
+    Rk4 {
+        /// Steps per control period (>= 1).
+        steps_per_sample: usize,
+    },
+    /// Adaptive Dormand–Prince 5(4).
+    Dopri5(Dopri5Options),
+}
+
+/// Why a simulation stopped.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SimError {
+    /// The set-up is unusable (what is wrong).
+    InvalidSetup(String),
+    /// The plant's dynamics failed (singular B).
+    Plant {
+        /// Time [s].
+        t: f64,
+        /// The model's error.
+        error: ModelError,
+    },
+    /// The controller failed (singular J_A, ...).
+    Controller {
+        /// Time [s].
+        t: f64,
+        /// The controller's error.
+        error: ControlError,
+    },
+    /// The state, the torque or the contact force became NaN or infinite.
+    NonFinite {
+        /// Time [s].
+        t: f64,
+        /// Which quantity.
+        what: String,
+    },
+    /// |q| or |q̇| exceeded the divergence limit.
+    Diverged {
+        /// Time [s].
+        t: f64,
+        /// The offending norm.
+        norm: f64,
+        /// The limit.
+        limit: f64,
+    },
+    /// The adaptive integrator gave up (step-size underflow, too many steps).
+    Integration {
+        /// Time [s].
+        t: f64,
+        /// What happened.
+        message: String,
+    },
+}
+
+impl fmt::Display for SimError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SimError::InvalidSetup(m) => write!(f, "invalid simulation set-up: {m}"),
+            SimError::Plant { t, error } => write!(f, "plant failed at t = {t:.6} s: {error}"),
+            SimError::Controller { t, error } => {
+                write!(f, "controller failed at t = {t:.6} s: {error}")
+            }
+            SimError::NonFinite { t, what } => {
+                write!(f, "at t = {t:.6} s {what} became NaN or infinite")
+            }
+            SimError::Diverged { t, norm, limit } => write!(
+                f,
+                "simulation diverged at t = {t:.6} s: state norm {norm:.3e} exceeds {limit:.3e}"
+            ),
+            SimError::Integration { t, message } => {
+                write!(f, "integration failed at t = {t:.6} s: {message}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for SimError {}
+
+/// The simulator's set-up. Build with [`Simulator::new`] and adjust fields.
+#[derive(Clone, Debug)]
+pub struct Simulator<'p, P, const N: usize> {
+    /// The plant.
+    pub plant: &'p P,
+    /// Extra viscous friction F_v (diagonal) on top of the plant model's own
+    /// friction.
+    pub viscous_friction: SVector<f64, N>,
+    /// The contact surface, if any.
+    pub environment: Option<PlanarSurface>,
+    /// Plant integrator.
+    pub integrator: Integrator,
+    /// Control period T [s] (default 1 ms).
+    pub control_period: f64,
+    /// A state norm beyond which the run is stopped as diverged.
+    pub divergence_limit: f64,
+}
+
+impl<'p, P: RobotModel<N>, const N: usize> Simulator<'p, P, N> {
+    /// 1 kHz control, RK4 with 4 steps per period, no friction, no contact.
+    pub fn new(plant: &'p P) -> Self {
+        Simulator {
+            plant,
+            viscous_friction: SVector::zeros(),
+            environment: None,
+            integrator: Integrator::Rk4 { steps_per_sample: 4 },
+            control_period: 1e-3,
+            divergence_limit: 1e6,
+        }
+    }
+
+    /// The contact wrench h_e at a state (zero without a surface).
+    pub fn contact_wrench(&self, s: &RobotState<N>) -> Vector6<f64> {
+        match &self.environment {
+            None => Vector6::zeros(),
+            Some(surface) => {
+                let t = self.plant.fkine(&s.q);
+                let p = Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]);
+                if surface.penetration(&p) <= 0.0 {
+                    return Vector6::zeros();
+                }
+                let v = (self.plant.jacobian(&s.q) * s.qd).fixed_rows::<3>(0).into_owned();
+                surface.wrench(&p, &v)
+            }
+        }
+    }
+
+    /// (q̇, q̈) of the plant under the held torque `tau`.
+    pub fn dynamics(&self, s: &RobotState<N>, tau: &SVector<f64, N>) -> Result<RobotState<N>, ModelError> {
+        let h = self.contact_wrench(s);
+        let tau_net = tau - self.viscous_friction.component_mul(&s.qd);
+        let qdd = if h == Vector6::zeros() {
+            self.plant.forward_dynamics(&s.q, &s.qd, &tau_net)?
+        } else {
+            self.plant.forward_dynamics_with_wrench(&s.q, &s.qd, &tau_net, &h)?
+        };
+        Ok(RobotState { q: s.qd, qd: qdd })
+    }
+
+    fn validate(&self, q0: &SVector<f64, N>, qd0: &SVector<f64, N>, duration: f64) -> Result<(), SimError> {
+        let bad = |m: String| Err(SimError::InvalidSetup(m));
+        if !(self.control_period.is_finite() && self.control_period > 0.0) {
+            return bad(format!("control period {} s must be finite and > 0", self.control_period));
+        }
+        if !(duration.is_finite() && duration >= 0.0) {
+            return bad(format!("duration {duration} s must be finite and >= 0"));
+        }
+        if !q0.iter().chain(qd0.iter()).all(|v| v.is_finite()) {
+            return bad(format!("initial state q0 = {q0:?}, qd0 = {qd0:?} is not finite"));
+        }
+        if !self.viscous_friction.iter().all(|v| v.is_finite() && *v >= 0.0) {
+            return bad(format!("viscous friction {:?} must be finite and >= 0", self.viscous_friction));
+        }
+        if let Integrator::Rk4 { steps_per_sample: 0 } = self.integrator {
+            return bad("RK4 needs at least one step per control period".into());
+        }
+        if !(self.divergence_limit > 0.0) {
+            return bad(format!("divergence limit {} must be > 0", self.divergence_limit));
+        }
+        Ok(())
+    }
+
+    /// Runs `controller` from (q0, q̇0) for `duration` seconds and returns the
+    /// log, one row per control sample (the last at `duration`).
+    pub fn run<C: Controller<N>>(
+        &self,
+        controller: &mut C,
+        q0: SVector<f64, N>,
+        qd0: SVector<f64, N>,
+        duration: f64,
+    ) -> Result<Log, SimError> {
+        self.validate(&q0, &qd0, duration)?;
+        let period = self.control_period;
+        let samples = (duration / period).round() as usize;
+        let mut log = Log {
+            q: Series::new(N),
+            qd: Series::new(N),
+            tau: Series::new(N),
+            x_e: Series::new(3),
+            orientation: Series::new(3),
+            h_e: Series::new(6),
+            ..Default::default()
+        };
+        let mut state = RobotState { q: q0, qd: qd0 };
+        // Kept across samples so the step size carries over (unused with RK4).
+        let mut dopri = Dopri5::new(match self.integrator {
+            Integrator::Dopri5(o) => o,
+            Integrator::Rk4 { .. } => Dopri5Options::default(),
+        });
+        for k in 0..=samples {
+            let t = k as f64 * period;
+            let h_e = self.contact_wrench(&state);
+            if !h_e.iter().all(|v| v.is_finite()) {
+                return Err(SimError::NonFinite {
+                    t,
+                    what: "the contact wrench h_e".into(),
+                });
+            }
+            let measurement = Measurement {
+                t,
+                dt: period,
+                q: state.q,
+                qd: state.qd,
+                h_e,
+            };
+            let tau = controller
+                .step(&measurement)
+                .map_err(|error| SimError::Controller { t, error })?;
+            if !tau.iter().all(|v| v.is_finite()) {
+                return Err(SimError::NonFinite {
+                    t,
+                    what: format!("the controller's torque {tau:?}"),
+                });
+            }
+            self.record(&mut log, t, &state, &tau, &h_e, controller);
+            if k == samples {
+                break;
+            }
+            let mut f = |_: f64, s: &RobotState<N>| self.dynamics(s, &tau);
+            let next = match self.integrator {
+                Integrator::Dopri5(_) => dopri.integrate(&mut f, t, &state, t + period),
+                Integrator::Rk4 { steps_per_sample } => rk4(&mut f, t, &state, t + period, steps_per_sample),
+            };
+            state = next.map_err(|e| match e {
+                IntegrateError::Rhs { t, error } => SimError::Plant { t, error },
+                IntegrateError::NonFinite { t } => SimError::NonFinite {
+                    t,
+                    what: "the plant state (q, qd)".into(),
+                },
+                other => SimError::Integration {
+                    t,
+                    message: other.to_string(),
+                },
+            })?;
+            let norm = state.q.norm().max(state.qd.norm());
+            if norm > self.divergence_limit {
+                return Err(SimError::Diverged {
+                    t: t + period,
+                    norm,
+                    limit: self.divergence_limit,
+                });
+            }
+        }
+        Ok(log)
+    }
+
+    fn record<C: Controller<N>>(
+        &self,
+        log: &mut Log,
+        t: f64,
+        s: &RobotState<N>,
+        tau: &SVector<f64, N>,
+        h_e: &Vector6<f64>,
+        controller: &C,
+    ) {
+        let pose = self.plant.fkine(&s.q);
+        let rotation = pose.fixed_view::<3, 3>(0, 0).into_owned();
+        let desired = controller.desired();
+        let estimates = controller.estimates();
+        if log.is_empty() {
+            // Optional signals get their width from the first sample.
+            let width = |present: bool, w: usize| Series::new(if present { w } else { 0 });
+            log.q_d = width(desired.q.is_some(), N);
+            log.qd_d = width(desired.qd.is_some(), N);
+            log.x_d = width(desired.position.is_some(), 3);
+            log.orientation_d = width(desired.orientation.is_some(), 3);
+            log.x_t = width(desired.compliant.is_some(), 3);
+            log.f_d = width(desired.force.is_some(), 3);
+            log.estimates = Series::new(estimates.len());
+        }
+        log.t.push(t);
+        log.q.push(s.q.as_slice());
+        log.qd.push(s.qd.as_slice());
+        log.tau.push(tau.as_slice());
+        log.x_e.push(&[pose[(0, 3)], pose[(1, 3)], pose[(2, 3)]]);
+        log.orientation.push(zyz_angles(&rotation).as_slice());
+        log.h_e.push(h_e.as_slice());
+        push_optional(&mut log.q_d, desired.q.as_ref().map(|v| v.as_slice()));
+        push_optional(&mut log.qd_d, desired.qd.as_ref().map(|v| v.as_slice()));
+        push_optional(&mut log.x_d, desired.position.as_ref().map(|v| v.as_slice()));
+        push_optional(&mut log.orientation_d, desired.orientation.as_ref().map(|v| v.as_slice()));
+        push_optional(&mut log.x_t, desired.compliant.as_ref().map(|v| v.as_slice()));
+        push_optional(&mut log.f_d, desired.force.as_ref().map(|v| v.as_slice()));
+        if log.estimates.width() > 0 {
+            let w = log.estimates.width().min(estimates.len());
+            log.estimates.push(&estimates[..w]);
+        }
+    }
+}
+
+fn push_optional(series: &mut Series, row: Option<&[f64]>) {
+    if series.width() > 0 {
+        series.push(row.unwrap_or(&[]));
+    }
+}
