@@ -37,6 +37,7 @@
 #![warn(missing_docs)]
 
 mod build;
+mod cse;
 mod error;
 mod eval;
 mod graph;
@@ -44,6 +45,7 @@ mod handle;
 mod node;
 mod num;
 mod print;
+mod schedule;
 mod trig;
 
 pub use error::EvalError;
@@ -52,3 +54,4 @@ pub use graph::{Graph, Info, node_count, reset, with_graph};
 pub use handle::Expr;
 pub use node::{Id, Node, Symbol};
 pub use num::Num;
+pub use schedule::{Op, OpCount, Operand, Schedule, Step, Temp, Term};

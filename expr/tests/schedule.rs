@@ -1,0 +1,164 @@
+//! Schedules: meaning preserved (the interpreter agrees with direct
+//! evaluation) and op counts as an emitter would execute them.
+
+use symdyn_expr::{Env, Expr, Op, OpCount, Operand, Schedule, Step};
+
+fn counts(outputs: &[Expr]) -> OpCount {
+    Schedule::new(outputs).unwrap().op_count()
+}
+
+fn env() -> Env {
+    Env::new()
+        .with("a", 0.3)
+        .with("b", -1.7)
+        .with("c", 2.9)
+        .with("d", 0.45)
+        .with("q", 0.8)
+}
+
+fn assert_same_values(outputs: &[Expr]) {
+    let s = Schedule::new(outputs).unwrap();
+    let direct = symdyn_expr::eval_many(outputs, &env()).unwrap();
+    let scheduled = s.eval(&env()).unwrap();
+    for (x, y) in direct.iter().zip(&scheduled) {
+        assert!((x - y).abs() <= 1e-12 * x.abs().max(1.0), "{x} vs {y}");
+    }
+}
+
+fn syms() -> (Expr, Expr, Expr, Expr) {
+    (
+        Expr::sym("a"),
+        Expr::sym("b"),
+        Expr::sym("c"),
+        Expr::sym("d"),
+    )
+}
+
+#[test]
+fn a_shared_product_is_computed_once() {
+    let (a, b, c, _) = syms();
+    let outs = [a * b, a * b * c];
+    assert_eq!(
+        counts(&outs),
+        OpCount {
+            mul: 2,
+            ..OpCount::default()
+        }
+    );
+    assert_same_values(&outs);
+}
+
+#[test]
+fn equal_coefficients_factor_out_of_a_sum() {
+    let (a, b, c, _) = syms();
+    let outs = [2.5 * a + 2.5 * b + c];
+    assert_eq!(
+        counts(&outs),
+        OpCount {
+            mul: 1,
+            add: 2,
+            ..OpCount::default()
+        }
+    );
+    assert_same_values(&outs);
+    // c·(a + b) costs one multiplication, however it was built.
+    let outs = [3.0 * (a - b)];
+    assert_eq!(
+        counts(&outs),
+        OpCount {
+            mul: 1,
+            add: 1,
+            ..OpCount::default()
+        }
+    );
+    assert_same_values(&outs);
+}
+
+#[test]
+fn a_sum_built_on_a_needed_sum_reuses_it() {
+    let (a, b, c, d) = syms();
+    let p1 = a * c + b;
+    let p2 = p1 + d;
+    let p3 = p2 - 2.0 * c;
+    // p1: 1 mul + 1 add, p2 = p1 + d: 1 add, p3 = p2 − 2c: 1 mul + 1 add.
+    let outs = [p1, p2, p3];
+    assert_eq!(
+        counts(&outs),
+        OpCount {
+            mul: 2,
+            add: 3,
+            ..OpCount::default()
+        }
+    );
+    assert_same_values(&outs);
+}
+
+#[test]
+fn negation_is_free() {
+    let (a, b, c, _) = syms();
+    let outs = [c - a * b, -(a * b) - c * 3.0];
+    let n = counts(&outs);
+    assert_eq!((n.mul, n.add), (2, 2));
+    // a·b is shared; the second output is all negative: one explicit
+    // negation at the top.
+    assert_eq!(n.neg, 1);
+    assert_same_values(&outs);
+}
+
+#[test]
+fn sine_and_cosine_of_one_argument_are_one_call() {
+    let q = Expr::sym("q");
+    let (s, c) = q.sin_cos();
+    let outs = [s, c, s * c, (q + Expr::pi() / 2.0).sin()];
+    let sched = Schedule::new(&outs).unwrap();
+    assert_eq!(
+        sched.op_count(),
+        OpCount {
+            trig: 1,
+            mul: 1,
+            ..OpCount::default()
+        }
+    );
+    assert!(matches!(sched.steps[0], Step::SinCos { arg: Operand::Sym(ref n), .. } if n == "q"));
+    assert_same_values(&outs);
+}
+
+#[test]
+fn powers_and_quotients() {
+    let (a, b, c, _) = syms();
+    let outs = [a.powi(2), a.powi(3) * b / c];
+    let sched = Schedule::new(&outs).unwrap();
+    assert_eq!(
+        sched.op_count(),
+        OpCount {
+            mul: 4,
+            div: 1,
+            ..OpCount::default()
+        }
+    );
+    assert!(matches!(&sched.outputs[1], Operand::Op(op) if matches!(**op, Op::Div(..))));
+    assert_same_values(&outs);
+}
+
+#[test]
+fn exact_constants_fold_into_coefficients() {
+    let (a, b, _, _) = syms();
+    let (s, c) = (Expr::pi() / 4.0).sin_cos();
+    // √2/2·a + √2/2·b = √2/2·(a + b): one multiplication, no square root call.
+    let outs = [s * a + c * b];
+    assert_eq!(
+        counts(&outs),
+        OpCount {
+            mul: 1,
+            add: 1,
+            ..OpCount::default()
+        }
+    );
+    assert_same_values(&outs);
+}
+
+#[test]
+fn dividing_by_an_exact_zero_is_an_error() {
+    let a = Expr::sym("a");
+    assert!(Schedule::new(&[a / 0.0]).is_err());
+}
