@@ -7,7 +7,8 @@
 //
 // Output, one record per line, parsed by harness.py:
 //   check <robot> <source> <quantity> <max |difference|> <tolerance> <cases> <ok|FAIL>
-//   time <robot> <quantity> <median ns/call> <min> <max> <calls per repetition>
+//   time <robot> <quantity> <median ns/call> <min> <max> <wall-clock median> <calls per repetition>
+// (ns/call of thread CPU time unless said otherwise).
 // A robot with a failed check is not timed (timing a different robot is
 // worthless) and the exit status is 1.
 
@@ -21,6 +22,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -299,38 +301,64 @@ namespace
 
   struct Timing
   {
-    double median, min, max;
+    double median, min, max; // thread CPU time, ns/call
+    double wall_median;      // wall-clock time, ns/call
     std::size_t calls;
   };
 
+  // Time this thread has run, in ns: unlike the wall clock it does not count
+  // the time the scheduler gives to the other engineers' jobs on a shared
+  // machine.
+  inline double thread_cpu_ns()
+  {
+    timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
+  }
+
+  inline double wall_ns()
+  {
+    using namespace std::chrono;
+    return duration<double, std::nano>(steady_clock::now().time_since_epoch()).count();
+  }
+
+  double median(std::vector<double> v)
+  {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  }
+
   // ns/call of `f(k)`, k cycling over the pre-generated states: calibrated to
-  // ~20 ms per repetition, median of `repetitions`.
+  // ~10 ms of CPU time per repetition, median of `repetitions`.
   template<typename F>
   Timing time_ns(F && f, std::size_t states, int repetitions)
   {
-    using clock = std::chrono::steady_clock;
     if (states == 0 || (states & (states - 1)) != 0)
       throw std::invalid_argument("the number of states must be a power of two");
     const std::size_t mask = states - 1; // i & mask: no division in the loop
     auto run = [&](std::size_t calls) {
-      const auto start = clock::now();
+      const double cpu = thread_cpu_ns(), wall = wall_ns();
       for (std::size_t i = 0; i < calls; ++i)
         f(i & mask);
-      return std::chrono::duration<double, std::nano>(clock::now() - start).count();
+      return std::pair{thread_cpu_ns() - cpu, wall_ns() - wall};
     };
     std::size_t calls = 256;
-    double elapsed = run(calls);
-    while (elapsed < 5e6)
+    double elapsed = run(calls).first;
+    while (elapsed < 2e6)
     {
       calls *= 2;
-      elapsed = run(calls);
+      elapsed = run(calls).first;
     }
-    calls = static_cast<std::size_t>(static_cast<double>(calls) * 2e7 / elapsed) + 1;
-    std::vector<double> per_call;
+    calls = static_cast<std::size_t>(static_cast<double>(calls) * 1e7 / elapsed) + 1;
+    std::vector<double> cpu, wall;
     for (int r = 0; r < repetitions; ++r)
-      per_call.push_back(run(calls) / static_cast<double>(calls));
-    std::sort(per_call.begin(), per_call.end());
-    return {per_call[per_call.size() / 2], per_call.front(), per_call.back(), calls};
+    {
+      const auto [c, w] = run(calls);
+      cpu.push_back(c / static_cast<double>(calls));
+      wall.push_back(w / static_cast<double>(calls));
+    }
+    return {median(cpu), *std::min_element(cpu.begin(), cpu.end()), *std::max_element(cpu.begin(), cpu.end()),
+            median(wall), calls};
   }
 
   void time_robot(const Robot & robot, const std::vector<VectorXd> & qs, const std::vector<VectorXd> & qds,
@@ -346,7 +374,9 @@ namespace
     // its own loop with no indirect call.
     auto measure = [&](const char * quantity, auto && f) {
       const Timing t = time_ns(f, states, repetitions);
-      std::printf("time %s %s %.1f %.1f %.1f %zu\n", robot.name.c_str(), quantity, t.median, t.min, t.max, t.calls);
+      std::printf(
+        "time %s %s %.1f %.1f %.1f %.1f %zu\n", robot.name.c_str(), quantity, t.median, t.min, t.max,
+        t.wall_median, t.calls);
       std::fflush(stdout);
     };
     measure("rnea", [&](std::size_t k) {
@@ -385,7 +415,7 @@ int main(int argc, char ** argv)
 {
   // usage: bench [--check-only] [--repetitions N] robot-file...
   bool check_only = false;
-  int repetitions = 9;
+  int repetitions = 15;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i)
   {

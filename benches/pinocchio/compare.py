@@ -59,11 +59,15 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--skip-harness", action="store_true", help="reuse benches/pinocchio/results.json")
     parser.add_argument("--skip-cargo", action="store_true", help="reuse the criterion results on disk")
+    parser.add_argument("--wall", action="store_true",
+                        help="Pinocchio's wall-clock medians instead of its thread-CPU-time medians")
     args = parser.parse_args()
 
     results_path = HERE / "results.json"
     if not args.skip_harness:
-        status = subprocess.run([sys.executable, str(HERE / "harness.py")], cwd=HERE).returncode
+        venv_python = HERE / ".venv" / "bin" / "python"
+        python = str(venv_python) if venv_python.exists() else sys.executable
+        status = subprocess.run([python, str(HERE / "harness.py")], cwd=HERE).returncode
         if status != 0:
             print("compare: the Pinocchio harness failed (see above); no table", file=sys.stderr)
             return status
@@ -71,7 +75,8 @@ def main() -> int:
         print(f"compare: {results_path} is missing: run harness.py (or drop --skip-harness)", file=sys.stderr)
         return 2
     results = json.loads(results_path.read_text())
-    pinocchio = {(t["robot"], t["quantity"]): t["median_ns"] for t in results["times"]}
+    clock = "wall_median_ns" if args.wall else "median_ns"
+    pinocchio = {(t["robot"], t["quantity"]): t[clock] for t in results["times"]}
 
     if not args.skip_cargo:
         print("\nrunning cargo bench -p symdyn-benches ...", flush=True)
@@ -84,6 +89,8 @@ def main() -> int:
     have_symdyn = any(f"{r}/{q}/{v}" in ours for r in ROBOTS for q in QUANTITIES for v in VARIANTS)
 
     print(f"\nns/call on {results['cpu']}; Pinocchio {results['pinocchio']} ({results['flags']})")
+    print(f"Pinocchio: median {'wall-clock' if args.wall else 'thread CPU'} time of its repetitions; "
+          "symdyn: criterion's median (wall clock)")
     if not have_symdyn:
         print(f"no criterion results with ids <robot>/<quantity>/<generated|numeric> under {criterion_dir()}: "
               "Pinocchio only")

@@ -48,6 +48,7 @@ ROBOTS = [
     Robot("puma560_nodrive", "puma560_nodrive.toml", "puma560_nodrive.json", timed=False),
     Robot("stanford", "stanford.toml", "stanford.json", timed=True),
     Robot("panda", "panda.toml", "panda.json", timed=True),
+    Robot("pendulum", "pendulum.toml", "pendulum.json", timed=False),  # exercises a rotated [base]
 ]
 
 
@@ -96,10 +97,10 @@ def run_bench(files: list[Path], check_only: bool, repetitions: int) -> tuple[li
                      tolerance=float(tol), cases=int(cases), ok=status == "ok")
             )
         elif fields and fields[0] == "time":
-            robot, quantity, median, low, high, calls = fields[1:]
+            robot, quantity, median, low, high, wall, calls = fields[1:]
             times.append(
                 dict(robot=robot, quantity=quantity, median_ns=float(median), min_ns=float(low),
-                     max_ns=float(high), calls_per_repetition=int(calls))
+                     max_ns=float(high), wall_median_ns=float(wall), calls_per_repetition=int(calls))
             )
         elif line.startswith("#"):
             print(line)
@@ -118,7 +119,7 @@ def cpu_model() -> str:
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--repetitions", type=int, default=9, help="timed repetitions per function (median)")
+    parser.add_argument("--repetitions", type=int, default=15, help="timed repetitions per function (median)")
     parser.add_argument("--check-only", action="store_true", help="check against the references, time nothing")
     parser.add_argument("--output", type=Path, default=HERE / "results.json")
     args = parser.parse_args()
@@ -129,8 +130,15 @@ def main() -> int:
     (BUILD / "robots").mkdir(parents=True, exist_ok=True)
     timed, check_only = [], []
     for robot in ROBOTS:
-        model = load_spec(ROOT / "robots" / robot.spec)
-        cases = fixture_cases(ROOT / "tests" / "fixtures" / robot.fixture, model)
+        try:
+            model = load_spec(ROOT / "robots" / robot.spec)
+            cases = fixture_cases(ROOT / "tests" / "fixtures" / robot.fixture, model)
+        except KeyError as e:
+            print(f"error: {robot.id}: tests/fixtures/{robot.fixture} has no field {e}", file=sys.stderr)
+            return 2
+        except (OSError, ValueError) as e:  # SpecError is a ValueError
+            print(f"error: {robot.id}: {e}", file=sys.stderr)
+            return 2
         if robot.errata:
             cases.append(errata_case())
         path = BUILD / "robots" / f"{robot.id}.txt"

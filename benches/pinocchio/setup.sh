@@ -40,10 +40,10 @@ flags="-std=c++17 -O3 -march=native -DNDEBUG"
 mkdir -p build
 echo "$cxx $flags $defines" > build/flags.txt
 echo "compiling bench.cpp against Pinocchio $PIN_VERSION ($prefix)"
-# -Wno-stringop-overread -Wno-maybe-uninitialized: GCC 12 false positives in
+# -Wno-stringop-overread -Wno-maybe-uninitialized -Wno-array-bounds: GCC 12 false positives in
 # Eigen's AVX-512 code (inlined from system headers, so -isystem does not hide them).
 # shellcheck disable=SC2086
-nice -n 10 "$cxx" $flags $defines -Wall -Wno-stringop-overread -Wno-maybe-uninitialized \
+nice -n 10 "$cxx" $flags $defines -Wall -Wno-stringop-overread -Wno-maybe-uninitialized -Wno-array-bounds \
     -isystem "$prefix/include" -isystem "$prefix/include/eigen3" \
     bench.cpp -o build/bench
 echo "built $here/build/bench; run: .venv/bin/python harness.py"

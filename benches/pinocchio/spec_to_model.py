@@ -64,20 +64,6 @@ class PinModel:
     def dof(self) -> int:
         return len(self.joints)
 
-    def has_friction(self) -> bool:
-        return any(j.viscous != 0.0 or j.coulomb != (0.0, 0.0) for j in self.joints)
-
-    def has_armature(self) -> bool:
-        return any(j.armature != 0.0 for j in self.joints)
-
-    def without_drive(self) -> PinModel:
-        """The rigid-body model: armature and friction zeroed."""
-        joints = [
-            PinJoint(**{**j.__dict__, "armature": 0.0, "viscous": 0.0, "coulomb": (0.0, 0.0)})
-            for j in self.joints
-        ]
-        return PinModel(self.name, self.gravity, joints, self.ee_placement)
-
 
 _BINARY = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, ast.Div: operator.truediv}
 
@@ -215,18 +201,15 @@ def load_spec(path: Path) -> PinModel:
         if kind not in ("revolute", "prismatic"):
             raise SpecError(f"{where}: type must be revolute or prismatic, found {kind!r}")
         theta, d, a, alpha = (_number(row.get(k, 0.0), f"{where}.{k}") for k in ("theta", "d", "a", "alpha"))
-        mass = _number(row.get("mass"), f"{where}.mass") if "mass" in row else None
-        if mass is None:
+        if "mass" not in row:
             raise SpecError(f"{where}: mass is missing")
+        mass = _number(row["mass"], f"{where}.mass")
         com = _vector(row.get("com", [0.0, 0.0, 0.0]), 3, f"{where}.com")
         inertia = _inertia(row, mass, where)
         drive = row.get("drive", {})
         if not isinstance(drive, dict) or set(drive) - {"armature", "viscous", "coulomb"}:
             raise SpecError(f"{where}.drive: expected a table of armature, viscous, coulomb")
-        coulomb = drive.get("coulomb", [0.0, 0.0])
-        coulomb = (_number(coulomb, f"{where}.drive.coulomb"),) * 2 if not isinstance(coulomb, list) else tuple(
-            _vector(coulomb, 2, f"{where}.drive.coulomb")
-        )
+        coulomb = tuple(_vector(drive.get("coulomb", [0.0, 0.0]), 2, f"{where}.drive.coulomb"))
 
         if convention == "standard":
             placement = previous_link @ rot_z(theta) @ trans(0, 0, d)
