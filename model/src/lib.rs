@@ -1,7 +1,7 @@
 //! Robot description, validation and scalar-generic model algorithms.
 //!
-//! Stages, with plain data between them: a front end (`toml_spec`,
-//! `urdf`, or the derive macro) produces a [`Spec`]; [`Spec::validate`]
+//! Stages, with plain data between them: a front end ([`toml_spec`],
+//! [`urdf`], or the derive macro) produces a [`Spec`]; [`Spec::validate`]
 //! checks it; a [`Chain`] (fixed placements and joint axes) is built from it
 //! over a [`Scalar`] (`f64` or `symdyn_expr::Expr`); the generic algorithms
 //! ([`kinematics`], [`jacobian`], [`rne`], [`crba`], [`energy`]) run on the
@@ -22,6 +22,8 @@ pub mod rne;
 pub mod robot_model;
 pub mod scalar;
 pub mod spec;
+pub mod toml_spec;
+pub mod urdf;
 pub mod validate;
 
 pub use chain::{Chain, PARAMS_PER_LINK, Pose};

@@ -45,11 +45,11 @@ impl Angle {
         pi_fraction: Some((0, 1)),
     };
 
-    /// An angle in radians, as given.
+    /// An angle in radians, as given (zero is recognised as exact).
     pub fn radians(radians: f64) -> Self {
         Angle {
             radians,
-            pi_fraction: None,
+            pi_fraction: (radians == 0.0).then_some((0, 1)),
         }
     }
 
