@@ -25,7 +25,7 @@
 #include <ctime>
 #include <cstdio>
 #include <fstream>
-#include <iostream>
+#include <limits>
 #include <map>
 #include <random>
 #include <stdexcept>
@@ -249,6 +249,13 @@ namespace
     return out;
   }
 
+  // max |v_i|, +inf when any entry is NaN or infinite (std::max and
+  // maxCoeff would let a NaN through).
+  double max_abs(const VectorXd & v)
+  {
+    return v.allFinite() ? v.cwiseAbs().maxCoeff() : std::numeric_limits<double>::infinity();
+  }
+
   struct CheckResult
   {
     double max_diff = 0.0;
@@ -269,7 +276,7 @@ namespace
       for (const auto & [quantity, expected] : c.expected)
       {
         CheckResult & r = results[{c.source, quantity}];
-        r.max_diff = std::max(r.max_diff, (got.at(quantity) - expected).cwiseAbs().maxCoeff());
+        r.max_diff = std::max(r.max_diff, max_abs(got.at(quantity) - expected));
         r.tolerance = c.tolerance;
         ++r.cases;
       }
@@ -282,7 +289,7 @@ namespace
         if (quantity.rfind("identity:", 0) != 0)
           continue;
         CheckResult & r = results[{"random-states", quantity.substr(9)}];
-        r.max_diff = std::max(r.max_diff, residual.cwiseAbs().maxCoeff());
+        r.max_diff = std::max(r.max_diff, max_abs(residual));
         r.tolerance = identity_tolerance;
         ++r.cases;
       }
@@ -290,7 +297,7 @@ namespace
     bool ok = true;
     for (const auto & [key, r] : results)
     {
-      const bool pass = r.max_diff <= r.tolerance; // false for NaN too
+      const bool pass = r.max_diff <= r.tolerance;
       ok = ok && pass;
       std::printf(
         "check %s %s %s %.3e %.1e %d %s\n", robot.name.c_str(), key.first.c_str(), key.second.c_str(),

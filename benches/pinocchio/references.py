@@ -53,6 +53,8 @@ def fixture_cases(path: Path, model: PinModel) -> list[Case]:
     data = json.loads(path.read_text())
     if not np.allclose(data["gravity"], model.gravity, rtol=0, atol=0):
         raise ValueError(f"{path}: gravity {data['gravity']} differs from the spec's {model.gravity.tolist()}")
+    if not data["states"]:
+        raise ValueError(f"{path}: no states: nothing to check Pinocchio against")
     cases = []
     for k, state in enumerate(data["states"]):
         q, qd, qdd = (np.array(state[key], dtype=float) for key in ("q", "qd", "qdd"))
