@@ -4,8 +4,8 @@
 
 1. runs harness.py (checks Pinocchio against the references, times it,
    writes results.json); --skip-harness reuses the existing results.json;
-2. runs `cargo bench -p symdyn-benches` (--skip-cargo reuses the criterion
-   results already on disk);
+2. runs `cargo bench -p symdyn-benches [-- REGEX]` (--skip-cargo reuses the
+   criterion results already on disk, --filter REGEX selects benchmarks);
 3. reads criterion's results by benchmark id (README.md, "Benchmark ids"):
    every `<criterion dir>/**/new/benchmark.json` gives the id (`full_id`) of
    the `estimates.json` beside it, whose median point estimate is used (ns).
@@ -59,6 +59,8 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--skip-harness", action="store_true", help="reuse benches/pinocchio/results.json")
     parser.add_argument("--skip-cargo", action="store_true", help="reuse the criterion results on disk")
+    parser.add_argument("--filter", metavar="REGEX",
+                        help="only criterion benchmarks matching REGEX (passed as `cargo bench ... -- REGEX`)")
     parser.add_argument("--wall", action="store_true",
                         help="Pinocchio's wall-clock medians instead of its thread-CPU-time medians")
     args = parser.parse_args()
@@ -80,7 +82,8 @@ def main() -> int:
 
     if not args.skip_cargo:
         print("\nrunning cargo bench -p symdyn-benches ...", flush=True)
-        status = subprocess.run(["nice", "-n", "10", "cargo", "bench", "-p", "symdyn-benches"], cwd=ROOT).returncode
+        command = ["cargo", "bench", "-p", "symdyn-benches"] + (["--", args.filter] if args.filter else [])
+        status = subprocess.run(command, cwd=ROOT).returncode
         if status != 0:
             print(f"compare: cargo bench failed with status {status}; using whatever criterion results exist",
                   file=sys.stderr)

@@ -5,7 +5,7 @@
 Converts robots/<robot>.toml into the chain Pinocchio builds (spec_to_model),
 writes it with its reference cases (references) to build/robots/<robot>.txt,
 runs build/bench (bench.cpp, built by setup.sh) on them, prints a table of the
-checks and of ns/call, and writes the JSON results. Exits 1 when any check is
+checks and of ns/call, and writes the JSON results (not with --check-only). Exits 1 when any check is
 above its tolerance: a robot that fails is not timed.
 """
 
@@ -172,6 +172,8 @@ def main() -> int:
         for q in QUANTITIES:
             print(f"{q:<10}" + "".join(f"{table[(r, q)]:>10.1f}" if (r, q) in table else f"{'-':>10}" for r in robots))
 
+    if args.check_only:
+        return 1 if failed or status != 0 else 0
     args.output.write_text(
         json.dumps(
             {
