@@ -6,6 +6,7 @@ use std::fmt::Debug;
 use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
 use num_traits::{One, Zero};
+use symdyn_expr::Expr;
 
 use crate::spec::Angle;
 
@@ -41,6 +42,8 @@ pub trait Scalar:
     fn sin_cos(self) -> (Self, Self) {
         (self.sin(), self.cos())
     }
+    /// Square root.
+    fn sqrt(self) -> Self;
 }
 
 impl Scalar for f64 {
@@ -58,6 +61,32 @@ impl Scalar for f64 {
     }
     fn sin_cos(self) -> (Self, Self) {
         f64::sin_cos(self)
+    }
+    fn sqrt(self) -> Self {
+        f64::sqrt(self)
+    }
+}
+
+/// The symbolic scalar: constants fold on construction, so a multiplication
+/// by an exact 0 or 1 never reaches the generated code.
+impl Scalar for Expr {
+    fn from_f64(x: f64) -> Self {
+        Expr::num(x)
+    }
+    fn pi_times(p: i64, q: i64) -> Self {
+        Expr::rational(p, q) * Expr::pi()
+    }
+    fn sin(self) -> Self {
+        Expr::sin(self)
+    }
+    fn cos(self) -> Self {
+        Expr::cos(self)
+    }
+    fn sin_cos(self) -> (Self, Self) {
+        Expr::sin_cos(self)
+    }
+    fn sqrt(self) -> Self {
+        Expr::sqrt(self)
     }
 }
 

@@ -1,0 +1,233 @@
+//! Inverse kinematics: damped least squares (Levenberg–Marquardt) for any
+//! robot, and the study arm's closed form with all solutions (ERRATA item 1).
+
+use nalgebra::{Matrix3, Matrix4, SMatrix, SVector, Vector3, Vector6};
+
+use crate::error::ModelError;
+use crate::robot_model::{RobotModel, solve_spd};
+use crate::spec::{Convention, Geometry, JointKind, Spec};
+
+/// Options of [`solve_dls`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IkOptions {
+    /// Iteration limit.
+    pub max_iterations: usize,
+    /// Converged when the task error norm is below this (m and rad).
+    pub tolerance: f64,
+    /// Initial damping λ of `Δq = Jᵀ (J Jᵀ + λ² I)⁻¹ e`.
+    pub damping: f64,
+    /// Also match the orientation (6 task rows) or only the position (3).
+    pub orientation: bool,
+}
+
+impl Default for IkOptions {
+    fn default() -> Self {
+        IkOptions {
+            max_iterations: 500,
+            tolerance: 1e-10,
+            damping: 1e-2,
+            orientation: true,
+        }
+    }
+}
+
+/// Task error `[p_d − p; sin θ u]`, `sin θ u = ½ vex(R_e − R_eᵀ)` of
+/// `R_e = R_d Rᵀ` (Siciliano eq. 3.85; accurate near zero, unlike `acos`).
+fn task_error(target: &Matrix4<f64>, t: &Matrix4<f64>) -> Vector6<f64> {
+    let p = target.fixed_view::<3, 1>(0, 3) - t.fixed_view::<3, 1>(0, 3);
+    let r_d: Matrix3<f64> = target.fixed_view::<3, 3>(0, 0).into_owned();
+    let r: Matrix3<f64> = t.fixed_view::<3, 3>(0, 0).into_owned();
+    let r_e = r_d * r.transpose();
+    let w = Vector3::new(
+        r_e[(2, 1)] - r_e[(1, 2)],
+        r_e[(0, 2)] - r_e[(2, 0)],
+        r_e[(1, 0)] - r_e[(0, 1)],
+    ) * 0.5;
+    Vector6::new(p.x, p.y, p.z, w.x, w.y, w.z)
+}
+
+/// Damped least squares with adaptive damping: a step that lowers the error
+/// is taken and λ halves; otherwise λ doubles. `Err(NotConverged)` at the
+/// iteration limit, `Err(Unreachable)` when the error stops decreasing above
+/// the tolerance (the target is outside the workspace or behind a local
+/// minimum), `Err(InvalidInput)` for a non-finite target.
+pub fn solve_dls<R: RobotModel<N>, const N: usize>(
+    model: &R,
+    target: &Matrix4<f64>,
+    q0: &SVector<f64, N>,
+    options: &IkOptions,
+) -> Result<SVector<f64, N>, ModelError> {
+    if target.iter().any(|v| !v.is_finite()) || q0.iter().any(|v| !v.is_finite()) {
+        return Err(ModelError::InvalidInput(
+            "the IK target and start must be finite".into(),
+        ));
+    }
+    let rows = if options.orientation { 6 } else { 3 };
+    let error_of = |q: &SVector<f64, N>| {
+        let mut e = task_error(target, &model.fkine(q));
+        if !options.orientation {
+            e.fixed_rows_mut::<3>(3).fill(0.0);
+        }
+        e
+    };
+    let mut q = *q0;
+    let mut e = error_of(&q);
+    let mut lambda = options.damping;
+    for iteration in 0..options.max_iterations {
+        if e.norm() < options.tolerance {
+            return Ok(q);
+        }
+        let mut j: SMatrix<f64, 6, N> = model.jacobian(&q);
+        if rows == 3 {
+            j.fixed_rows_mut::<3>(3).fill(0.0);
+        }
+        let mut a = j * j.transpose();
+        for k in 0..6 {
+            a[(k, k)] += if k < rows { lambda * lambda } else { 1.0 };
+        }
+        let step = j.transpose() * solve_spd(a, e)?;
+        let q_new = q + step;
+        let e_new = error_of(&q_new);
+        if e_new.norm() < e.norm() {
+            q = q_new;
+            e = e_new;
+            lambda = (lambda * 0.5).max(1e-12);
+        } else {
+            lambda *= 2.0;
+            if lambda > 1e8 || step.norm() < 1e-15 {
+                return Err(ModelError::Unreachable(format!(
+                    "the pose error stays at {:.3e} after {iteration} iterations: the target is outside the workspace or the start is behind a local minimum",
+                    e.norm()
+                )));
+            }
+        }
+    }
+    if e.norm() < options.tolerance {
+        return Ok(q);
+    }
+    Err(ModelError::NotConverged {
+        iterations: options.max_iterations,
+        residual: e.norm(),
+    })
+}
+
+/// The study arm's lengths, read from a spec of its structure.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RprLengths {
+    /// Base height `d_b`.
+    pub d_b: f64,
+    /// First link length `d1` (a of joint 1).
+    pub d1: f64,
+    /// Prismatic offset `d2` (d of joint 2).
+    pub d2: f64,
+    /// Last link length `d3` (a of joint 3).
+    pub d3: f64,
+}
+
+impl RprLengths {
+    /// Extract the lengths; `Err` unless the spec has the study arm's
+    /// structure (standard DH R-P-R, `α = (0, π/2, 0)`, `θ₃ = π/2 + q₃`, a
+    /// base translation along z, no tool).
+    pub fn from_spec(spec: &Spec) -> Result<Self, ModelError> {
+        let wrong =
+            |what: &str| ModelError::InvalidInput(format!("not the study's R-P-R arm: {what}"));
+        if spec.convention != Convention::Standard || spec.dof() != 3 {
+            return Err(wrong("needs 3 standard-DH joints"));
+        }
+        let kinds = [
+            JointKind::Revolute,
+            JointKind::Prismatic,
+            JointKind::Revolute,
+        ];
+        let mut rows = [(0.0, 0.0, 0.0, 0.0); 3];
+        for (i, joint) in spec.joints.iter().enumerate() {
+            let Geometry::Dh { theta, d, a, alpha } = joint.geometry else {
+                return Err(wrong("joints must be DH rows"));
+            };
+            if joint.kind != kinds[i] {
+                return Err(wrong("joint types must be revolute, prismatic, revolute"));
+            }
+            rows[i] = (theta.value(), d, a, alpha.value());
+        }
+        let close = |x: f64, y: f64| (x - y).abs() < 1e-12;
+        let pi2 = std::f64::consts::FRAC_PI_2;
+        let shape = close(rows[0].0, 0.0)
+            && close(rows[0].1, 0.0)
+            && close(rows[0].3, 0.0)
+            && close(rows[1].0, 0.0)
+            && close(rows[1].2, 0.0)
+            && close(rows[1].3, pi2)
+            && close(rows[2].0, pi2)
+            && close(rows[2].1, 0.0)
+            && close(rows[2].3, 0.0);
+        let b = &spec.base;
+        let base_ok = b.rotation == crate::spec::Transform::IDENTITY.rotation
+            && b.translation[0] == 0.0
+            && b.translation[1] == 0.0;
+        if !shape || !base_ok || !spec.tool.is_identity() {
+            return Err(wrong("the DH table, base or tool differs from the study's"));
+        }
+        Ok(RprLengths {
+            d_b: b.translation[2],
+            d1: rows[0].2,
+            d2: rows[1].1,
+            d3: rows[2].2,
+        })
+    }
+}
+
+fn wrap(angle: f64) -> f64 {
+    let a = angle.rem_euclid(2.0 * std::f64::consts::PI);
+    if a > std::f64::consts::PI {
+        a - 2.0 * std::f64::consts::PI
+    } else {
+        a
+    }
+}
+
+/// All joint solutions reaching the position `p` (ERRATA item 1):
+/// `x = cos q1 (d1 − d3 sin q3)`, `y = sin q1 (d1 − d3 sin q3)`,
+/// `z = d_b + d2 + q2 + d3 cos q3`. With `ρ = √(x² + y²)` and branch
+/// `σ = ±1` (`q1 = atan2(σy, σx)`, radius `d1 − d3 sin q3 = σρ`):
+/// `sin q3 = (d1 − σρ)/d3`, `q3 ∈ {asin, π − asin}`, `q2 = z − d_b − d2 − d3 cos q3`.
+/// On the axis (`ρ = 0`) q1 is arbitrary and 0 is returned for it.
+/// `Err(Unreachable)` when no branch has `|sin q3| ≤ 1`.
+pub fn rpr_closed_form(
+    lengths: &RprLengths,
+    p: &Vector3<f64>,
+) -> Result<Vec<SVector<f64, 3>>, ModelError> {
+    if p.iter().any(|v| !v.is_finite()) {
+        return Err(ModelError::InvalidInput(format!(
+            "the target {p:?} is not finite"
+        )));
+    }
+    let RprLengths { d_b, d1, d2, d3 } = *lengths;
+    let rho = p.x.hypot(p.y);
+    let mut solutions: Vec<SVector<f64, 3>> = Vec::new();
+    for sigma in [1.0, -1.0] {
+        let q1 = if rho == 0.0 {
+            0.0
+        } else {
+            (sigma * p.y).atan2(sigma * p.x)
+        };
+        let s3 = (d1 - sigma * rho) / d3;
+        if s3.abs() > 1.0 + 1e-12 {
+            continue;
+        }
+        let a = s3.clamp(-1.0, 1.0).asin();
+        for q3 in [a, std::f64::consts::PI - a] {
+            let q = SVector::<f64, 3>::new(wrap(q1), p.z - d_b - d2 - d3 * q3.cos(), wrap(q3));
+            if !solutions.iter().any(|s| (s - q).abs().max() < 1e-12) {
+                solutions.push(q);
+            }
+        }
+    }
+    if solutions.is_empty() {
+        return Err(ModelError::Unreachable(format!(
+            "the position {p:?} is at radius {rho:.4} m from the base axis; the arm reaches radii with |d1 − ρ| ≤ d3, i.e. [{:.4}, {:.4}] m",
+            (d1 - d3).max(0.0),
+            d1 + d3
+        )));
+    }
+    Ok(solutions)
+}
