@@ -5,7 +5,7 @@
 //! operation count of the emitted code (DESIGN.md), and the shared factor
 //! stays one node.
 
-use std::ops::{Add, Mul};
+use std::ops::{Add, Mul, Neg};
 
 use crate::graph::Graph;
 use crate::node::{Id, Node};
@@ -17,21 +17,27 @@ impl Graph {
     pub fn sum(&mut self, c: Num, parts: &[(Id, Num)]) -> Id {
         let mut constant = c;
         let mut terms: Vec<(Id, Num)> = Vec::with_capacity(parts.len() + 2);
-        for &(x, k) in parts {
+        let mut work: Vec<(Id, Num)> = parts.to_vec();
+        while let Some((x, k)) = work.pop() {
             if k.is_zero() {
                 continue;
             }
             match self.node(x).clone() {
                 Node::Undefined => return self.undefined(),
                 Node::Num(n) => constant = constant.add(n.mul(k)),
-                Node::Add(c0, ts) => {
+                // ±(a + b) flattens; c·(a + b) stays one term (one
+                // multiplication, and the inner sum stays shared).
+                Node::Add(c0, ts) if k.is_unit() => {
                     constant = constant.add(c0.mul(k));
                     terms.extend(ts.iter().map(|&(t, kt)| (t, kt.mul(k))));
                 }
+                Node::Add(..) if self.leading_sign_negative(x) => {
+                    let n = self.neg(x);
+                    terms.push((n, k.neg()));
+                }
                 Node::Mul(m, fs) if !m.is_one() => {
                     let unit = self.intern(Node::Mul(Num::ONE, fs));
-                    let unit = self.unit_product(unit);
-                    terms.push((unit, m.mul(k)));
+                    work.push((self.unit_product(unit), m.mul(k)));
                 }
                 _ => terms.push((x, k)),
             }
@@ -40,7 +46,7 @@ impl Graph {
         let mut merged: Vec<(Id, Num)> = Vec::with_capacity(terms.len());
         for (t, k) in terms {
             match merged.last_mut() {
-                Some(last) if last.0 == t => last.1 = last.1.add(k),
+                Some(last) if last.0 == t => last.1 = cancel(last.1, k),
                 _ => merged.push((t, k)),
             }
         }
@@ -128,6 +134,22 @@ impl Graph {
             }
         }
         merged.retain(|f| f.1 != 0);
+        // (−a − b)·x = −(a + b)·x: a sum factor keeps a positive leading
+        // sign, so a product and its negation share their factors.
+        if merged
+            .iter()
+            .any(|&(f, _)| matches!(self.node(f), Node::Add(..)) && self.leading_sign_negative(f))
+        {
+            for (f, e) in merged.iter_mut() {
+                if matches!(self.node(*f), Node::Add(..)) && self.leading_sign_negative(*f) {
+                    *f = self.neg(*f);
+                    if *e % 2 != 0 {
+                        coef = coef.neg();
+                    }
+                }
+            }
+            return self.product(coef, &merged);
+        }
         // √y · √y = y: pull whole powers out of square roots.
         if let Some(i) = merged
             .iter()
@@ -144,7 +166,9 @@ impl Graph {
         match merged.as_slice() {
             [] => self.num(coef),
             [(x, 1)] if coef.is_one() => *x,
-            [(x, 1)] if matches!(self.node(*x), Node::Add(..)) => self.mul_num(*x, coef),
+            [(x, 1)] if coef.is_unit() && matches!(self.node(*x), Node::Add(..)) => {
+                self.mul_num(*x, coef)
+            }
             _ => self.intern(Node::Mul(coef, merged.into_boxed_slice())),
         }
     }
@@ -261,6 +285,20 @@ impl Graph {
     }
 }
 
+/// `a + b` for like-term coefficients; a float sum that cancels to within
+/// rounding error (a few ulp of the operands) is an exact zero, so that
+/// `0.0203·x − 0.0203·x` computed along two paths leaves no dead term.
+fn cancel(a: Num, b: Num) -> Num {
+    let s = a.add(b);
+    if !s.is_exact()
+        && s.to_f64().abs() <= 4.0 * f64::EPSILON * a.to_f64().abs().max(b.to_f64().abs())
+    {
+        Num::ZERO
+    } else {
+        s
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -293,7 +331,7 @@ mod tests {
     }
 
     #[test]
-    fn negation_is_a_coefficient_and_constant_times_sum_distributes() {
+    fn negation_is_a_coefficient_and_a_scaled_sum_stays_one_term() {
         let (mut g, x, y) = graph();
         let s = g.add(x, y);
         let m = g.neg(s);
@@ -301,6 +339,18 @@ mod tests {
             panic!("−(x+y) must be a sum")
         };
         assert!(ts.iter().all(|t| t.1 == Num::MINUS_ONE));
+        // 2·(x + y) is one product of the shared sum, also when built as
+        // −2·(−x − y), and halving it gives back the sum itself.
+        let two_s = g.mul_num(s, Num::int(2));
+        assert_eq!(g.node(two_s), &Node::Mul(Num::int(2), Box::new([(s, 1)])));
+        assert_eq!(g.mul_num(m, Num::int(-2)), two_s);
+        assert_eq!(g.mul_num(two_s, Num::Rat(1, 2)), s);
+        let z = g.sym("z");
+        let sum = g.add(two_s, z);
+        assert_eq!(
+            g.node(sum),
+            &Node::Add(Num::ZERO, Box::new([(s, Num::int(2)), (z, Num::ONE)]))
+        );
         let xy = g.mul(x, y);
         let n = g.neg(xy);
         assert!(matches!(g.node(n), Node::Mul(c, _) if *c == Num::MINUS_ONE));

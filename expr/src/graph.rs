@@ -27,6 +27,9 @@ pub struct Graph {
     memo: FxHashMap<Node, Id>,
     names: Vec<Box<str>>,
     symbols: FxHashMap<Box<str>, Symbol>,
+    /// `∂id/∂s`, memoised across calls (Christoffel symbols differentiate
+    /// the same subexpressions many times).
+    pub(crate) diff_memo: FxHashMap<(Id, Symbol), Id>,
 }
 
 thread_local! {

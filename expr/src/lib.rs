@@ -38,6 +38,7 @@
 
 mod build;
 mod cse;
+mod diff;
 mod error;
 mod eval;
 mod graph;
@@ -46,6 +47,7 @@ mod node;
 mod num;
 mod print;
 mod schedule;
+mod subs;
 mod trig;
 
 pub use error::EvalError;

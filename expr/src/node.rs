@@ -29,13 +29,17 @@ impl Symbol {
 ///
 /// Invariants kept by the constructors in `build.rs` and `trig.rs`:
 /// - `Add(c, terms)`: at least one term; terms sorted by id, distinct, with
-///   non-zero coefficients; no term is a constant, a sum, or a product whose
-///   own coefficient differs from 1 (that coefficient is the term's). A sum
-///   with one term has `c ≠ 0`.
+///   non-zero coefficients; no term is a constant or a product whose own
+///   coefficient differs from 1 (that coefficient is the term's). A term is
+///   a sum only with a coefficient other than ±1 (`±(a + b)` is flattened,
+///   `c·(a + b)` is kept: one multiplication of a shared sum), and such a
+///   sum has a positive leading coefficient. A sum with one term has
+///   `c ≠ 0`.
 /// - `Mul(c, factors)`: `c ≠ 0`; factors sorted by id, distinct, non-zero
 ///   exponents; no factor is a constant or a product; not a bare `1·x¹`; a
-///   single sum factor with exponent 1 is never left with a coefficient
-///   (`c·(a + b)` is stored as the sum `c·a + c·b`).
+///   sum factor has a positive leading coefficient (the sign goes to `c`);
+///   `c·(a + b)` with `c ≠ ±1` is `Mul(c, [(a + b, 1)])`, `−(a + b)` is the
+///   negated sum.
 #[derive(Clone, PartialEq, Eq, Hash, Debug)]
 pub enum Node {
     /// A numeric constant.

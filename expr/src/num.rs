@@ -63,7 +63,7 @@ impl Num {
         }
         match (i64::try_from(p), i64::try_from(q)) {
             (Ok(p), Ok(q)) => Num::Rat(p, q),
-            _ => Num::Float(p as f64 / q as f64),
+            _ => Num::normalize_float(p as f64 / q as f64),
         }
     }
 
@@ -122,9 +122,9 @@ impl Num {
     }
 
     fn normalize_float(v: f64) -> Num {
-        // Results of float arithmetic stay floats unless they are exact 0 or ±1,
-        // so that e.g. `0.1 + 0.2` does not masquerade as an exact fraction.
-        if v == 0.0 { Num::ZERO } else { Num::Float(v) }
+        // A float result that happens to be a short exact fraction (0, ±1,
+        // 1/2, …) is that fraction, so `x·(0.5·2.0)` folds to `x`.
+        Num::float(v).unwrap_or(Num::Float(v))
     }
 
     /// Reciprocal; `None` for zero.

@@ -21,9 +21,11 @@ fn operators_with_f64_on_both_sides_fold() {
     y *= 2.0;
     y -= x;
     y /= 2.0;
-    // (2(x + 1) − x)/2 = x/2 + 1
-    assert_eq!(y, x / 2.0 + 1.0);
+    // (2(x + 1) − x)/2 = x/2 + 1 (a scaled sum stays one term: equal in
+    // value, not in form, until simplified)
     assert_eq!(y.eval(&Env::new().with("x", 3.0)), Ok(2.5));
+    assert_eq!((x + 1.0) * 2.0 / 2.0, x + 1.0);
+    assert_eq!((x + 1.0) * 2.0 - 2.0 * (x + 1.0), Expr::zero());
 }
 
 #[test]
