@@ -1,4 +1,24 @@
-//! Shared helpers for symdyn's benchmarks.
+//! symdyn's benchmarks and cost study: shared pieces of the criterion
+//! benchmarks (`benches/`) and of the `scaling` binary.
+//!
+//! - [`states`]: seeded random states, a different one every timed call;
+//! - [`robots`]: the benchmarked robots' spec files and numeric models;
+//! - [`rows`]: the rows that are formulas over trait methods (`nle`,
+//!   forward dynamics), the same on both sides;
+//! - [`agreement`]: generated vs numeric on the same states, before timing;
+//! - [`references`]: published operation counts;
+//! - [`synthetic`]: the 1–12-joint family for "how cost grows";
+//! - [`growth`], [`growth_plot`]: its operation counts, derivation times,
+//!   code sizes, table and figure (the `scaling` binary).
 
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
+
+pub mod agreement;
+pub mod growth;
+pub mod growth_plot;
+pub mod references;
+pub mod robots;
+pub mod rows;
+pub mod states;
+pub mod synthetic;
