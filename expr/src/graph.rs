@@ -30,6 +30,8 @@ pub struct Graph {
     /// `∂id/∂s`, memoised across calls (Christoffel symbols differentiate
     /// the same subexpressions many times).
     pub(crate) diff_memo: FxHashMap<(Id, Symbol), Id>,
+    /// Simplified forms (before collection), memoised across calls.
+    pub(crate) simplify_memo: FxHashMap<Id, Id>,
 }
 
 thread_local! {
