@@ -314,6 +314,13 @@ pub struct ChainLink<S: Scalar> {
     pub first_moment: Vector3<S>,
     /// Inertia about the frame origin `I_o = I_c + m (r_cᵀ r_c 1 − r_c r_cᵀ)`.
     pub inertia: Matrix3<S>,
+    /// Centre of mass `r_c` and inertia about it `I_c`, when the link comes
+    /// from spec data. The RNE then uses the centroidal form, which folds
+    /// better (published inertias are mostly diagonal about the centre of
+    /// mass, rarely about the joint); `None` (parameters as given, e.g.
+    /// symbols for the regressor) uses the first-moment form, linear in
+    /// the parameters.
+    pub centroidal: Option<(Vector3<S>, Matrix3<S>)>,
 }
 
 /// Number of inertial parameters per link.
@@ -330,6 +337,7 @@ impl<S: Scalar> ChainLink<S> {
             mass: S::from_f64(m),
             first_moment: (c * m).map(S::from_f64),
             inertia: io.map(S::from_f64),
+            centroidal: Some((c.map(S::from_f64), ic.map(S::from_f64))),
         }
     }
 
@@ -339,6 +347,7 @@ impl<S: Scalar> ChainLink<S> {
             mass: p[0],
             first_moment: Vector3::new(p[1], p[2], p[3]),
             inertia: Matrix3::new(p[4], p[5], p[6], p[5], p[7], p[8], p[6], p[8], p[9]),
+            centroidal: None,
         }
     }
 

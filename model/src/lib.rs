@@ -6,7 +6,7 @@
 //! over a [`Scalar`] (`f64` or `symdyn_expr::Expr`); the generic algorithms
 //! ([`kinematics`], [`jacobian`], [`rne`], [`crba`], [`energy`]) run on the
 //! chain. [`NumericModel`] is the `f64` reference behind the [`RobotModel`]
-//! trait; `symbolic::derive` is the `Expr` run for code generation.
+//! trait; [`symbolic::derive`] is the `Expr` run for code generation.
 
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
@@ -25,6 +25,7 @@ pub mod rne;
 pub mod robot_model;
 pub mod scalar;
 pub mod spec;
+pub mod symbolic;
 pub mod toml_spec;
 pub mod urdf;
 pub mod validate;

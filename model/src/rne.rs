@@ -14,9 +14,12 @@ use crate::spec::JointKind;
 /// Forward, base to tip, through `pre`, the joint motion and `post`:
 /// `ω_i = Rᵀ ω_{i−1} + q̇_i u`, `ω̇_i = Rᵀ ω̇_{i−1} + q̈_i u + (Rᵀ ω_{i−1}) × q̇_i u`,
 /// and for a rigid offset `r`: `v̇' = Rᵀ v̇ + ω̇' × r + ω' × (ω' × r)`, with
-/// `v̇_0 = −g`. Link wrench about its frame origin from the first moment
-/// `h = m r_c` and the origin inertia `I_o`:
-/// `F_i = m v̇_i + ω̇_i × h + ω_i × (ω_i × h)`, `N_i = I_o ω̇_i + ω_i × I_o ω_i + h × v̇_i`.
+/// `v̇_0 = −g`. Link wrench about its frame origin, from the first moment
+/// `h = m r_c` and the origin inertia `I_o` (linear in the parameters):
+/// `F_i = m v̇_i + ω̇_i × h + ω_i × (ω_i × h)`, `N_i = I_o ω̇_i + ω_i × I_o ω_i + h × v̇_i`,
+/// or, equal, from the centroidal data when the link has it (fewer
+/// operations symbolically for the usual diagonal `I_c`):
+/// `F_i = m a_c`, `N_i = I_c ω̇_i + ω_i × I_c ω_i + r_c × F_i`.
 /// Backward: `f_i = F_i + R f_{i+1}`, `n_i = N_i + R (n_{i+1} + r × f_{i+1})`,
 /// `τ_i = uᵀ n_i` (revolute) or `uᵀ f_i` (prismatic).
 pub fn rne<S: Scalar, const N: usize>(
@@ -71,10 +74,25 @@ pub fn rne<S: Scalar, const N: usize>(
             + omega_dot.cross(&r_q)
             + omega.cross(&omega.cross(&r_q));
         let link = &chain.links[i];
-        let h = link.first_moment;
-        let f = v_dot * link.mass + omega_dot.cross(&h) + omega.cross(&omega.cross(&h));
-        let n = link.inertia * omega_dot + omega.cross(&(link.inertia * omega)) + h.cross(&v_dot);
-        wrench[i] = (f, n);
+        wrench[i] = match &link.centroidal {
+            Some((r_c, i_c)) => {
+                // F = m a_c, a_c = v̇ + ω̇ × r_c + ω × (ω × r_c); N = I_c ω̇ + ω × I_c ω + r_c × F.
+                let a_c = v_dot + omega_dot.cross(r_c) + omega.cross(&omega.cross(r_c));
+                let f = a_c * link.mass;
+                (
+                    f,
+                    i_c * omega_dot + omega.cross(&(i_c * omega)) + r_c.cross(&f),
+                )
+            }
+            None => {
+                let h = link.first_moment;
+                let f = v_dot * link.mass + omega_dot.cross(&h) + omega.cross(&omega.cross(&h));
+                let n = link.inertia * omega_dot
+                    + omega.cross(&(link.inertia * omega))
+                    + h.cross(&v_dot);
+                (f, n)
+            }
+        };
     }
     let mut tau = SVector::<S, N>::zeros();
     let (mut f_child, mut n_child) = (zero, zero);
