@@ -503,6 +503,17 @@ mod tests {
         let (_, _, message) = toml_error(&text);
         assert!(message.contains("both `inertia` and `box`"), "{message}");
 
+        let text = RPR.replacen("mass = 2.16", "", 1);
+        let (_, _, message) = toml_error(&text);
+        assert!(message.contains("joint 2: `mass` is missing"), "{message}");
+
+        let text = RPR.replacen("box = [0.05, 0.30, 0.05]", "", 1);
+        let (_, _, message) = toml_error(&text);
+        assert!(
+            message.contains("joint 2: the link inertia is missing"),
+            "{message}"
+        );
+
         let text = RPR.replacen("mass = 2.16", "masss = 2.16", 1);
         let (_, _, message) = toml_error(&text);
         assert!(message.contains("masss"), "{message}");
