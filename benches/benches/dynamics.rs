@@ -5,19 +5,24 @@
 //! random states and its result goes through `black_box`; models are built
 //! before timing; generated and numeric are checked to agree on the same
 //! states first.
+//!
+//! The clock is the thread's CPU time (as the Pinocchio harness's), which
+//! other processes on a shared machine do not inflate;
+//! `SYMDYN_BENCH_CLOCK=wall` switches to criterion's wall clock.
 
 use std::hint::black_box;
 
-use criterion::{Criterion, criterion_group, criterion_main};
-use symdyn_benches::agreement;
+use criterion::Criterion;
+use criterion::measurement::Measurement;
+use symdyn_benches::cpu_time::ThreadCpuTime;
 use symdyn_benches::robots::numeric;
 use symdyn_benches::rows;
 use symdyn_benches::states::{Cycle, SEED, State, states};
 use symdyn_model::{NumericModel, RegressorModel, RobotModel};
 
 /// Times `f` on the next state each iteration.
-fn time<const N: usize, T>(
-    c: &mut Criterion,
+fn time<M: Measurement, const N: usize, T>(
+    c: &mut Criterion<M>,
     id: &str,
     states: &[State<N>],
     mut f: impl FnMut(&State<N>) -> T,
@@ -29,8 +34,8 @@ fn time<const N: usize, T>(
 }
 
 /// Every row of one side (`variant`) of one robot.
-fn rows_of<R: RobotModel<N>, const N: usize>(
-    c: &mut Criterion,
+fn rows_of<M: Measurement, R: RobotModel<N>, const N: usize>(
+    c: &mut Criterion<M>,
     robot: &str,
     variant: &str,
     model: &R,
@@ -57,8 +62,8 @@ fn rows_of<R: RobotModel<N>, const N: usize>(
     });
 }
 
-fn regressor_row<R: RegressorModel<N, P>, const N: usize, const P: usize>(
-    c: &mut Criterion,
+fn regressor_row<M: Measurement, R: RegressorModel<N, P>, const N: usize, const P: usize>(
+    c: &mut Criterion<M>,
     robot: &str,
     variant: &str,
     model: &R,
@@ -69,24 +74,36 @@ fn regressor_row<R: RegressorModel<N, P>, const N: usize, const P: usize>(
     });
 }
 
-fn robot<const N: usize, const P: usize>(c: &mut Criterion, name: &str, file: &str)
-where
+fn robot<M: Measurement, const N: usize, const P: usize>(
+    c: &mut Criterion<M>,
+    name: &str,
+    file: &str,
+) where
     NumericModel<N>: RegressorModel<N, P>,
 {
     let numeric: NumericModel<N> = numeric(file).unwrap_or_else(|e| panic!("{e}"));
     let kinds: Vec<_> = numeric.spec().joints.iter().map(|j| j.kind).collect();
     let states = states::<N>(&kinds, SEED);
-    let _ = agreement::check;
     rows_of(c, name, "numeric", &numeric, &states);
-    regressor_row::<_, N, P>(c, name, "numeric", &numeric, &states);
+    regressor_row::<_, _, N, P>(c, name, "numeric", &numeric, &states);
 }
 
-fn benches(c: &mut Criterion) {
-    robot::<3, 30>(c, "rpr", "rpr");
-    robot::<6, 60>(c, "puma560", "puma560");
-    robot::<6, 60>(c, "stanford", "stanford");
-    robot::<7, 70>(c, "panda", "panda");
+fn benches<M: Measurement>(mut c: Criterion<M>) {
+    robot::<_, 3, 30>(&mut c, "rpr", "rpr");
+    robot::<_, 6, 60>(&mut c, "puma560", "puma560");
+    robot::<_, 6, 60>(&mut c, "stanford", "stanford");
+    robot::<_, 7, 70>(&mut c, "panda", "panda");
+    c.final_summary();
 }
 
-criterion_group!(dynamics, benches);
-criterion_main!(dynamics);
+fn main() {
+    let c = Criterion::default();
+    match std::env::var("SYMDYN_BENCH_CLOCK").as_deref() {
+        Ok("wall") => benches(c.configure_from_args()),
+        Ok("cpu") | Err(_) => benches(
+            c.with_measurement(ThreadCpuTime::default())
+                .configure_from_args(),
+        ),
+        Ok(other) => panic!("SYMDYN_BENCH_CLOCK must be `cpu` (default) or `wall`, not `{other}`"),
+    }
+}

@@ -1,6 +1,7 @@
 //! symdyn's benchmarks and cost study: shared pieces of the criterion
 //! benchmarks (`benches/`) and of the `scaling` binary.
 //!
+//! - [`cpu_time`]: the thread-CPU-time clock the benchmarks measure with;
 //! - [`states`]: seeded random states, a different one every timed call;
 //! - [`robots`]: the benchmarked robots' spec files and numeric models;
 //! - [`rows`]: the rows that are formulas over trait methods (`nle`,
@@ -15,6 +16,7 @@
 #![warn(missing_docs)]
 
 pub mod agreement;
+pub mod cpu_time;
 pub mod growth;
 pub mod growth_plot;
 pub mod references;

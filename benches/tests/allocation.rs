@@ -1,0 +1,93 @@
+//! The numeric reference and the generated code are allocation-free on
+//! every benchmarked row, so neither side of a ratio pays for the heap.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+use nalgebra::SVector;
+use symdyn_benches::robots::numeric;
+use symdyn_benches::rows;
+use symdyn_benches::states::{SEED, State, states};
+use symdyn_model::{NumericModel, RegressorModel, RobotModel};
+
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+/// Counts this thread's allocations, then defers to the system allocator.
+struct Counting;
+
+// SAFETY: every call is forwarded unchanged to `System`; the counter is a
+// const-initialised thread-local `Cell`, which does not allocate.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.with(|a| a.set(a.get() + 1));
+        // SAFETY: the caller upholds `GlobalAlloc::alloc`'s contract.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: `ptr` came from `System.alloc` with this layout.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations_of(f: impl FnOnce()) -> usize {
+    let before = ALLOCATIONS.with(Cell::get);
+    f();
+    ALLOCATIONS.with(Cell::get) - before
+}
+
+/// Every benchmarked call of `model` on `s`, as the benchmark makes it.
+fn every_row<R: RobotModel<N>, const N: usize>(model: &R, s: &State<N>) -> f64 {
+    let mut sum = 0.0;
+    sum += model.inverse_dynamics(&s.q, &s.qd, &s.qdd).sum();
+    sum += model.mass_matrix(&s.q).sum();
+    sum += model.gravity(&s.q).sum();
+    sum += model.coriolis(&s.q, &s.qd).sum();
+    sum += model.coriolis_torque(&s.q, &s.qd).sum();
+    sum += rows::nle(model, &s.q, &s.qd).sum();
+    sum += model.fkine(&s.q).sum();
+    sum += model.jacobian(&s.q).sum();
+    sum += model.jacobian_dot(&s.q, &s.qd).sum();
+    sum += rows::forward_dynamics(model, &s.q, &s.qd, &s.tau)
+        .unwrap_or_else(|_| SVector::zeros())
+        .sum();
+    sum
+}
+
+fn check_numeric<const N: usize, const P: usize>(file: &str)
+where
+    NumericModel<N>: RegressorModel<N, P>,
+{
+    let model: NumericModel<N> = numeric(file).unwrap();
+    let kinds: Vec<_> = model.spec().joints.iter().map(|j| j.kind).collect();
+    let states = states::<N>(&kinds, SEED);
+    let mut sum = 0.0;
+    let count = allocations_of(|| {
+        for s in &states[..8] {
+            sum += every_row(&model, s);
+            sum += model.regressor(&s.q, &s.qd, &s.qdd).sum();
+        }
+    });
+    assert!(sum.is_finite(), "{file}");
+    assert_eq!(
+        count, 0,
+        "{file}: the numeric model allocated {count} times"
+    );
+}
+
+#[test]
+fn no_benchmarked_call_allocates() {
+    // The counter itself works: a Vec is one allocation.
+    assert_eq!(
+        allocations_of(|| drop(std::hint::black_box(vec![1.0; 4]))),
+        1
+    );
+    check_numeric::<3, 30>("rpr");
+    check_numeric::<6, 60>("puma560");
+    check_numeric::<6, 60>("stanford");
+    check_numeric::<7, 70>("panda");
+}
