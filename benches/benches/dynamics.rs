@@ -21,7 +21,7 @@ use symdyn_benches::states::{Cycle, SEED, State, states};
 use symdyn_model::{NumericModel, RegressorModel, RobotModel};
 
 /// Times `f` on the next state each iteration.
-fn time<M: Measurement, const N: usize, T>(
+fn time<M: Measurement + 'static, const N: usize, T>(
     c: &mut Criterion<M>,
     id: &str,
     states: &[State<N>],
@@ -34,7 +34,7 @@ fn time<M: Measurement, const N: usize, T>(
 }
 
 /// Every row of one side (`variant`) of one robot.
-fn rows_of<M: Measurement, R: RobotModel<N>, const N: usize>(
+fn rows_of<M: Measurement + 'static, R: RobotModel<N>, const N: usize>(
     c: &mut Criterion<M>,
     robot: &str,
     variant: &str,
@@ -62,7 +62,12 @@ fn rows_of<M: Measurement, R: RobotModel<N>, const N: usize>(
     });
 }
 
-fn regressor_row<M: Measurement, R: RegressorModel<N, P>, const N: usize, const P: usize>(
+fn regressor_row<
+    M: Measurement + 'static,
+    R: RegressorModel<N, P>,
+    const N: usize,
+    const P: usize,
+>(
     c: &mut Criterion<M>,
     robot: &str,
     variant: &str,
@@ -74,7 +79,7 @@ fn regressor_row<M: Measurement, R: RegressorModel<N, P>, const N: usize, const 
     });
 }
 
-fn robot<M: Measurement, const N: usize, const P: usize>(
+fn robot<M: Measurement + 'static, const N: usize, const P: usize>(
     c: &mut Criterion<M>,
     name: &str,
     file: &str,
@@ -88,7 +93,7 @@ fn robot<M: Measurement, const N: usize, const P: usize>(
     regressor_row::<_, _, N, P>(c, name, "numeric", &numeric, &states);
 }
 
-fn benches<M: Measurement>(mut c: Criterion<M>) {
+fn benches<M: Measurement + 'static>(mut c: Criterion<M>) {
     robot::<_, 3, 30>(&mut c, "rpr", "rpr");
     robot::<_, 6, 60>(&mut c, "puma560", "puma560");
     robot::<_, 6, 60>(&mut c, "stanford", "stanford");
