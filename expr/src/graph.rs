@@ -32,6 +32,8 @@ pub struct Graph {
     pub(crate) diff_memo: FxHashMap<(Id, Symbol), Id>,
     /// Simplified forms (before collection), memoised across calls.
     pub(crate) simplify_memo: FxHashMap<Id, Id>,
+    /// Number of monomials of the full expansion (saturating), memoised.
+    pub(crate) monomials_memo: FxHashMap<Id, u64>,
 }
 
 thread_local! {

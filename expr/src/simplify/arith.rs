@@ -7,6 +7,33 @@ use crate::num::Num;
 /// An expansion that would produce more terms than this is not done.
 pub const MAX_EXPANDED_TERMS: usize = 256;
 
+/// A product whose full expansion has more monomials than this stays
+/// factored (a long kinematic chain is exponential when expanded).
+pub const MAX_MONOMIALS: u64 = 32;
+
+/// The number of monomials of the full expansion of `id`, saturating.
+pub fn monomials(g: &mut Graph, id: Id) -> u64 {
+    if let Some(&n) = g.monomials_memo.get(&id) {
+        return n;
+    }
+    let n = match g.node(id).clone() {
+        Node::Add(c, ts) => ts.iter().fold(u64::from(!c.is_zero()), |acc, &(t, _)| {
+            acc.saturating_add(monomials(g, t))
+        }),
+        Node::Mul(_, fs) => fs.iter().fold(1u64, |acc, &(f, e)| {
+            let m = if e > 0 {
+                monomials(g, f).saturating_pow(e as u32)
+            } else {
+                1
+            };
+            acc.saturating_mul(m)
+        }),
+        _ => 1,
+    };
+    g.monomials_memo.insert(id, n);
+    n
+}
+
 /// `c·(a + b) + x → c·a + c·b + x`: a scaled sum term is flattened.
 pub fn expand_scaled_sum(g: &mut Graph, id: Id) -> Option<Id> {
     let Node::Add(c, ts) = g.node(id).clone() else {
@@ -40,6 +67,9 @@ pub fn expand_product(g: &mut Graph, id: Id) -> Option<Id> {
     let Node::Mul(c, fs) = g.node(id).clone() else {
         return None;
     };
+    if monomials(g, id) > MAX_MONOMIALS {
+        return None;
+    }
     let (i, s) = fs
         .iter()
         .enumerate()

@@ -6,7 +6,8 @@
 //! which is cheaper to evaluate. Simplification expands products of sums
 //! (so that like terms meet and `s² + c²` can cancel), which suits the few
 //! terms of a printed inertia matrix, and is bounded by
-//! [`arith::MAX_EXPANDED_TERMS`] so that it never explodes on a large graph.
+//! [`arith::MAX_MONOMIALS`] so that it never explodes on a large graph (a
+//! long chain stays factored where its expansion would be exponential).
 
 pub mod arith;
 pub mod pow;
