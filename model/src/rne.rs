@@ -1,11 +1,32 @@
 //! Recursive Newton–Euler inverse dynamics, every quantity in the link's own
 //! frame (Luh–Walker–Paul; Siciliano §7.5, Featherstone's first-moment form).
 
-use nalgebra::{SVector, Vector3};
+use nalgebra::{Matrix3, SVector, Vector3};
 
 use crate::chain::{Chain, Rotation};
 use crate::scalar::Scalar;
 use crate::spec::JointKind;
+
+/// `W = [ω̇]× + [ω]×²`, so that a point at `r` on a body with angular
+/// velocity `ω` and acceleration `ω̇` accelerates by `W r = ω̇ × r + ω × (ω × r)`
+/// relative to the origin. Built once per link from the six products
+/// `ω_j ω_k`, it serves the link offset, the centre of mass and the first
+/// moment alike.
+fn offset_acceleration<S: Scalar>(omega: &Vector3<S>, omega_dot: &Vector3<S>) -> Matrix3<S> {
+    let (x, y, z) = (omega.x, omega.y, omega.z);
+    let (xx, yy, zz, xy, xz, yz) = (x * x, y * y, z * z, x * y, x * z, y * z);
+    Matrix3::new(
+        -(yy + zz),
+        xy - omega_dot.z,
+        xz + omega_dot.y,
+        xy + omega_dot.z,
+        -(xx + zz),
+        yz - omega_dot.x,
+        xz - omega_dot.y,
+        yz + omega_dot.x,
+        -(xx + yy),
+    )
+}
 
 /// `τ = RNE(q, q̇, q̈)`: the rigid-body torques plus the armature term
 /// `I_a,i q̈_i` (= `B(q) q̈ + C(q, q̇) q̇ + g(q)`), without friction. With
@@ -13,13 +34,13 @@ use crate::spec::JointKind;
 ///
 /// Forward, base to tip, through `pre`, the joint motion and `post`:
 /// `ω_i = Rᵀ ω_{i−1} + q̇_i u`, `ω̇_i = Rᵀ ω̇_{i−1} + q̈_i u + (Rᵀ ω_{i−1}) × q̇_i u`,
-/// and for a rigid offset `r`: `v̇' = Rᵀ v̇ + ω̇' × r + ω' × (ω' × r)`, with
+/// and for a rigid offset `r`: `v̇' = Rᵀ v̇ + ω̇' × r + ω' × (ω' × r) = Rᵀ v̇ + W r`, with
 /// `v̇_0 = −g`. Link wrench about its frame origin, from the first moment
 /// `h = m r_c` and the origin inertia `I_o` (linear in the parameters):
-/// `F_i = m v̇_i + ω̇_i × h + ω_i × (ω_i × h)`, `N_i = I_o ω̇_i + ω_i × I_o ω_i + h × v̇_i`,
+/// `F_i = m v̇_i + W_i h`, `N_i = I_o ω̇_i + ω_i × I_o ω_i + h × v̇_i`,
 /// or, equal, from the centroidal data when the link has it (fewer
 /// operations symbolically for the usual diagonal `I_c`):
-/// `F_i = m a_c`, `N_i = I_c ω̇_i + ω_i × I_c ω_i + r_c × F_i`.
+/// `F_i = m a_c`, `a_c = v̇_i + W_i r_c`, `N_i = I_c ω̇_i + ω_i × I_c ω_i + r_c × F_i`.
 /// Backward: `f_i = F_i + R f_{i+1}`, `n_i = N_i + R (n_{i+1} + r × f_{i+1})`,
 /// `τ_i = uᵀ n_i` (revolute) or `uᵀ f_i` (prismatic).
 pub fn rne<S: Scalar, const N: usize>(
@@ -40,12 +61,10 @@ pub fn rne<S: Scalar, const N: usize>(
     let mut motion = [Rotation::<S>::identity(); N];
     let mut wrench = [(zero, zero); N];
     for (i, joint) in chain.joints.iter().enumerate() {
-        let r_p = joint.pre.offset;
         omega = joint.pre.to_destination(&omega);
         omega_dot = joint.pre.to_destination(&omega_dot);
         v_dot = joint.pre.to_destination(&v_dot)
-            + omega_dot.cross(&r_p)
-            + omega.cross(&omega.cross(&r_p));
+            + offset_acceleration(&omega, &omega_dot) * joint.pre.offset;
         let u = joint.axis.unit();
         match joint.kind {
             JointKind::Revolute => {
@@ -67,17 +86,15 @@ pub fn rne<S: Scalar, const N: usize>(
                     + u * qdd[i];
             }
         }
-        let r_q = joint.post.offset;
         omega = joint.post.to_destination(&omega);
         omega_dot = joint.post.to_destination(&omega_dot);
-        v_dot = joint.post.to_destination(&v_dot)
-            + omega_dot.cross(&r_q)
-            + omega.cross(&omega.cross(&r_q));
+        let w = offset_acceleration(&omega, &omega_dot);
+        v_dot = joint.post.to_destination(&v_dot) + w * joint.post.offset;
         let link = &chain.links[i];
         wrench[i] = match &link.centroidal {
             Some((r_c, i_c)) => {
-                // F = m a_c, a_c = v̇ + ω̇ × r_c + ω × (ω × r_c); N = I_c ω̇ + ω × I_c ω + r_c × F.
-                let a_c = v_dot + omega_dot.cross(r_c) + omega.cross(&omega.cross(r_c));
+                // F = m a_c, a_c = v̇ + W r_c; N = I_c ω̇ + ω × I_c ω + r_c × F.
+                let a_c = v_dot + w * r_c;
                 let f = a_c * link.mass;
                 (
                     f,
@@ -86,7 +103,7 @@ pub fn rne<S: Scalar, const N: usize>(
             }
             None => {
                 let h = link.first_moment;
-                let f = v_dot * link.mass + omega_dot.cross(&h) + omega.cross(&omega.cross(&h));
+                let f = v_dot * link.mass + w * h;
                 let n = link.inertia * omega_dot
                     + omega.cross(&(link.inertia * omega))
                     + h.cross(&v_dot);

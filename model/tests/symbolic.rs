@@ -181,16 +181,16 @@ fn urdf_style_general_axes() {
     check::<4, 40>(&common::urdf_style(), 15);
 }
 
-/// The budget is 250 mul + 200 add; with the engine of this commit
-/// the centroidal RNE reaches 257 + 185 (the first-moment form 280 + 199).
-/// This bound catches regressions; tighten it as the engine improves.
+/// The budget: 250 mul + 200 add (227 + 171 at this commit: the
+/// link-frame RNE with `W = [ω̇]× + [ω]×²` shared by the link offset and the
+/// centre of mass, and the centroidal link wrench).
 #[test]
 fn puma560_tau_op_count() {
     symdyn_expr::reset();
     let d = derive(&robot("puma560_nodrive")).unwrap();
     let count = Schedule::new(d.tau.as_slice()).unwrap().op_count();
     println!("Puma 560 τ: {count:?}");
-    assert!(count.mul <= 260 && count.add <= 200, "{count:?}");
+    assert!(count.mul <= 250 && count.add <= 200, "{count:?}");
 }
 
 #[test]
