@@ -18,5 +18,6 @@ pub mod environment;
 pub mod integrate;
 pub mod log;
 pub mod operational;
+pub mod scenarios;
 pub mod simulator;
 pub mod trajectory;

@@ -4,9 +4,11 @@
 //! wrapped angles, and the least-squares solve of J y = a that the
 //! inverse-dynamics schemes need when J is not square.
 //!
-//! (Written here rather than taken from `symdyn-model` because the
-//! controllers needed it before the model crate had it; the formulas are
-//! Siciliano et al. eqs. (2.18)–(2.19), (3.64) and (3.66).)
+//! The model crate's `euler` module has the angles and J_A too (a test
+//! checks the two agree); this module adds what the controllers need on top:
+//! angles that are defined at gimbal lock (for logging), Ṫ and J̇_A q̇, the
+//! wrapped error and the rank-checked solve. Formulas: Siciliano et al.
+//! eqs. (2.18)–(2.19), (3.64) and (3.66).
 
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
 use std::f64::consts::PI;
@@ -147,7 +149,9 @@ impl<const N: usize> OperationalState<N> {
         let phi_dot = xd.fixed_rows::<3>(3).into_owned();
         let t_dot = zyz_rate_matrix_dot(&phi, &phi_dot);
         let bias_o = t_inv * (jd_qd.fixed_rows::<3>(3) - t_dot * phi_dot);
-        let bias = Vector6::new(jd_qd[0], jd_qd[1], jd_qd[2], bias_o[0], bias_o[1], bias_o[2]);
+        let bias = Vector6::new(
+            jd_qd[0], jd_qd[1], jd_qd[2], bias_o[0], bias_o[1], bias_o[2],
+        );
         let mut x = Vector6::zeros();
         x.fixed_rows_mut::<3>(0).copy_from(&p);
         x.fixed_rows_mut::<3>(3).copy_from(&phi);
@@ -182,7 +186,9 @@ impl<const N: usize> PositionState<N> {
     pub fn new<M: RobotModel<N>>(model: &M, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> Self {
         let t = model.fkine(q);
         let jacobian = model.jacobian(q).fixed_rows::<3>(0).into_owned();
-        let bias = (model.jacobian_dot(q, qd) * qd).fixed_rows::<3>(0).into_owned();
+        let bias = (model.jacobian_dot(q, qd) * qd)
+            .fixed_rows::<3>(0)
+            .into_owned();
         PositionState {
             p: Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]),
             rotation: t.fixed_view::<3, 3>(0, 0).into_owned(),
@@ -211,13 +217,16 @@ pub fn solve_jacobian<const R: usize, const C: usize>(
         b: SVector<f64, K>,
         what: &str,
     ) -> Result<SVector<f64, K>, ControlError> {
-        let singular = || ControlError::SingularJacobian(format!("{what}: rank lost (Gram matrix {g:.3e})"));
+        let singular =
+            || ControlError::SingularJacobian(format!("{what}: rank lost (Gram matrix {g:.3e})"));
         let chol = g.cholesky().ok_or_else(singular)?;
         let l = chol.l_dirty();
         let diag = (0..K).map(|i| l[(i, i)].abs());
-        let (lo, hi) = diag.fold((f64::INFINITY, 0.0f64), |(lo, hi), d| (lo.min(d), hi.max(d)));
+        let (lo, hi) = diag.fold((f64::INFINITY, 0.0f64), |(lo, hi), d| {
+            (lo.min(d), hi.max(d))
+        });
         // L_ii² are the Cholesky pivots of the Gram matrix: their spread tracks σ_min/σ_max of J.
-        if !(hi > 0.0) || (lo / hi).powi(2) < SINGULAR_RATIO {
+        if hi.is_nan() || hi <= 0.0 || (lo / hi).powi(2) < SINGULAR_RATIO {
             return Err(singular());
         }
         Ok(chol.solve(&b))
@@ -253,6 +262,21 @@ mod tests {
         assert!((omega - zyz_rate_matrix(&a) * rate).norm() < 1e-8);
         let td = (zyz_rate_matrix(&(a + rate * h)) - zyz_rate_matrix(&(a - rate * h))) / (2.0 * h);
         assert!((td - zyz_rate_matrix_dot(&a, &rate)).norm() < 1e-8);
+    }
+
+    #[test]
+    fn agrees_with_the_model_crates_euler_module() {
+        // Two independent implementations of the same textbook formulas.
+        use symdyn_model::euler::{EulerKind, analytic_jacobian, angles, t_matrix};
+        let m = rpr();
+        let q = SVector::<f64, 3>::new(-0.8, 0.2, 0.9);
+        let s = OperationalState::new(&m, &q, &SVector::zeros()).unwrap();
+        let theirs = angles(EulerKind::Zyz, &s.rotation).unwrap();
+        let ours = s.x.fixed_rows::<3>(3).into_owned();
+        assert!((theirs - ours).norm() < 1e-12);
+        assert!((t_matrix(EulerKind::Zyz, &ours) - zyz_rate_matrix(&ours)).norm() < 1e-12);
+        let j_a = analytic_jacobian(EulerKind::Zyz, &s.rotation, &s.jacobian).unwrap();
+        assert!((j_a - s.analytic_jacobian).norm() < 1e-10);
     }
 
     #[test]
@@ -325,7 +349,11 @@ mod tests {
             symdyn_model::Link::solid_box(1.0, [-0.25, 0.0, 0.0], [0.5, 0.05, 0.05]),
         )];
         let m = NumericModel::<1>::new(&spec).unwrap();
-        let e = OperationalState::new(&m, &SVector::<f64, 1>::new(0.2), &SVector::zeros()).unwrap_err();
-        assert!(matches!(e, ControlError::RepresentationSingularity(_)), "{e}");
+        let e =
+            OperationalState::new(&m, &SVector::<f64, 1>::new(0.2), &SVector::zeros()).unwrap_err();
+        assert!(
+            matches!(e, ControlError::RepresentationSingularity(_)),
+            "{e}"
+        );
     }
 }

@@ -7,7 +7,11 @@
 //! position and Euler angles). [`operational_from_joint`] maps a joint
 //! reference to the operational space through the forward kinematics.
 
-use nalgebra::SVector;
+use nalgebra::{SVector, Vector6};
+use symdyn_model::RobotModel;
+
+use crate::controllers::ControlError;
+use crate::operational::{OperationalState, zyz_angles};
 
 /// Position, velocity and acceleration of a reference at one instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -247,12 +251,115 @@ impl<const D: usize> Trajectory<D> for SquareWave<D> {
     }
 }
 
+/// A joint reference mapped to the operational space through the forward
+/// kinematics: x_d = (p, φ_ZYZ)(q_d), ẋ_d = J_A q̇_d, ẍ_d = J_A q̈_d + J̇_A q̇_d.
+///
+/// [`OperationalFromJoint::new`] checks the whole time span on a 1 ms grid
+/// for Euler-angle singularities and refuses a trajectory that meets one,
+/// so sampling it cannot produce NaN. The Euler angles are unwrapped
+/// against the first sample, so a reference whose ψ crosses ±π stays
+/// continuous.
+#[derive(Clone, Debug)]
+pub struct OperationalFromJoint<'m, M, T, const N: usize> {
+    model: &'m M,
+    joint: T,
+    start: Vector6<f64>,
+}
+
+impl<'m, M: RobotModel<N>, T: Trajectory<N>, const N: usize> OperationalFromJoint<'m, M, T, N> {
+    /// Maps `joint` over `[t0, t1]`; `Err` if any grid point is at a ZYZ
+    /// representation singularity.
+    pub fn new(model: &'m M, joint: T, t0: f64, t1: f64) -> Result<Self, ControlError> {
+        let r0 = joint.sample(t0);
+        let start = OperationalState::new(model, &r0.position, &r0.velocity)?.x;
+        let steps = ((t1 - t0) / 1e-3).ceil().max(1.0) as usize;
+        for k in 0..=steps {
+            let t = t0 + (t1 - t0) * k as f64 / steps as f64;
+            let r = joint.sample(t);
+            OperationalState::new(model, &r.position, &r.velocity).map_err(|e| match e {
+                ControlError::RepresentationSingularity(w) => {
+                    ControlError::RepresentationSingularity(format!(
+                        "reference at t = {t:.3} s: {w}"
+                    ))
+                }
+                other => other,
+            })?;
+        }
+        Ok(OperationalFromJoint {
+            model,
+            joint,
+            start,
+        })
+    }
+}
+
+impl<M: RobotModel<N>, T: Trajectory<N>, const N: usize> Trajectory<6>
+    for OperationalFromJoint<'_, M, T, N>
+{
+    fn sample(&self, t: f64) -> Reference<6> {
+        let r = self.joint.sample(t);
+        let unwrap = |x: &mut Vector6<f64>| {
+            for i in 3..6 {
+                x[i] = self.start[i] + crate::operational::wrap_angle(x[i] - self.start[i]);
+            }
+        };
+        match OperationalState::new(self.model, &r.position, &r.velocity) {
+            Ok(s) => {
+                let mut x = s.x;
+                unwrap(&mut x);
+                Reference {
+                    position: x,
+                    velocity: s.xd,
+                    acceleration: s.analytic_jacobian * r.acceleration + s.bias,
+                }
+            }
+            // Only between grid points checked by `new`: hold the pose, zero rates.
+            Err(_) => {
+                let pose = self.model.fkine(&r.position);
+                let phi = zyz_angles(&pose.fixed_view::<3, 3>(0, 0).into_owned());
+                let mut x = Vector6::new(
+                    pose[(0, 3)],
+                    pose[(1, 3)],
+                    pose[(2, 3)],
+                    phi[0],
+                    phi[1],
+                    phi[2],
+                );
+                unwrap(&mut x);
+                Reference::at_rest(x)
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::integrate::rk4;
     use nalgebra::{Vector1, Vector2, Vector3};
     use std::convert::Infallible;
+    use symdyn_model::{NumericModel, Spec};
+
+    #[test]
+    fn operational_reference_is_consistent_with_its_joint_reference() {
+        let m = NumericModel::<3>::new(&Spec::study_rpr()).unwrap();
+        let joint = PointToPoint::cubic(Vector3::zeros(), Vector3::new(-1.0, 0.3, 1.5), 0.0, 2.0);
+        let op = OperationalFromJoint::new(&m, joint, 0.0, 2.0).unwrap();
+        check_derivatives(&op, &[0.3, 1.0, 1.7], 1e-5);
+        // The position is the forward kinematics of the joint reference.
+        let t = 0.8;
+        let pose = m.fkine(&joint.sample(t).position);
+        let x = op.sample(t).position;
+        assert!(
+            (x[0] - pose[(0, 3)]).abs() + (x[1] - pose[(1, 3)]).abs() + (x[2] - pose[(2, 3)]).abs()
+                < 1e-14
+        );
+        // ψ starts at the ±π cut (q3 = 0) and stays continuous.
+        let psi: Vec<f64> = (0..=200)
+            .map(|k| op.sample(k as f64 * 0.01).position[5])
+            .collect();
+        assert!(psi.windows(2).all(|w| (w[1] - w[0]).abs() < 0.1));
+    }
 
     /// Central differences of position and velocity must give velocity and
     /// acceleration.

@@ -177,6 +177,9 @@ mod tests {
         let y = PolarizedRegressor { model: &m }.regressor(&q, &qd, &qd_r, &qdd_r);
         let lhs = y * RegressorModel::<3, 30>::parameters(&m);
         let rhs = slotine_li_torque(&m, &q, &qd, &qd_r, &qdd_r);
-        assert!((lhs - rhs).norm() < 1e-9 * (1.0 + rhs.norm()), "{lhs} vs {rhs}");
+        assert!(
+            (lhs - rhs).norm() < 1e-9 * (1.0 + rhs.norm()),
+            "{lhs} vs {rhs}"
+        );
     }
 }

@@ -48,7 +48,15 @@ pub struct Admittance<'m, M, T> {
 impl<'m, M, T: Trajectory<3>> Admittance<'m, M, T> {
     /// An admittance controller with isotropic impedance (mass `m_t`,
     /// damping `kd_t`, stiffness `kp_t`) and inner-loop gains `kp`, `kd`.
-    pub fn new(model: &'m M, trajectory: T, m_t: f64, kd_t: f64, kp_t: f64, kp: f64, kd: f64) -> Self {
+    pub fn new(
+        model: &'m M,
+        trajectory: T,
+        m_t: f64,
+        kd_t: f64,
+        kp_t: f64,
+        kp: f64,
+        kd: f64,
+    ) -> Self {
         let last = trajectory.sample(0.0);
         Admittance {
             model,
@@ -65,10 +73,17 @@ impl<'m, M, T: Trajectory<3>> Admittance<'m, M, T> {
     }
 
     /// (z̃̇, z̃̈) of the impedance for force `f_e`.
-    fn impedance(&self, z: &Vector6<f64>, f_e: &Vector3<f64>, m_t_inv: &Matrix3<f64>) -> Vector6<f64> {
+    fn impedance(
+        &self,
+        z: &Vector6<f64>,
+        f_e: &Vector3<f64>,
+        m_t_inv: &Matrix3<f64>,
+    ) -> Vector6<f64> {
         let (zt, zt_dot) = (z.fixed_rows::<3>(0), z.fixed_rows::<3>(3));
         let zt_ddot = m_t_inv * (f_e - self.kd_t * zt_dot - self.kp_t * zt);
-        Vector6::new(zt_dot[0], zt_dot[1], zt_dot[2], zt_ddot[0], zt_ddot[1], zt_ddot[2])
+        Vector6::new(
+            zt_dot[0], zt_dot[1], zt_dot[2], zt_ddot[0], zt_ddot[1], zt_ddot[2],
+        )
     }
 }
 
@@ -76,10 +91,9 @@ impl<M: RobotModel<N>, T: Trajectory<3>, const N: usize> Controller<N> for Admit
     fn step(&mut self, m: &Measurement<N>) -> Result<SVector<f64, N>, ControlError> {
         let r = self.trajectory.sample(m.t);
         self.last = r;
-        let m_t_inv = self
-            .m_t
-            .try_inverse()
-            .ok_or_else(|| ControlError::SingularJacobian(format!("M_t is singular: {}", self.m_t)))?;
+        let m_t_inv = self.m_t.try_inverse().ok_or_else(|| {
+            ControlError::SingularJacobian(format!("M_t is singular: {}", self.m_t))
+        })?;
         let f_e = m.h_e.fixed_rows::<3>(0).into_owned();
         let dz = self.impedance(&self.z, &f_e, &m_t_inv);
         let x_t = r.position - self.z.fixed_rows::<3>(0);

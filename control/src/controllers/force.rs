@@ -74,7 +74,11 @@ pub(crate) fn inner_loop<M: RobotModel<N>, const N: usize>(
         .try_inverse()
         .ok_or_else(|| ControlError::SingularJacobian(format!("M_d is singular: {m_d}")))?;
     let f_e = m.h_e.fixed_rows::<3>(0).into_owned();
-    let y = solve_jacobian(&s.jacobian, &(m_d_inv * a - s.bias), "positional Jacobian J_P")?;
+    let y = solve_jacobian(
+        &s.jacobian,
+        &(m_d_inv * a - s.bias),
+        "positional Jacobian J_P",
+    )?;
     Ok(model.inverse_dynamics(&m.q, &m.qd, &y) + s.jacobian.tr_mul(&f_e))
 }
 

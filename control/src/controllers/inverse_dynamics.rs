@@ -118,7 +118,10 @@ impl<M: RobotModel<N>, const N: usize> RobotModel<N> for PerturbedModel<'_, M> {
         qd: &SVector<f64, N>,
         qdd: &SVector<f64, N>,
     ) -> SVector<f64, N> {
-        self.mass_matrix(q) * qdd + self.coriolis_torque(q, qd) + self.gravity(q) + self.friction(qd)
+        self.mass_matrix(q) * qdd
+            + self.coriolis_torque(q, qd)
+            + self.gravity(q)
+            + self.friction(qd)
     }
     fn kinetic_energy(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> f64 {
         self.inner.kinetic_energy(q, qd) * self.inertia

@@ -50,7 +50,9 @@ impl<M: RobotModel<N>, T: Trajectory<6>, const N: usize> Controller<N>
         let r = self.trajectory.sample(m.t);
         self.last = r;
         let s = OperationalState::new(self.model, &m.q, &m.qd)?;
-        let a = r.acceleration + self.kd * (r.velocity - s.xd) + self.kp * pose_error(&r.position, &s.x)
+        let a = r.acceleration
+            + self.kd * (r.velocity - s.xd)
+            + self.kp * pose_error(&r.position, &s.x)
             - s.bias;
         let y = solve_jacobian(&s.analytic_jacobian, &a, "analytic Jacobian J_A")?;
         Ok(self.model.inverse_dynamics(&m.q, &m.qd, &y))

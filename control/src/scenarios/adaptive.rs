@@ -1,0 +1,173 @@
+//! Adaptive control of the 1-DoF link under gravity (report section 8):
+//! Slotine–Li with π = (I, F, G), on the numeric pendulum with viscous
+//! friction F added by the simulator.
+
+use nalgebra::{SVector, Vector1, Vector3};
+use std::f64::consts::PI;
+
+use super::{CheckResult, Sampling, Scenario, pendulum, row};
+use crate::controllers::{Adaptive, OneLinkRegressor, SlotineLiRegressor};
+use crate::log::Log;
+use crate::simulator::SimError;
+use crate::trajectory::{Sinusoid, SquareWave, Trajectory};
+
+/// True (I, F, G) of the plant: I = m (L² + w²)/12 + m (L/2)² for the
+/// 1 kg, 0.5 m × 0.02 m × 0.02 m bar, F = 0.1 N m s/rad (our choice), G = m g0 L/2.
+pub const ONE_LINK_PARAMETERS: [f64; 3] = [
+    1.0 * (0.25 + 0.0004) / 12.0 + 1.0 * 0.0625,
+    0.1,
+    1.0 * 9.81 * 0.25,
+];
+/// Initial estimates (ours): half the true inertia and gravity, no friction.
+const INITIAL_ESTIMATE: [f64; 3] = [0.04, 0.0, 1.2];
+const LAMBDA: f64 = 10.0;
+const KD: f64 = 1.0;
+/// K_π⁻¹ (adaptation gains).
+const ADAPTATION: [f64; 3] = [1.0, 1.0, 20.0];
+const DURATION: f64 = 20.0;
+
+fn controller<T: Trajectory<1>>(trajectory: T) -> Adaptive<OneLinkRegressor, T, 1, 3> {
+    Adaptive::new(
+        OneLinkRegressor,
+        trajectory,
+        Vector1::new(LAMBDA),
+        Vector1::new(KD),
+        Vector3::from(ADAPTATION),
+        Vector3::from(INITIAL_ESTIMATE),
+    )
+}
+
+fn run<T: Trajectory<1>>(sampling: &Sampling, trajectory: T) -> Result<Log, SimError> {
+    let plant = pendulum()?;
+    let mut sim = sampling.simulator(&plant);
+    sim.viscous_friction = Vector1::new(ONE_LINK_PARAMETERS[1]);
+    // The link starts on the reference: the error comes from the wrong
+    // parameter estimates alone, not from an initial velocity jump that the
+    // sampled update law would first have to absorb.
+    let start = trajectory.sample(0.0);
+    let mut c = controller(trajectory);
+    sim.run(&mut c, start.position, start.velocity, DURATION)
+}
+
+/// V = ½ I σ² + Λ K_D q̃² + ½ π̃ᵀ K_π π̃ at row `i`.
+fn lyapunov(log: &Log, i: usize) -> f64 {
+    let e = log.q_d.row(i)[0] - log.q.row(i)[0];
+    let e_dot = log.qd_d.row(i)[0] - log.qd.row(i)[0];
+    let sigma = e_dot + LAMBDA * e;
+    let estimate: SVector<f64, 3> = row(&log.estimates, i);
+    let tilde = estimate - Vector3::from(ONE_LINK_PARAMETERS);
+    let k_pi = Vector3::from(ADAPTATION).map(|a| 1.0 / a);
+    0.5 * ONE_LINK_PARAMETERS[0] * sigma * sigma
+        + LAMBDA * KD * e * e
+        + 0.5 * tilde.dot(&k_pi.component_mul(&tilde))
+}
+
+fn check(log: &Log, period: f64, reference: &impl Trajectory<1>) -> CheckResult {
+    let mut r = CheckResult::default();
+    if log.estimates.width() != 3 || log.q_d.width() != 1 || log.len() < 2 {
+        r.at_least("logged estimates and reference", f64::NAN, 0.0);
+        return r;
+    }
+    // In continuous time V̇ = −K_D q̃̇² − Λ K_D Λ q̃² − F σ² ≤ 0. Sampling adds,
+    // per period T, at most ½ T² wᵀ K_π⁻¹ w from the explicit Euler update
+    // (w = Yᵀσ, the update Δπ̂ = T K_π⁻¹ w) and T |σ| |τ_{k+1} − τ_k| from the
+    // held torque: V may rise by no more than the sum of these over the run.
+    let v0 = lyapunov(log, 0);
+    let t_s = log.t[1] - log.t[0];
+    let (mut rise, mut allowance) = (0.0, 0.0);
+    let mut v_prev = v0;
+    for i in 1..log.len() {
+        let v = lyapunov(log, i);
+        rise += (v - v_prev).max(0.0);
+        v_prev = v;
+        let k = i - 1;
+        let d = reference.sample(log.t[k]);
+        let (q, qd) = (log.q.row(k)[0], log.qd.row(k)[0]);
+        let (e, e_dot) = (d.position[0] - q, d.velocity[0] - qd);
+        let sigma = e_dot + LAMBDA * e;
+        let y = OneLinkRegressor.regressor(
+            &Vector1::new(q),
+            &Vector1::new(qd),
+            &Vector1::new(d.velocity[0] + LAMBDA * e),
+            &Vector1::new(d.acceleration[0] + LAMBDA * e_dot),
+        );
+        let w = y.transpose() * sigma;
+        let update = 0.5 * t_s * t_s * w.dot(&Vector3::from(ADAPTATION).component_mul(&w));
+        let hold = t_s * sigma.abs() * (log.tau.row(k + 1)[0] - log.tau.row(k)[0]).abs();
+        allowance += update + hold;
+    }
+    r.at_most(
+        "total increase of V over the run [J] vs the sampling allowance",
+        rise,
+        allowance,
+    );
+    r.at_most("V(T) / V(0)", v_prev / v0, 1.0);
+    // Bounded estimates: ½ π̃ᵀ K_π π̃ ≤ V(0).
+    let k_min = ADAPTATION
+        .iter()
+        .map(|a| 1.0 / a)
+        .fold(f64::INFINITY, f64::min);
+    let bound = (2.0 * v0 / k_min).sqrt();
+    let worst = (0..log.len())
+        .map(|i| (row::<3>(&log.estimates, i) - Vector3::from(ONE_LINK_PARAMETERS)).norm())
+        .fold(0.0, f64::max);
+    r.at_most(
+        "max |pi_hat - pi| vs sqrt(2 V(0) / lambda_min(K_pi))",
+        worst,
+        bound,
+    );
+    // Vanishing error: ∫ Λ K_D Λ q̃² dt over [t1, t2] is at most V(t1) − V(t2),
+    // so the mean square over the last period P is at most
+    // V(T − P) / (Λ² K_D P); and it must have fallen by more than an order of
+    // magnitude since the first period.
+    let mean_square = |t0: f64, t1: f64| {
+        let (a, b) = (log.index_at(t0), log.index_at(t1));
+        (a..b)
+            .map(|i| (log.q_d.row(i)[0] - log.q.row(i)[0]).powi(2))
+            .sum::<f64>()
+            / (b - a).max(1) as f64
+    };
+    let end = log.t[log.len() - 1];
+    let first = mean_square(0.0, period);
+    let last = mean_square(end - period, end);
+    let v_before = lyapunov(log, log.index_at(end - period));
+    r.at_most(
+        "mean-square error, last period [rad^2] vs V(T - P) / (Lambda^2 K_D P)",
+        last,
+        v_before / (LAMBDA * LAMBDA * KD * period),
+    );
+    r.at_most("mean-square error, last / first period", last / first, 0.1);
+    r
+}
+
+/// q_d = A sin(ωt), A = π/4 rad, ω = π rad/s (ours).
+fn sinusoid() -> Sinusoid<1> {
+    Sinusoid {
+        mean: Vector1::zeros(),
+        amplitude: Vector1::new(PI / 4.0),
+        omega: PI,
+    }
+}
+
+/// q̈_d = ±2 rad/s² square wave of period 2 s, integrated to a periodic q_d.
+fn square_wave() -> SquareWave<1> {
+    SquareWave::periodic(Vector1::zeros(), Vector1::new(2.0), 2.0)
+}
+
+pub(super) const SINUSOID: Scenario = Scenario {
+    name: "adaptive-sinusoid",
+    figure: "Figures 28-29",
+    claim: "Slotine-Li adaptive control of the 1-DoF link tracks q_d = A sin(omega t): the Lyapunov function grows by no more than sampling allows, the estimates of (I, F, G) stay within sqrt(2 V(0)/lambda_min(K_pi)) and the mean-square tracking error falls by more than ten times.",
+    parameters: "link: 1 kg, 0.5 m bar (I = 0.08337 kg m^2, G = 2.4525 N m), F = 0.1 N m s; pi_hat(0) = (0.04, 0, 1.2); Lambda = 10, K_D = 1, K_pi^-1 = diag(1, 1, 20); A = pi/4, omega = pi rad/s; the link starts on the reference; 20 s.",
+    run: |sampling| run(sampling, sinusoid()),
+    check: |log| check(log, 2.0, &sinusoid()),
+};
+
+pub(super) const SQUARE_WAVE: Scenario = Scenario {
+    name: "adaptive-square-wave",
+    figure: "Figures 30-31",
+    claim: "With a periodic square-wave q_dd_d the adaptive controller still tracks: V grows by no more than sampling allows, the estimates stay bounded and the mean-square error falls by more than ten times.",
+    parameters: "as adaptive-sinusoid with q_dd_d = +-2 rad/s^2, period 2 s, q_d_dot(0) = -1 rad/s so q_d is periodic.",
+    run: |sampling| run(sampling, square_wave()),
+    check: |log| check(log, 2.0, &square_wave()),
+};
