@@ -15,7 +15,7 @@ use symdyn_control::controllers::{
     InverseDynamics, JointPd, Measurement, OneLinkRegressor, OpSpaceInverseDynamics, OpSpacePd,
     ParallelForcePosition, PolarizedRegressor,
 };
-use symdyn_control::trajectory::{Constant, OperationalFromJoint, PointToPoint, Sinusoid};
+use symdyn_control::trajectory::{OperationalFromJoint, PointToPoint, Sinusoid};
 use symdyn_model::{NumericModel, Spec};
 
 struct Counting;
