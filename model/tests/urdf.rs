@@ -59,17 +59,17 @@ fn translation(x: f64, y: f64, z: f64) -> Matrix4<f64> {
 /// is a side branch) or, with `tip_on_second_half`, off the second.
 fn dh_to_urdf(spec: &Spec, split: usize, tip_on_second_half: bool) -> String {
     let mut xml = String::from("<robot name=\"from_dh\"><link name=\"base\"/>");
-    let base = {
-        let b = &spec.base;
+    let homogeneous = |t: &symdyn_model::Transform| {
         let mut m = Matrix4::identity();
         for r in 0..3 {
             for c in 0..3 {
-                m[(r, c)] = b.rotation[r][c];
+                m[(r, c)] = t.rotation[r][c];
             }
-            m[(r, 3)] = b.translation[r];
+            m[(r, 3)] = t.translation[r];
         }
         m
     };
+    let base = homogeneous(&spec.base);
     let mut before = base;
     let mut parent = "base".to_string();
     for (i, joint) in spec.joints.iter().enumerate() {
@@ -154,7 +154,7 @@ fn dh_to_urdf(spec: &Spec, split: usize, tip_on_second_half: bool) -> String {
     let _ = write!(
         xml,
         "<joint name=\"tool\" type=\"fixed\"><parent link=\"{parent}\"/><child link=\"tip\"/>{}</joint><link name=\"tip\"/></robot>",
-        origin(&before)
+        origin(&(before * homogeneous(&spec.tool)))
     );
     xml
 }
@@ -178,6 +178,29 @@ impl BoxHalf for symdyn_model::Link {
 fn urdf_and_dh_descriptions_agree() {
     for on_chain in [false, true] {
         agree(dh_to_urdf(&Spec::study_rpr(), 2, on_chain));
+    }
+}
+
+#[test]
+fn urdf_and_dh_descriptions_of_a_six_dof_arm_agree() {
+    // URDF has no armature: compare the rigid bodies.
+    let mut dh = common::puma_like();
+    for joint in &mut dh.joints {
+        joint.drive = symdyn_model::Drive::default();
+    }
+    let from_urdf = urdf::from_str(&dh_to_urdf(&dh, usize::MAX, false), "base", "tip").unwrap();
+    let (a, b) = (
+        NumericModel::<6>::new(&dh).unwrap(),
+        NumericModel::<6>::new(&from_urdf).unwrap(),
+    );
+    let mut rng = rng(9);
+    for _ in 0..10 {
+        let q = random_vector::<6>(&mut rng, 1.5);
+        let qd = random_vector::<6>(&mut rng, 2.0);
+        assert!(max_abs(&(a.fkine(&q) - b.fkine(&q))) < 1e-12);
+        assert!(max_abs(&(a.mass_matrix(&q) - b.mass_matrix(&q))) < 1e-11);
+        assert!(max_abs(&(a.coriolis(&q, &qd) - b.coriolis(&q, &qd))) < 1e-10);
+        assert!(max_abs(&(a.gravity(&q) - b.gravity(&q))) < 1e-10);
     }
 }
 
