@@ -1,5 +1,6 @@
 //! Recursive Newton–Euler inverse dynamics, every quantity in the link's own
-//! frame (Luh–Walker–Paul; Siciliano §7.5, Featherstone's first-moment form).
+//! frame (Luh–Walker–Paul; Siciliano §7.5), with the link wrench in
+//! Featherstone's first-moment form or the centroidal form.
 
 use nalgebra::{Matrix3, SVector, Vector3};
 
@@ -63,8 +64,10 @@ pub fn rne<S: Scalar, const N: usize>(
     for (i, joint) in chain.joints.iter().enumerate() {
         omega = joint.pre.to_destination(&omega);
         omega_dot = joint.pre.to_destination(&omega_dot);
-        v_dot = joint.pre.to_destination(&v_dot)
-            + offset_acceleration(&omega, &omega_dot) * joint.pre.offset;
+        v_dot = joint.pre.to_destination(&v_dot);
+        if joint.pre.offset != zero {
+            v_dot += offset_acceleration(&omega, &omega_dot) * joint.pre.offset;
+        }
         let u = joint.axis.unit();
         match joint.kind {
             JointKind::Revolute => {
