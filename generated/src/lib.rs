@@ -1,4 +1,26 @@
-//! Robots declared with symdyn's derive.
+//! Robots declared with symdyn's derive: every function is closed-form,
+//! straight-line and allocation-free, generated at compile time.
+//!
+//! | type | robot | DoF | declared with |
+//! |------|-------|-----|---------------|
+//! | [`Rpr`] | the study's revolute–prismatic–revolute arm (ERRATA parameters) | 3 | `#[dh]`/`#[inertial]` rows |
+//! | [`Puma560`] | Unimation Puma 560, Robotics Toolbox parameters with drives | 6 | `robots/puma560.toml` |
+//! | [`Puma560Rigid`] | the same without drives (rigid bodies only) | 6 | `robots/puma560_nodrive.toml` |
+//! | [`Stanford`] | Stanford arm, Robotics Toolbox parameters | 6 | `robots/stanford.toml` |
+//! | [`Panda`] | Franka Emika Panda, modified DH, identified inertial parameters | 7 | `robots/panda.toml` |
+//! | [`Pendulum`] | one link under gravity (adaptive control) | 1 | `#[dh]`/`#[inertial]` rows |
 
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
+
+mod panda;
+mod pendulum;
+mod puma560;
+mod rpr;
+mod stanford;
+
+pub use panda::Panda;
+pub use pendulum::Pendulum;
+pub use puma560::{Puma560, Puma560Rigid};
+pub use rpr::Rpr;
+pub use stanford::Stanford;

@@ -1,5 +1,53 @@
-//! Proves that symdyn's generated code builds in a `#![no_std]` crate.
+//! Proves that symdyn's generated code builds in a `#![no_std]` crate: the
+//! study's arm is derived here with the facade's `std` feature off (nalgebra
+//! without `std`, `libm` for the trigonometry), and its functions are
+//! exported so they are compiled to machine code, not only type-checked.
+//! CI builds this crate alone (`cargo build -p symdyn-nostd-check`) so that
+//! no other member's features leak in.
 
 #![no_std]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
+
+use nalgebra::{Matrix4, SMatrix, SVector};
+use symdyn::{Euler, Robot, Singularity};
+
+/// The study's RPR arm (ERRATA parameters), derived without `std`.
+#[derive(Robot)]
+#[robot(base = translate(0, 0, 0.15), gravity = [0, 0, -9.81])]
+#[dh(theta = q1,        d = 0,         a = 0.40, alpha = 0)]
+#[dh(theta = 0,         d = 0.30 + q2, a = 0,    alpha = PI/2)]
+#[dh(theta = PI/2 + q3, d = 0,         a = 0.24, alpha = 0)]
+#[inertial(mass = 3.5186, com = [-0.20, 0, 0], inertia = box(0.40, 0.05, 0.05))]
+#[inertial(mass = 2.16,   com = [0, -0.15, 0], inertia = box(0.05, 0.30, 0.05))]
+#[inertial(mass = 2.41,   com = [-0.12, 0, 0], inertia = box(0.24, 0.05, 0.05))]
+pub struct Rpr;
+
+/// Joint torques of the arm (generated inverse dynamics).
+pub fn torque(q: &SVector<f64, 3>, qd: &SVector<f64, 3>, qdd: &SVector<f64, 3>) -> SVector<f64, 3> {
+    Rpr::inverse_dynamics(q, qd, qdd)
+}
+
+/// End-effector pose of the arm.
+pub fn pose(q: &SVector<f64, 3>) -> Matrix4<f64> {
+    Rpr::fkine(q)
+}
+
+/// Inertia matrix of the arm.
+pub fn inertia(q: &SVector<f64, 3>) -> SMatrix<f64, 3, 3> {
+    Rpr::mass_matrix(q)
+}
+
+/// Analytical Jacobian (ZYZ) of the arm, or the singularity.
+pub fn analytic_jacobian(q: &SVector<f64, 3>) -> Result<SMatrix<f64, 6, 3>, Singularity> {
+    Rpr::analytic_jacobian(q, Euler::Zyz)
+}
+
+/// Regressor of the arm.
+pub fn regressor(
+    q: &SVector<f64, 3>,
+    qd: &SVector<f64, 3>,
+    qdd: &SVector<f64, 3>,
+) -> SMatrix<f64, 3, 30> {
+    Rpr::regressor(q, qd, qdd)
+}

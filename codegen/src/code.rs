@@ -1,0 +1,369 @@
+//! The straight-line program of one generated function, as plain data close
+//! to the Rust it becomes: named `let`s in topological order, then outputs.
+//!
+//! Built from an expression schedule by `lower.rs`; turned into tokens by
+//! [`Code::tokens`] and counted by [`Body::op_count`] (the counts describe
+//! exactly the code that is emitted).
+
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::quote;
+
+/// A scalar expression of emitted code.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Code {
+    /// A numeric literal.
+    Num(f64),
+    /// A local: an input (`q1`), a temporary (`t4`) or a sine/cosine (`s1`).
+    Var(String),
+    /// `±a ± b ± …` (`true` = subtracted).
+    Sum(Vec<(bool, Code)>),
+    /// `a * b * …`.
+    Product(Vec<Code>),
+    /// `a / b`.
+    Div(Box<Code>, Box<Code>),
+    /// `-a`.
+    Neg(Box<Code>),
+    /// `sqrt(a)`.
+    Sqrt(Box<Code>),
+    /// `sin(a)` not paired with a cosine.
+    Sin(Box<Code>),
+    /// `cos(a)` not paired with a sine.
+    Cos(Box<Code>),
+    /// `atan2(y, x)`.
+    Atan2(Box<Code>, Box<Code>),
+    /// `|a|`.
+    Abs(Box<Code>),
+    /// Coulomb friction of a joint speed: `pos` if `speed > 0`, `neg` if
+    /// `speed < 0`, else 0.
+    Coulomb {
+        /// The joint speed's local.
+        speed: String,
+        /// Torque for positive speed.
+        pos: f64,
+        /// Torque for negative speed.
+        neg: f64,
+    },
+}
+
+/// One statement of a body.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Let {
+    /// `let name = value;`
+    Value(String, Code),
+    /// `let (sin, cos) = sin_cos(arg);`
+    SinCos(String, String, Code),
+}
+
+/// A function body: statements, then the values the function returns.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Body {
+    /// Statements in order.
+    pub lets: Vec<Let>,
+    /// One value per requested output, in request order.
+    pub outputs: Vec<Code>,
+}
+
+/// Arithmetic operations of emitted code, the figure symbolic-robotics
+/// papers report (a `sin_cos` pair counts once).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Ops {
+    /// Additions and subtractions.
+    pub add: u32,
+    /// Multiplications.
+    pub mul: u32,
+    /// Divisions.
+    pub div: u32,
+    /// `sin`, `cos` or paired `sin_cos` calls.
+    pub trig: u32,
+    /// Square roots.
+    pub sqrt: u32,
+    /// `atan2` calls.
+    pub atan2: u32,
+}
+
+impl std::ops::Add for Ops {
+    type Output = Ops;
+    fn add(self, o: Ops) -> Ops {
+        Ops {
+            add: self.add + o.add,
+            mul: self.mul + o.mul,
+            div: self.div + o.div,
+            trig: self.trig + o.trig,
+            sqrt: self.sqrt + o.sqrt,
+            atan2: self.atan2 + o.atan2,
+        }
+    }
+}
+
+impl Ops {
+    /// The `::symdyn::OpCount { … }` literal.
+    pub fn tokens(&self) -> TokenStream {
+        let Ops {
+            add,
+            mul,
+            div,
+            trig,
+            sqrt,
+            atan2,
+        } = *self;
+        let [add, mul, div, trig, sqrt, atan2] =
+            [add, mul, div, trig, sqrt, atan2].map(Literal::u32_unsuffixed);
+        quote! {
+            ::symdyn::OpCount { add: #add, mul: #mul, div: #div, trig: #trig, sqrt: #sqrt, atan2: #atan2 }
+        }
+    }
+}
+
+impl Body {
+    /// Operations of the statements and of the outputs.
+    pub fn op_count(&self) -> Ops {
+        let mut ops = Ops::default();
+        for l in &self.lets {
+            ops = ops
+                + match l {
+                    Let::Value(_, c) => c.op_count(),
+                    Let::SinCos(_, _, arg) => {
+                        arg.op_count()
+                            + Ops {
+                                trig: 1,
+                                ..Ops::default()
+                            }
+                    }
+                };
+        }
+        for o in &self.outputs {
+            ops = ops + o.op_count();
+        }
+        ops
+    }
+
+    /// The statements as tokens.
+    pub fn let_tokens(&self) -> TokenStream {
+        let lets = self.lets.iter().map(|l| match l {
+            Let::Value(name, value) => {
+                let name = ident(name);
+                let value = value.tokens();
+                quote! { let #name = #value; }
+            }
+            Let::SinCos(s, c, arg) => {
+                let (s, c) = (ident(s), ident(c));
+                let arg = arg.tokens();
+                quote! { let (#s, #c) = ::symdyn::math::sin_cos(#arg); }
+            }
+        });
+        quote! { #(#lets)* }
+    }
+}
+
+/// A local variable's identifier.
+pub fn ident(name: &str) -> Ident {
+    Ident::new(name, Span::call_site())
+}
+
+/// An `f64` literal (always with a decimal point or exponent).
+pub fn float(x: f64) -> TokenStream {
+    let lit = Literal::f64_unsuffixed(x.abs());
+    if x.is_sign_negative() && x != 0.0 {
+        quote! { -#lit }
+    } else {
+        quote! { #lit }
+    }
+}
+
+/// Operator precedence of a node as printed (higher binds tighter).
+fn precedence(c: &Code) -> u8 {
+    match c {
+        Code::Sum(terms) if terms.len() > 1 || terms.first().is_some_and(|t| t.0) => 1,
+        Code::Sum(_) => 3,
+        Code::Product(_) | Code::Div(..) => 2,
+        Code::Neg(_) => 2,
+        Code::Num(x) if *x < 0.0 => 2,
+        _ => 3,
+    }
+}
+
+impl Code {
+    /// Operations to evaluate this expression once.
+    pub fn op_count(&self) -> Ops {
+        let one = |f: fn(&mut Ops)| {
+            let mut o = Ops::default();
+            f(&mut o);
+            o
+        };
+        match self {
+            Code::Num(_) | Code::Var(_) | Code::Coulomb { .. } => Ops::default(),
+            Code::Sum(terms) => {
+                let inner = terms
+                    .iter()
+                    .fold(Ops::default(), |acc, t| acc + t.1.op_count());
+                inner
+                    + Ops {
+                        add: terms.len().saturating_sub(1) as u32,
+                        ..Ops::default()
+                    }
+            }
+            Code::Product(fs) => {
+                let inner = fs.iter().fold(Ops::default(), |acc, f| acc + f.op_count());
+                inner
+                    + Ops {
+                        mul: fs.len().saturating_sub(1) as u32,
+                        ..Ops::default()
+                    }
+            }
+            Code::Div(a, b) => a.op_count() + b.op_count() + one(|o| o.div = 1),
+            Code::Neg(a) | Code::Abs(a) => a.op_count(),
+            Code::Sqrt(a) => a.op_count() + one(|o| o.sqrt = 1),
+            Code::Sin(a) | Code::Cos(a) => a.op_count() + one(|o| o.trig = 1),
+            Code::Atan2(y, x) => y.op_count() + x.op_count() + one(|o| o.atan2 = 1),
+        }
+    }
+
+    /// The expression as Rust tokens, parenthesised where precedence needs it.
+    pub fn tokens(&self) -> TokenStream {
+        // `inner` wraps a sub-expression that binds looser than `level`.
+        let inner = |c: &Code, level: u8| {
+            let t = c.tokens();
+            if precedence(c) < level {
+                quote! { (#t) }
+            } else {
+                t
+            }
+        };
+        match self {
+            Code::Num(x) => float(*x),
+            Code::Var(name) => {
+                let name = ident(name);
+                quote! { #name }
+            }
+            Code::Sum(terms) => {
+                let mut out = TokenStream::new();
+                for (i, (negative, term)) in terms.iter().enumerate() {
+                    // A term after `-` binds tighter than a sum: `a - (b + c)`.
+                    let t = inner(term, if *negative { 2 } else { 1 });
+                    match (i, negative) {
+                        (0, false) => out.extend(t),
+                        (0, true) => out.extend(quote! { -#t }),
+                        (_, false) => out.extend(quote! { + #t }),
+                        (_, true) => out.extend(quote! { - #t }),
+                    }
+                }
+                out
+            }
+            Code::Product(fs) => {
+                let mut out = TokenStream::new();
+                for (i, f) in fs.iter().enumerate() {
+                    let f = inner(f, 3);
+                    out.extend(if i == 0 {
+                        f
+                    } else {
+                        quote! { * #f }
+                    });
+                }
+                out
+            }
+            Code::Div(a, b) => {
+                let (a, b) = (inner(a, 2), inner(b, 3));
+                quote! { #a / #b }
+            }
+            Code::Neg(a) => {
+                let a = inner(a, 3);
+                quote! { -#a }
+            }
+            Code::Sqrt(a) => {
+                let a = a.tokens();
+                quote! { ::symdyn::math::sqrt(#a) }
+            }
+            Code::Sin(a) => {
+                let a = a.tokens();
+                quote! { ::symdyn::math::sin(#a) }
+            }
+            Code::Cos(a) => {
+                let a = a.tokens();
+                quote! { ::symdyn::math::cos(#a) }
+            }
+            Code::Atan2(y, x) => {
+                let (y, x) = (y.tokens(), x.tokens());
+                quote! { ::symdyn::math::atan2(#y, #x) }
+            }
+            Code::Abs(a) => {
+                let a = a.tokens();
+                quote! { ::symdyn::math::abs(#a) }
+            }
+            Code::Coulomb { speed, pos, neg } => {
+                let speed = ident(speed);
+                let (pos, neg) = (float(*pos), float(*neg));
+                quote! { (if #speed > 0.0 { #pos } else if #speed < 0.0 { #neg } else { 0.0 }) }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn var(s: &str) -> Code {
+        Code::Var(s.into())
+    }
+
+    fn text(c: &Code) -> String {
+        c.tokens().to_string()
+    }
+
+    #[test]
+    fn sums_inside_products_are_parenthesised() {
+        let c = Code::Product(vec![
+            Code::Sum(vec![(false, var("a")), (false, var("b"))]),
+            var("c"),
+        ]);
+        assert_eq!(text(&c), "(a + b) * c");
+        let d = Code::Sum(vec![
+            (false, var("a")),
+            (true, Code::Sum(vec![(false, var("b")), (false, var("c"))])),
+        ]);
+        assert_eq!(text(&d), "a - (b + c)");
+        let e = Code::Div(
+            Box::new(var("a")),
+            Box::new(Code::Product(vec![var("b"), var("c")])),
+        );
+        assert_eq!(text(&e), "a / (b * c)");
+    }
+
+    #[test]
+    fn negative_literals_keep_their_sign_outside_the_literal() {
+        assert_eq!(text(&Code::Num(-0.5)), "- 0.5");
+        let p = Code::Product(vec![Code::Num(-0.5), var("x")]);
+        assert_eq!(text(&p), "(- 0.5) * x");
+    }
+
+    #[test]
+    fn op_count_is_the_count_of_emitted_operators() {
+        // t = 2*a*b - c/d + e  →  2 mul, 2 add/sub, 1 div
+        let c = Code::Sum(vec![
+            (
+                false,
+                Code::Product(vec![Code::Num(2.0), var("a"), var("b")]),
+            ),
+            (true, Code::Div(Box::new(var("c")), Box::new(var("d")))),
+            (false, var("e")),
+        ]);
+        assert_eq!(
+            c.op_count(),
+            Ops {
+                add: 2,
+                mul: 2,
+                div: 1,
+                ..Ops::default()
+            }
+        );
+        let body = Body {
+            lets: vec![
+                Let::SinCos("s1".into(), "c1".into(), var("q1")),
+                Let::Value("t1".into(), c),
+            ],
+            outputs: vec![Code::Product(vec![var("s1"), var("t1")])],
+        };
+        let ops = body.op_count();
+        assert_eq!((ops.trig, ops.mul, ops.add), (1, 3, 2));
+    }
+}

@@ -1,0 +1,8 @@
+use symdyn::Robot;
+
+#[derive(Robot)]
+#[dh(theta = 0, d = 0.1, a = 0.4, alpha = 0)]
+#[inertial(mass = 1.0, com = [-0.2, 0, 0], inertia = box(0.4, 0.05, 0.05))]
+pub struct Arm;
+
+fn main() {}
