@@ -7,7 +7,8 @@
 //! - [`rows`]: the rows that are formulas over trait methods (`nle`,
 //!   forward dynamics), the same on both sides;
 //! - [`agreement`]: generated vs numeric on the same states, before timing;
-//! - [`references`]: published operation counts;
+//! - [`references`]: published operation counts (and Pinocchio's given times);
+//! - [`criterion_results`]: criterion's medians read back for the tables;
 //! - [`synthetic`]: the 1–12-joint family for "how cost grows";
 //! - [`growth`], [`growth_plot`]: its operation counts, derivation times,
 //!   code sizes, table and figure (the `scaling` binary).
@@ -17,6 +18,7 @@
 
 pub mod agreement;
 pub mod cpu_time;
+pub mod criterion_results;
 pub mod growth;
 pub mod growth_plot;
 pub mod references;

@@ -44,3 +44,18 @@ mod tests {
         assert_eq!(featherstone_crba(6), Reference { mul: 460, add: 395 });
     }
 }
+
+/// Pinocchio's figures the project was given for this machine, ns/call:
+/// `(robot, quantity, ns)` in the benchmark ids' names (`benches/pinocchio/`
+/// measures all four robots itself; these are the targets quoted to the
+/// benchmark work).
+pub const PINOCCHIO_TOLD: [(&str, &str, f64); 8] = [
+    ("puma560", "rnea", 582.0),
+    ("puma560", "crba", 261.0),
+    ("puma560", "gravity", 375.0),
+    ("puma560", "coriolis", 1366.0),
+    ("puma560", "fkine", 153.0),
+    ("puma560", "jacobian", 256.0),
+    ("rpr", "rnea", 276.0),
+    ("rpr", "crba", 106.0),
+];
