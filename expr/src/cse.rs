@@ -60,6 +60,11 @@ const MAX_CANDIDATES: usize = 32;
 /// compared when looking for shared partial sums (products).
 const MAX_POSTINGS: usize = 64;
 
+/// Total degree of a list of factors.
+fn degree(fs: &[(Id, i32)]) -> usize {
+    fs.iter().map(|f| f.1.unsigned_abs() as usize).sum()
+}
+
 /// A float scale within rounding error of ±1 is ±1 (no multiplication).
 fn snap_unit(k: Num) -> Num {
     if !k.is_exact() && (k.to_f64().abs() - 1.0).abs() <= 1e-14 {
@@ -314,11 +319,11 @@ impl Lowering<'_> {
                 }
                 Node::Mul(..) => {
                     let (_, fs) = self.split_product(id);
-                    if fs.len() >= 2 {
+                    if degree(&fs) >= 2 && fs.iter().all(|f| f.1 > 0) {
                         self.products_by_first
                             .entry(fs[0].0)
                             .or_default()
-                            .push((fs.len(), id));
+                            .push((degree(&fs), id));
                     }
                 }
                 _ => {}
@@ -465,7 +470,7 @@ impl Lowering<'_> {
                 let (_, ifs) = self.split_product(i);
                 let list = self.products_by_first.entry(ifs[0].0).or_default();
                 if !list.iter().any(|e| e.1 == i) {
-                    list.push((ifs.len(), i));
+                    list.push((degree(&ifs), i));
                     list.sort_by(|a, b| b.0.cmp(&a.0).then(a.1.cmp(&b.1)));
                 }
             }
@@ -598,39 +603,52 @@ impl Lowering<'_> {
         (c, out)
     }
 
-    /// Replaces groups of factors that form another needed product by it.
+    /// Replaces factors that form (a power of) another needed, smaller
+    /// product by it: `x²y²` reads `(xy)²`, `x²·y·z` reads `(xy)·(xz)`.
     fn reuse_products(&mut self, id: Id, mut c: Num, fs: Vec<(Id, i32)>) -> (Num, Vec<(Id, i32)>) {
         let mut left: FxHashMap<Id, i32> = fs.iter().copied().collect();
         let mut out = Vec::with_capacity(fs.len());
-        for &(f, e) in &fs {
-            if !left.contains_key(&f) {
-                continue;
-            }
-            let candidates = self.products_by_first.get(&f).cloned().unwrap_or_default();
-            let mut matched = None;
-            for &(_, d) in candidates
-                .iter()
-                .filter(|c| c.0 <= left.len() && c.0 < fs.len() && c.1 != id)
-                .take(MAX_CANDIDATES)
-            {
-                let (cd, dfs) = self.split_product(d);
-                if dfs.iter().all(|(u, eu)| left.get(u) == Some(eu)) {
-                    matched = Some((d, cd, dfs));
-                    break;
-                }
-            }
-            match matched {
-                Some((d, cd, dfs)) => {
-                    for (u, _) in dfs {
-                        left.remove(&u);
+        for &(f, _) in &fs {
+            while let Some(&e) = left.get(&f) {
+                let left_degree: usize = left.values().map(|e| e.unsigned_abs() as usize).sum();
+                let candidates = self.products_by_first.get(&f).cloned().unwrap_or_default();
+                let mut matched = None;
+                for &(_, d) in candidates
+                    .iter()
+                    .filter(|c| c.0 <= left_degree && c.1 != id)
+                    .take(MAX_CANDIDATES)
+                {
+                    let (cd, dfs) = self.split_product(d);
+                    let power = dfs
+                        .iter()
+                        .map(|(u, eu)| {
+                            left.get(u)
+                                .filter(|el| el.signum() == eu.signum())
+                                .map_or(0, |el| el / eu)
+                        })
+                        .min()
+                        .unwrap_or(0);
+                    if power >= 1 && degree(&dfs) < degree(&fs) {
+                        matched = Some((d, cd, dfs, power));
+                        break;
                     }
-                    c = c * cd.recip().unwrap_or(Num::ONE);
-                    out.push((d, 1));
                 }
-                None => {
+                let Some((d, cd, dfs, power)) = matched else {
                     left.remove(&f);
                     out.push((f, e));
+                    break;
+                };
+                for (u, eu) in dfs {
+                    let el = left.get_mut(&u).map_or(0, |el| {
+                        *el -= eu * power;
+                        *el
+                    });
+                    if el == 0 {
+                        left.remove(&u);
+                    }
                 }
+                c = c * cd.recip().and_then(|r| r.powi(power)).unwrap_or(Num::ONE);
+                out.push((d, power));
             }
         }
         (c, out)

@@ -126,17 +126,34 @@ fn sine_and_cosine_of_one_argument_are_one_call() {
 #[test]
 fn powers_and_quotients() {
     let (a, b, c, _) = syms();
+    // a² = a·a (1), a³b/c = a²·a·b / c (2 and a division): the second
+    // output reads the first.
     let outs = [a.powi(2), a.powi(3) * b / c];
     let sched = Schedule::new(&outs).unwrap();
     assert_eq!(
         sched.op_count(),
         OpCount {
-            mul: 4,
+            mul: 3,
             div: 1,
             ..OpCount::default()
         }
     );
     assert!(matches!(&sched.outputs[1], Operand::Op(op) if matches!(**op, Op::Div(..))));
+    assert_same_values(&outs);
+}
+
+#[test]
+fn a_power_of_a_needed_product_reads_it() {
+    let (a, b, c, _) = syms();
+    // ab (1), a²b² = (ab)² (1), a²bc = (ab)·(ac)... with ac not needed: (ab)·a·c (2).
+    let outs = [a * b, (a * b).powi(2), a * a * b * c];
+    assert_eq!(
+        counts(&outs),
+        OpCount {
+            mul: 4,
+            ..OpCount::default()
+        }
+    );
     assert_same_values(&outs);
 }
 
