@@ -14,11 +14,13 @@ use std::hint::black_box;
 
 use criterion::Criterion;
 use criterion::measurement::Measurement;
+use symdyn_benches::agreement;
 use symdyn_benches::cpu_time::ThreadCpuTime;
 use symdyn_benches::robots::numeric;
 use symdyn_benches::rows;
 use symdyn_benches::states::{Cycle, SEED, State, states};
 use symdyn_model::{NumericModel, RegressorModel, RobotModel};
+use symdyn_robots::{Panda, Puma560, Rpr, Stanford};
 
 /// Times `f` on the next state each iteration.
 fn time<M: Measurement + 'static, const N: usize, T>(
@@ -33,71 +35,79 @@ fn time<M: Measurement + 'static, const N: usize, T>(
     });
 }
 
-/// Every row of one side (`variant`) of one robot.
-fn rows_of<M: Measurement + 'static, R: RobotModel<N>, const N: usize>(
-    c: &mut Criterion<M>,
-    robot: &str,
-    variant: &str,
-    model: &R,
-    states: &[State<N>],
-) {
-    let id = |quantity: &str| format!("{robot}/{quantity}/{variant}");
-    time(c, &id("rnea"), states, |s| {
-        model.inverse_dynamics(&s.q, &s.qd, &s.qdd)
-    });
-    time(c, &id("crba"), states, |s| model.mass_matrix(&s.q));
-    time(c, &id("gravity"), states, |s| model.gravity(&s.q));
-    time(c, &id("coriolis"), states, |s| model.coriolis(&s.q, &s.qd));
-    time(c, &id("coriolis_torque"), states, |s| {
-        model.coriolis_torque(&s.q, &s.qd)
-    });
-    time(c, &id("nle"), states, |s| rows::nle(model, &s.q, &s.qd));
-    time(c, &id("fkine"), states, |s| model.fkine(&s.q));
-    time(c, &id("jacobian"), states, |s| model.jacobian(&s.q));
-    time(c, &id("jacobian_dot"), states, |s| {
-        model.jacobian_dot(&s.q, &s.qd)
-    });
-    time(c, &id("forward_dynamics"), states, |s| {
-        rows::forward_dynamics(model, &s.q, &s.qd, &s.tau)
-    });
+/// Times one quantity on the generated robot, then on the numeric model
+/// (back to back, so both see the same load on a shared machine).
+macro_rules! pair {
+    ($c:expr, $robot:expr, $states:expr, $quantity:literal, $generated:expr, $numeric:expr,
+     |$m:ident, $s:ident| $body:expr) => {{
+        let $m = $generated;
+        time(
+            $c,
+            &format!("{}/{}/generated", $robot, $quantity),
+            $states,
+            |$s| $body,
+        );
+        let $m = $numeric;
+        time(
+            $c,
+            &format!("{}/{}/numeric", $robot, $quantity),
+            $states,
+            |$s| $body,
+        );
+    }};
 }
 
-fn regressor_row<
-    M: Measurement + 'static,
-    R: RegressorModel<N, P>,
-    const N: usize,
-    const P: usize,
->(
-    c: &mut Criterion<M>,
-    robot: &str,
-    variant: &str,
-    model: &R,
-    states: &[State<N>],
-) {
-    time(c, &format!("{robot}/regressor/{variant}"), states, |s| {
-        model.regressor(&s.q, &s.qd, &s.qdd)
-    });
-}
-
-fn robot<M: Measurement + 'static, const N: usize, const P: usize>(
+/// Every row of one robot: checks that the generated code and the numeric
+/// model agree on the benchmark's states, then times both.
+fn robot<M, G, const N: usize, const P: usize>(
     c: &mut Criterion<M>,
     name: &str,
     file: &str,
+    generated: &G,
 ) where
+    M: Measurement + 'static,
+    G: RobotModel<N> + RegressorModel<N, P>,
     NumericModel<N>: RegressorModel<N, P>,
 {
     let numeric: NumericModel<N> = numeric(file).unwrap_or_else(|e| panic!("{e}"));
     let kinds: Vec<_> = numeric.spec().joints.iter().map(|j| j.kind).collect();
     let states = states::<N>(&kinds, SEED);
-    rows_of(c, name, "numeric", &numeric, &states);
-    regressor_row::<_, _, N, P>(c, name, "numeric", &numeric, &states);
+    let mut differences = agreement::differences(generated, &numeric, &states);
+    let regressor = agreement::regressor_difference::<_, N, P>(generated, &numeric, &states);
+    differences.push(("regressor", regressor));
+    agreement::check(name, &differences).unwrap_or_else(|e| panic!("{e}"));
+    let n = &numeric;
+    let st = &states;
+    pair!(c, name, st, "rnea", generated, n, |m, s| m
+        .inverse_dynamics(&s.q, &s.qd, &s.qdd));
+    pair!(c, name, st, "crba", generated, n, |m, s| m
+        .mass_matrix(&s.q));
+    pair!(c, name, st, "gravity", generated, n, |m, s| m.gravity(&s.q));
+    pair!(c, name, st, "coriolis", generated, n, |m, s| m
+        .coriolis(&s.q, &s.qd));
+    pair!(c, name, st, "coriolis_torque", generated, n, |m, s| m
+        .coriolis_torque(&s.q, &s.qd));
+    pair!(c, name, st, "nle", generated, n, |m, s| rows::nle(
+        m, &s.q, &s.qd
+    ));
+    pair!(c, name, st, "fkine", generated, n, |m, s| m.fkine(&s.q));
+    pair!(c, name, st, "jacobian", generated, n, |m, s| m
+        .jacobian(&s.q));
+    pair!(c, name, st, "jacobian_dot", generated, n, |m, s| m
+        .jacobian_dot(&s.q, &s.qd));
+    pair!(c, name, st, "forward_dynamics", generated, n, |m, s| {
+        rows::forward_dynamics(m, &s.q, &s.qd, &s.tau)
+    });
+    pair!(c, name, st, "regressor", generated, n, |m, s| {
+        RegressorModel::<N, P>::regressor(m, &s.q, &s.qd, &s.qdd)
+    });
 }
 
 fn benches<M: Measurement + 'static>(mut c: Criterion<M>) {
-    robot::<_, 3, 30>(&mut c, "rpr", "rpr");
-    robot::<_, 6, 60>(&mut c, "puma560", "puma560");
-    robot::<_, 6, 60>(&mut c, "stanford", "stanford");
-    robot::<_, 7, 70>(&mut c, "panda", "panda");
+    robot::<_, _, 3, 30>(&mut c, "rpr", "rpr", &Rpr);
+    robot::<_, _, 6, 60>(&mut c, "puma560", "puma560", &Puma560);
+    robot::<_, _, 6, 60>(&mut c, "stanford", "stanford", &Stanford);
+    robot::<_, _, 7, 70>(&mut c, "panda", "panda", &Panda);
     c.final_summary();
 }
 

@@ -32,19 +32,6 @@ pub fn featherstone_crba(n: u32) -> Reference {
 /// inertial parameters (the SerRobLib database): 388 mul + 304 add.
 pub const SERROBLIB_6R_NE: Reference = Reference { mul: 388, add: 304 };
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_formulas_give_the_published_six_link_figures() {
-        // Issue 7 quotes n = 6: 489 mul + 420 add for the RNEA.
-        assert_eq!(featherstone_rnea(6), Reference { mul: 489, add: 420 });
-        // 10·36 + 132 − 32 and 6·36 + 222 − 43.
-        assert_eq!(featherstone_crba(6), Reference { mul: 460, add: 395 });
-    }
-}
-
 /// Pinocchio's figures the project was given for this machine, ns/call:
 /// `(robot, quantity, ns)` in the benchmark ids' names (`benches/pinocchio/`
 /// measures all four robots itself; these are the targets quoted to the
@@ -59,3 +46,16 @@ pub const PINOCCHIO_TOLD: [(&str, &str, f64); 8] = [
     ("rpr", "rnea", 276.0),
     ("rpr", "crba", 106.0),
 ];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_formulas_give_the_published_six_link_figures() {
+        // Issue 7 quotes n = 6: 489 mul + 420 add for the RNEA.
+        assert_eq!(featherstone_rnea(6), Reference { mul: 489, add: 420 });
+        // 10·36 + 132 − 32 and 6·36 + 222 − 43.
+        assert_eq!(featherstone_crba(6), Reference { mul: 460, add: 395 });
+    }
+}

@@ -9,6 +9,7 @@ use symdyn_benches::robots::numeric;
 use symdyn_benches::rows;
 use symdyn_benches::states::{SEED, State, states};
 use symdyn_model::{NumericModel, RegressorModel, RobotModel};
+use symdyn_robots::{Panda, Puma560, Rpr, Stanford};
 
 thread_local! {
     static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
@@ -58,24 +59,38 @@ fn every_row<R: RobotModel<N>, const N: usize>(model: &R, s: &State<N>) -> f64 {
     sum
 }
 
-fn check_numeric<const N: usize, const P: usize>(file: &str)
+fn allocations_of_rows<R, const N: usize, const P: usize>(model: &R, states: &[State<N>]) -> usize
 where
+    R: RobotModel<N> + RegressorModel<N, P>,
+{
+    let mut sum = 0.0;
+    let count = allocations_of(|| {
+        for s in states {
+            sum += every_row(model, s);
+            sum += model.regressor(&s.q, &s.qd, &s.qdd).sum();
+        }
+    });
+    assert!(sum.is_finite());
+    count
+}
+
+fn check<G, const N: usize, const P: usize>(file: &str, generated: &G)
+where
+    G: RobotModel<N> + RegressorModel<N, P>,
     NumericModel<N>: RegressorModel<N, P>,
 {
     let model: NumericModel<N> = numeric(file).unwrap();
     let kinds: Vec<_> = model.spec().joints.iter().map(|j| j.kind).collect();
     let states = states::<N>(&kinds, SEED);
-    let mut sum = 0.0;
-    let count = allocations_of(|| {
-        for s in &states[..8] {
-            sum += every_row(&model, s);
-            sum += model.regressor(&s.q, &s.qd, &s.qdd).sum();
-        }
-    });
-    assert!(sum.is_finite(), "{file}");
+    let count = allocations_of_rows::<_, N, P>(&model, &states[..8]);
     assert_eq!(
         count, 0,
         "{file}: the numeric model allocated {count} times"
+    );
+    let count = allocations_of_rows::<_, N, P>(generated, &states[..8]);
+    assert_eq!(
+        count, 0,
+        "{file}: the generated code allocated {count} times"
     );
 }
 
@@ -86,8 +101,8 @@ fn no_benchmarked_call_allocates() {
         allocations_of(|| drop(std::hint::black_box(vec![1.0; 4]))),
         1
     );
-    check_numeric::<3, 30>("rpr");
-    check_numeric::<6, 60>("puma560");
-    check_numeric::<6, 60>("stanford");
-    check_numeric::<7, 70>("panda");
+    check::<_, 3, 30>("rpr", &Rpr);
+    check::<_, 6, 60>("puma560", &Puma560);
+    check::<_, 6, 60>("stanford", &Stanford);
+    check::<_, 7, 70>("panda", &Panda);
 }
