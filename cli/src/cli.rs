@@ -1,0 +1,260 @@
+//! The command line: subcommands, options and the parsing of numbers.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand};
+
+/// symdyn: closed-form robot kinematics and dynamics, the study's control
+/// scenarios, and the study itself as a reproducible report.
+#[derive(Parser, Debug)]
+#[command(name = "symdyn", version, about, long_about = None)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Write the study as a report: Markdown with LaTeX math, plots as PNG
+    /// and SVG, and optionally an HTML page.
+    Report(ReportArgs),
+    /// Run one control scenario; write its log as CSV and its plots.
+    Simulate(SimulateArgs),
+    /// List the scenarios and the robots symdyn knows.
+    List,
+    /// Print (or write) the Rust source the derive emits for a robot file.
+    Generate(GenerateArgs),
+    /// Evaluate every model quantity of a robot at one state, from the
+    /// symbolic graph and from the numeric model side by side.
+    Eval(EvalArgs),
+}
+
+/// Options of `symdyn report`.
+#[derive(Args, Debug)]
+pub struct ReportArgs {
+    /// A known robot's name (see `symdyn list`) or a spec file (.toml, .urdf).
+    #[arg(long, default_value = "rpr")]
+    pub robot: String,
+    /// Directory the report is written into.
+    #[arg(long, default_value = "out")]
+    pub out: PathBuf,
+    /// Also write `report.html` (MathJax renders the formulas).
+    #[arg(long)]
+    pub html: bool,
+    /// Print the DH lengths as symbols (d1, d2, ...) in the formulas, as the
+    /// study does, instead of their numbers.
+    #[arg(long)]
+    pub symbolic_lengths: bool,
+    /// End-effector position [x, y, z] in metres for the inverse-kinematics
+    /// section (study arm only); default: the position at the study's state.
+    #[arg(long, value_parser = parse_vector, allow_hyphen_values = true, value_name = "X,Y,Z")]
+    pub ik_target: Option<Numbers>,
+    /// Leave out the control scenarios (for a quick look at the model).
+    #[arg(long)]
+    pub no_scenarios: bool,
+}
+
+/// Options of `symdyn simulate`.
+#[derive(Args, Debug)]
+pub struct SimulateArgs {
+    /// Scenario name (see `symdyn list`).
+    pub scenario: String,
+    /// Write the log as CSV to this file.
+    #[arg(long)]
+    pub csv: Option<PathBuf>,
+    /// Write the plots to this file stem (FILE.png and FILE.svg for each
+    /// figure, the figure's name appended).
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    /// Simulated duration in seconds (default: the scenario's).
+    #[arg(long, value_parser = parse_number, allow_hyphen_values = true)]
+    pub duration: Option<f64>,
+    /// Controller rate in Hz (default: the scenario's).
+    #[arg(long, value_parser = parse_number, allow_hyphen_values = true)]
+    pub rate: Option<f64>,
+    /// Proportional gain(s): one number for every joint/axis or one per
+    /// joint/axis.
+    #[arg(long, value_parser = parse_vector, allow_hyphen_values = true, value_name = "K,...")]
+    pub kp: Option<Numbers>,
+    /// Derivative gain(s), like `--kp`.
+    #[arg(long, value_parser = parse_vector, allow_hyphen_values = true, value_name = "K,...")]
+    pub kd: Option<Numbers>,
+    /// Target: joint positions for joint-space scenarios, an end-effector
+    /// position for operational-space ones.
+    #[arg(long, value_parser = parse_vector, allow_hyphen_values = true, value_name = "V,...")]
+    pub target: Option<Numbers>,
+}
+
+/// Options of `symdyn generate`.
+#[derive(Args, Debug)]
+pub struct GenerateArgs {
+    /// The robot: a spec file (.toml) or a URDF file (.urdf).
+    pub spec: PathBuf,
+    /// Write the source to this file instead of standard output.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Name of the emitted struct (default: from the robot's name).
+    #[arg(long)]
+    pub name: Option<String>,
+    /// URDF only: the chain's base link (default: the root link).
+    #[arg(long)]
+    pub base_link: Option<String>,
+    /// URDF only: the chain's tip link (default: the only leaf link).
+    #[arg(long)]
+    pub tip_link: Option<String>,
+}
+
+/// Options of `symdyn eval`.
+#[derive(Args, Debug)]
+pub struct EvalArgs {
+    /// The robot: a spec file (.toml), a URDF file (.urdf) or a known name.
+    pub spec: String,
+    /// Joint positions (rad for revolute, m for prismatic joints), comma
+    /// separated; `pi` fractions such as `pi/6` or `-2pi/3` are accepted.
+    #[arg(long, value_parser = parse_vector, allow_hyphen_values = true, value_name = "Q1,...")]
+    pub q: Numbers,
+    /// Joint velocities (default zero).
+    #[arg(long, value_parser = parse_vector, allow_hyphen_values = true, value_name = "QD1,...")]
+    pub qd: Option<Numbers>,
+    /// Joint accelerations (default zero).
+    #[arg(long, value_parser = parse_vector, allow_hyphen_values = true, value_name = "QDD1,...")]
+    pub qdd: Option<Numbers>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Parses one finite number: a decimal, `pi`, or a multiple or fraction of
+/// `pi` such as `pi/6`, `-2pi/3`, `2*pi/3`, `0.5*pi`.
+pub fn parse_number(text: &str) -> Result<f64, String> {
+    let s = text.trim();
+    if s.is_empty() {
+        return Err("empty number".into());
+    }
+    let (sign, body) = match s.strip_prefix('-') {
+        Some(rest) => (-1.0, rest),
+        None => (1.0, s.strip_prefix('+').unwrap_or(s)),
+    };
+    let lower = body.to_ascii_lowercase();
+    let value = match lower.find("pi") {
+        None => lower
+            .parse::<f64>()
+            .map_err(|_| format!("'{s}' is not a number"))?,
+        Some(at) => {
+            let coefficient = lower[..at].trim_end_matches('*').trim();
+            let coefficient = if coefficient.is_empty() {
+                1.0
+            } else {
+                coefficient
+                    .parse::<f64>()
+                    .map_err(|_| format!("'{s}' is not a number or a multiple of pi"))?
+            };
+            let rest = lower[at + 2..].trim();
+            let denominator = match rest.strip_prefix('/') {
+                Some(d) => d
+                    .trim()
+                    .parse::<f64>()
+                    .map_err(|_| format!("'{s}': the divisor of pi must be a number"))?,
+                None if rest.is_empty() => 1.0,
+                None => return Err(format!("'{s}' is not a number or a fraction of pi")),
+            };
+            if denominator == 0.0 {
+                return Err(format!("'{s}' divides by zero"));
+            }
+            coefficient * std::f64::consts::PI / denominator
+        }
+    };
+    let value = sign * value;
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(format!("'{s}' is not finite"))
+    }
+}
+
+/// A comma-separated list of numbers given as one option value.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Numbers(pub Vec<f64>);
+
+/// Parses a comma-separated list of numbers (see [`parse_number`]).
+pub fn parse_vector(text: &str) -> Result<Numbers, String> {
+    text.split(',')
+        .enumerate()
+        .map(|(i, item)| parse_number(item).map_err(|e| format!("entry {}: {e}", i + 1)))
+        .collect::<Result<Vec<f64>, String>>()
+        .map(Numbers)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    #[test]
+    fn numbers_and_fractions_of_pi() {
+        assert_eq!(parse_number("0.25"), Ok(0.25));
+        assert_eq!(parse_number("-3e-2"), Ok(-0.03));
+        assert_eq!(parse_number("pi"), Ok(PI));
+        assert_eq!(parse_number("pi/6"), Ok(PI / 6.0));
+        assert_eq!(parse_number("-pi/3"), Ok(-PI / 3.0));
+        assert_eq!(parse_number("2pi/3"), Ok(2.0 * PI / 3.0));
+        assert_eq!(parse_number("2*pi/3"), Ok(2.0 * PI / 3.0));
+        assert_eq!(parse_number(" PI / 2 "), Ok(PI / 2.0));
+    }
+
+    #[test]
+    fn malformed_numbers_are_rejected_with_the_text() {
+        for bad in ["", "abc", "pi/0", "pi/x", "3pie", "inf", "NaN", "1e400"] {
+            let err = parse_number(bad).unwrap_err();
+            assert!(err.contains(bad.trim()), "{bad}: {err}");
+        }
+    }
+
+    #[test]
+    fn vectors_name_the_bad_entry() {
+        assert_eq!(
+            parse_vector("pi/6,-0.15,-pi/3"),
+            Ok(Numbers(vec![PI / 6.0, -0.15, -PI / 3.0]))
+        );
+        let err = parse_vector("1,2,x").unwrap_err();
+        assert!(err.starts_with("entry 3:"), "{err}");
+    }
+
+    #[test]
+    fn the_command_structure_is_consistent() {
+        use clap::CommandFactory;
+        Cli::command().debug_assert();
+        // Every option parses into its field's type.
+        let cli = Cli::try_parse_from(["symdyn", "eval", "rpr", "--q", "0,pi/2,1", "--qd=-1,0,0"])
+            .expect("parses");
+        let Command::Eval(args) = cli.command else {
+            panic!("eval")
+        };
+        assert_eq!(args.q.0, [0.0, PI / 2.0, 1.0]);
+        assert_eq!(args.qd.map(|n| n.0), Some(vec![-1.0, 0.0, 0.0]));
+        let cli = Cli::try_parse_from([
+            "symdyn",
+            "simulate",
+            "x",
+            "--kp",
+            "1,2,3",
+            "--target",
+            "0.1,0.2,0.3",
+            "--duration",
+            "2",
+        ])
+        .expect("parses");
+        let Command::Simulate(args) = cli.command else {
+            panic!("simulate")
+        };
+        assert_eq!(args.kp.map(|n| n.0), Some(vec![1.0, 2.0, 3.0]));
+        let cli =
+            Cli::try_parse_from(["symdyn", "report", "--ik-target", "0.5,0,0.4"]).expect("parses");
+        let Command::Report(args) = cli.command else {
+            panic!("report")
+        };
+        assert_eq!(args.ik_target.map(|n| n.0), Some(vec![0.5, 0.0, 0.4]));
+    }
+}

@@ -1,0 +1,185 @@
+//! LaTeX for the report: matrices of expressions, numbers, DH entries.
+
+use symdyn_expr::Expr;
+use symdyn_model::Angle;
+
+use crate::closed_form::ExprMatrix;
+
+/// Longest LaTeX of one entry the report prints; longer entries are named
+/// with their size instead, so a 6-DoF robot's report stays readable.
+pub const MAX_ENTRY_CHARS: usize = 1500;
+
+/// An expression's LaTeX with its decimals rounded to six significant
+/// digits for reading (`0.44999999999999996` → `0.45`), or a note of its
+/// size when it is too long to read.
+pub fn expr(e: Expr) -> String {
+    let text = round_decimals(&symdyn_expr::latex(e));
+    if text.len() <= MAX_ENTRY_CHARS {
+        text
+    } else {
+        format!("\\text{{(expression of {} characters)}}", text.len())
+    }
+}
+
+/// Rewrites every decimal literal (digits with a point) of `latex` with
+/// [`number`]; integers, subscripts and commands are left alone.
+fn round_decimals(latex: &str) -> String {
+    let mut out = String::with_capacity(latex.len());
+    let mut chars = latex.char_indices().peekable();
+    while let Some((start, c)) = chars.next() {
+        // A literal starts at a digit that does not continue a name (`q1`).
+        let continues_name = out
+            .chars()
+            .last()
+            .is_some_and(|p| p.is_ascii_alphabetic() || p == '_');
+        if !c.is_ascii_digit() || continues_name {
+            out.push(c);
+            continue;
+        }
+        let mut end = start + c.len_utf8();
+        while let Some(&(i, d)) = chars.peek() {
+            if d.is_ascii_digit() || d == '.' {
+                end = i + d.len_utf8();
+                chars.next();
+            } else {
+                break;
+            }
+        }
+        let literal = &latex[start..end];
+        match literal.parse::<f64>() {
+            Ok(v) if literal.contains('.') => out.push_str(&number(v)),
+            _ => out.push_str(literal),
+        }
+    }
+    out
+}
+
+/// `pmatrix` of a matrix of expressions.
+pub fn matrix(m: &ExprMatrix) -> String {
+    pmatrix(m.rows, m.cols, |r, c| expr(m.get(r, c)))
+}
+
+/// `pmatrix` of row-major numbers.
+pub fn numbers(rows: usize, cols: usize, values: &[f64]) -> String {
+    pmatrix(rows, cols, |r, c| number(values[r * cols + c]))
+}
+
+/// A `pmatrix` whose entries `entry(r, c)` gives.
+pub fn pmatrix(rows: usize, cols: usize, entry: impl Fn(usize, usize) -> String) -> String {
+    let body: Vec<String> = (0..rows)
+        .map(|r| {
+            (0..cols)
+                .map(|c| entry(r, c))
+                .collect::<Vec<_>>()
+                .join(" & ")
+        })
+        .collect();
+    format!(
+        "\\begin{{pmatrix}} {} \\end{{pmatrix}}",
+        body.join(" \\\\ ")
+    )
+}
+
+/// A number with up to six significant digits and no trailing zeros;
+/// `0` for values within 1e-12 of zero.
+pub fn number(x: f64) -> String {
+    if x.abs() < 1e-12 {
+        return "0".into();
+    }
+    let magnitude = x.abs().log10().floor();
+    if !(-4.0..6.0).contains(&magnitude) {
+        return format!("{x:.5e}");
+    }
+    // Six significant digits: decimals = 5 - floor(log10 |x|), at least 0.
+    let decimals = (5.0 - magnitude).max(0.0) as usize;
+    let s = format!("{x:.decimals$}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    };
+    if s == "-0" { "0".into() } else { s }
+}
+
+/// A constant angle: exact fractions of pi as `\frac{\pi}{2}`, others as numbers.
+pub fn angle(a: Angle) -> String {
+    match a.pi_fraction() {
+        Some((0, _)) => "0".into(),
+        Some((p, q)) => {
+            let sign = if (p < 0) != (q < 0) { "-" } else { "" };
+            let (p, q) = (p.unsigned_abs(), q.unsigned_abs());
+            match (p, q) {
+                (1, 1) => format!("{sign}\\pi"),
+                (p, 1) => format!("{sign}{p}\\pi"),
+                (1, q) => format!("{sign}\\frac{{\\pi}}{{{q}}}"),
+                (p, q) => format!("{sign}\\frac{{{p}\\pi}}{{{q}}}"),
+            }
+        }
+        None => number(a.value()),
+    }
+}
+
+/// `offset + variable`, dropping a zero offset: `\frac{\pi}{2} + q_3`.
+pub fn plus_variable(offset: &str, variable: &str) -> String {
+    if offset == "0" {
+        variable.to_string()
+    } else {
+        format!("{offset} + {variable}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_are_compact() {
+        assert_eq!(number(0.0), "0");
+        assert_eq!(number(1e-15), "0");
+        assert_eq!(number(0.25), "0.25");
+        assert_eq!(number(4.57), "4.57");
+        assert_eq!(number(-44.8317), "-44.8317");
+        assert_eq!(number(1.1561869), "1.15619");
+        assert_eq!(number(123456.0), "123456");
+        assert_eq!(number(1234567.0), "1.23457e6");
+        assert_eq!(number(-0.0000001), "-1.00000e-7");
+    }
+
+    #[test]
+    fn angles_print_exact_fractions_of_pi() {
+        assert_eq!(angle(Angle::pi_times(1, 2)), "\\frac{\\pi}{2}");
+        assert_eq!(angle(Angle::pi_times(-1, 2)), "-\\frac{\\pi}{2}");
+        assert_eq!(angle(Angle::pi_times(2, 3)), "\\frac{2\\pi}{3}");
+        assert_eq!(angle(Angle::pi_times(1, 1)), "\\pi");
+        assert_eq!(angle(Angle::ZERO), "0");
+        assert_eq!(angle(Angle::radians(0.5)), "0.5");
+        assert_eq!(plus_variable("0", "q_1"), "q_1");
+        assert_eq!(
+            plus_variable("\\frac{\\pi}{2}", "q_3"),
+            "\\frac{\\pi}{2} + q_3"
+        );
+    }
+
+    #[test]
+    fn long_decimals_are_rounded_for_reading() {
+        assert_eq!(
+            round_decimals(
+                "q_{2} + 0.44999999999999996 - 2.8370520000000004 \\sin{\\left(q_{3} \\right)}"
+            ),
+            "q_{2} + 0.45 - 2.83705 \\sin{\\left(q_{3} \\right)}"
+        );
+        assert_eq!(
+            round_decimals("\\dot{q}_{12}^{2} + 3 x2"),
+            "\\dot{q}_{12}^{2} + 3 x2"
+        );
+        assert_eq!(round_decimals("1.5 \\cdot 10^{-7}"), "1.5 \\cdot 10^{-7}");
+    }
+
+    #[test]
+    fn matrices_are_pmatrix() {
+        assert_eq!(
+            numbers(2, 2, &[1.0, 0.0, 0.0, 2.5]),
+            "\\begin{pmatrix} 1 & 0 \\\\ 0 & 2.5 \\end{pmatrix}"
+        );
+    }
+}
