@@ -243,7 +243,8 @@ impl<'p, P: RobotModel<N>, const N: usize> Simulator<'p, P, N> {
     }
 
     /// Runs `controller` from (q0, q̇0) for `duration` seconds and returns the
-    /// log, one row per control sample (the last at `duration`).
+    /// log, one row per control sample (the last at the multiple of the
+    /// control period nearest `duration`).
     pub fn run<C: Controller<N>>(
         &self,
         controller: &mut C,

@@ -259,11 +259,22 @@ impl<const D: usize> Trajectory<D> for SquareWave<D> {
 /// so sampling it cannot produce NaN. The Euler angles are unwrapped
 /// against the first sample, so a reference whose ψ crosses ±π stays
 /// continuous.
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 pub struct OperationalFromJoint<'m, M, T, const N: usize> {
     model: &'m M,
     joint: T,
     start: Vector6<f64>,
+}
+
+// By hand: the model is only borrowed, so it need not be `Clone`.
+impl<M, T: Clone, const N: usize> Clone for OperationalFromJoint<'_, M, T, N> {
+    fn clone(&self) -> Self {
+        OperationalFromJoint {
+            model: self.model,
+            joint: self.joint.clone(),
+            start: self.start,
+        }
+    }
 }
 
 impl<'m, M: RobotModel<N>, T: Trajectory<N>, const N: usize> OperationalFromJoint<'m, M, T, N> {

@@ -10,6 +10,7 @@
 use nalgebra::{SVector, Vector3};
 use std::f64::consts::PI;
 use symdyn_model::RobotModel;
+use symdyn_robots::Rpr;
 
 use super::{CheckResult, Sampling, Scenario, decay_rate, newton, row, rpr, settled_tolerance};
 use crate::controllers::{Admittance, Compliance, ForceControl, ForceLaw, ParallelForcePosition};
@@ -69,7 +70,7 @@ fn compliance_target() -> Result<Vector3<f64>, SimError> {
 
 fn run_compliance(sampling: &Sampling, k: f64) -> Result<Log, SimError> {
     let plant = rpr()?;
-    let model = rpr()?;
+    let model = Rpr;
     let mut sim = sampling.simulator(&plant);
     sim.environment = Some(surface(-0.05, k)?);
     let mut c = Compliance::new(&model, compliance_target()?, COMPLIANCE_KP, COMPLIANCE_KD);
@@ -203,7 +204,7 @@ fn admittance_reference() -> Result<PointToPoint<3>, SimError> {
 
 fn run_admittance(sampling: &Sampling) -> Result<Log, SimError> {
     let plant = rpr()?;
-    let model = rpr()?;
+    let model = Rpr;
     let mut sim = sampling.simulator(&plant);
     sim.environment = Some(surface(-0.05, ADMITTANCE_K)?);
     let kd_t = 2.0 * (ADMITTANCE_MT * (ADMITTANCE_KPT + ADMITTANCE_K)).sqrt();
@@ -332,7 +333,7 @@ fn law(integral: bool) -> ForceLaw {
 
 fn run_force(sampling: &Sampling, integral: bool) -> Result<Log, SimError> {
     let plant = rpr()?;
-    let model = rpr()?;
+    let model = Rpr;
     let mut sim = sampling.simulator(&plant);
     let s = surface(0.0, FORCE_K)?;
     sim.environment = Some(s);
@@ -442,7 +443,7 @@ fn parallel_reference() -> Result<PointToPoint<3>, SimError> {
 
 fn run_parallel(sampling: &Sampling, integral: bool) -> Result<Log, SimError> {
     let plant = rpr()?;
-    let model = rpr()?;
+    let model = Rpr;
     let mut sim = sampling.simulator(&plant);
     sim.environment = Some(surface(0.0, FORCE_K)?);
     let mut c = ParallelForcePosition::new(

@@ -4,6 +4,7 @@
 use nalgebra::SVector;
 use std::f64::consts::PI;
 use symdyn_model::RobotModel;
+use symdyn_robots::Rpr;
 
 use super::{
     CheckResult, Sampling, Scenario, decay_rate, hold_error_bound, newton, row, rpr,
@@ -32,7 +33,7 @@ const PD_DURATION: f64 = 5.0;
 
 fn run_pd(sampling: &Sampling, gravity: GravityCompensation) -> Result<Log, SimError> {
     let plant = rpr()?;
-    let model = rpr()?;
+    let model = Rpr;
     let mut c = JointPd::new(
         &model,
         Constant {
@@ -221,7 +222,7 @@ pub(super) const PD_SINUSOID: Scenario = Scenario {
     parameters: "q_bar = (pi/6, 0.1, pi/3), Delta = (0.2, 0.05, 0.3), omega = 2 rad/s; gains as joint-pd-gravity; q0 = 0; 4 pi s.",
     run: |sampling| {
         let plant = rpr()?;
-        let model = rpr()?;
+        let model = Rpr;
         let mut c = JointPd::new(
             &model,
             sinusoid(),
@@ -264,7 +265,7 @@ pub fn inverse_dynamics_with_settling_time(
     duration: f64,
 ) -> Result<Log, SimError> {
     let plant = rpr()?;
-    let true_model = rpr()?;
+    let true_model = Rpr;
     let model = PerturbedModel {
         inner: &true_model,
         inertia: model_factor,

@@ -9,9 +9,12 @@
 //! checks are computed from the set-up (closed-loop decay rates, sampling
 //! period, the linear error dynamics), never tuned to the result.
 //!
-//! Plant and controller model are both the numeric model of the study's arm
-//! (`Spec::study_rpr`, ERRATA parameters), or of the 1-DoF pendulum of
-//! `robots/pendulum.toml` for adaptive control.
+//! The plant is the numeric model of the study's arm (`Spec::study_rpr`,
+//! ERRATA parameters), or of the 1-DoF pendulum of `robots/pendulum.toml`
+//! for adaptive control; the controllers use the generated code
+//! (`symdyn_robots::Rpr`), so every scenario also checks the generated model
+//! against an independent plant. The checks' predictions use the numeric
+//! model.
 
 mod adaptive;
 mod interaction;

@@ -5,6 +5,7 @@
 use nalgebra::{SVector, Vector6};
 use std::f64::consts::PI;
 use symdyn_model::RobotModel;
+use symdyn_robots::Rpr;
 
 use super::{CheckResult, Sampling, Scenario, decay_rate, newton, row, rpr, settled_tolerance};
 use crate::controllers::{OpSpaceInverseDynamics, OpSpacePd};
@@ -38,7 +39,7 @@ fn pd_target() -> Result<Vector6<f64>, SimError> {
 
 fn run_pd(sampling: &Sampling, gravity: bool) -> Result<Log, SimError> {
     let plant = rpr()?;
-    let model = rpr()?;
+    let model = Rpr;
     let mut c = OpSpacePd::new(
         &model,
         Constant {
@@ -152,7 +153,7 @@ const ID_DURATION: f64 = 5.0;
 
 fn run_id(sampling: &Sampling) -> Result<Log, SimError> {
     let plant = rpr()?;
-    let model = rpr()?;
+    let model = Rpr;
     let reference = OperationalFromJoint::new(&model, id_joint_trajectory(), 0.0, ID_DURATION)
         .map_err(|e| SimError::InvalidSetup(e.to_string()))?;
     let mut c = OpSpaceInverseDynamics::new(
