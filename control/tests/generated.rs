@@ -34,7 +34,7 @@ fn torques<M: RobotModel<3>>(m: &M) -> Vec<V3> {
         qd: V3::new(0.2, -0.1, 0.3),
         h_e: Vector6::new(0.0, 0.0, -0.2, 0.0, 0.0, 0.0),
     };
-    let mut step = |c: &mut dyn Controller<3>| c.step(&meas).unwrap();
+    let step = |c: &mut dyn Controller<3>| c.step(&meas).unwrap();
     vec![
         step(&mut JointPd::new(
             m,
