@@ -94,6 +94,33 @@ fn a_sum_built_on_a_needed_sum_reuses_it() {
 }
 
 #[test]
+fn a_scaled_sum_read_once_merges_into_its_parent() {
+    let (a, b, _, _) = syms();
+    // 0.34a + 0.09(a − 0.032b) = 0.43a − 0.00288b: two multiplications, one addition.
+    let outs = [0.34 * a + 0.09 * (a - 0.032 * b)];
+    assert_eq!(
+        counts(&outs),
+        OpCount {
+            mul: 2,
+            add: 1,
+            ..OpCount::default()
+        }
+    );
+    assert_same_values(&outs);
+    // Read twice, the inner sum is computed once and scaled.
+    let inner = a - 0.032 * b;
+    let outs = [0.34 * a + 0.09 * inner, inner];
+    assert_eq!(
+        counts(&outs),
+        OpCount {
+            mul: 3,
+            add: 2,
+            ..OpCount::default()
+        }
+    );
+}
+
+#[test]
 fn negation_is_free() {
     let (a, b, c, _) = syms();
     let outs = [c - a * b, -(a * b) - c * 3.0];
@@ -178,4 +205,58 @@ fn exact_constants_fold_into_coefficients() {
 fn dividing_by_an_exact_zero_is_an_error() {
     let a = Expr::sym("a");
     assert!(Schedule::new(&[a / 0.0]).is_err());
+}
+
+/// A 3-link chain of symbolic DH transforms, built from scratch.
+fn chain_outputs() -> Vec<Expr> {
+    symdyn_expr::reset();
+    let mut t: Vec<Vec<Expr>> = (0..4)
+        .map(|i| (0..4).map(|j| Expr::int((i == j) as i64)).collect())
+        .collect();
+    for i in 1..=3 {
+        let s = |n: &str| Expr::sym(&format!("{n}{i}"));
+        let (st, ct) = s("q").sin_cos();
+        let (sa, ca) = (Expr::pi() / 2.0 * (i as f64)).sin_cos();
+        let (a, d, o, l) = (s("a"), s("d"), Expr::int(0), Expr::int(1));
+        let m = [
+            [ct, -st * ca, st * sa, a * ct],
+            [st, ct * ca, -ct * sa, a * st],
+            [o, sa, ca, d],
+            [o, o, o, l],
+        ];
+        t = (0..4)
+            .map(|r| {
+                (0..4)
+                    .map(|c| (0..4).map(|k| t[r][k] * m[k][c]).sum())
+                    .collect()
+            })
+            .collect();
+    }
+    t.into_iter().take(3).flatten().collect()
+}
+
+#[test]
+fn the_same_construction_gives_the_same_schedule() {
+    let first = Schedule::new(&chain_outputs()).unwrap();
+    let text: Vec<String> = chain_outputs().iter().map(|e| e.to_string()).collect();
+    let second = Schedule::new(&chain_outputs()).unwrap();
+    assert_eq!(first, second);
+    assert_eq!(
+        text,
+        chain_outputs()
+            .iter()
+            .map(|e| e.to_string())
+            .collect::<Vec<_>>()
+    );
+    // Exact twists of π/2 and π leave exact zeros: no sin/cos of a constant.
+    assert_eq!(first.op_count().trig, 3);
+    let env = Env::new().with("q1", 0.3).with("q2", -0.4).with("q3", 1.2);
+    let env = ["a1", "a2", "a3", "d1", "d2", "d3"]
+        .iter()
+        .fold(env, |e, n| e.with(n, 0.25));
+    let direct = symdyn_expr::eval_many(&chain_outputs(), &env).unwrap();
+    let scheduled = Schedule::new(&chain_outputs()).unwrap().eval(&env).unwrap();
+    for (x, y) in direct.iter().zip(&scheduled) {
+        assert!((x - y).abs() < 1e-14);
+    }
 }
