@@ -23,6 +23,8 @@ const ONE_LINK: [(&str, &str, &str); 3] = [
 
 /// A figure with the file-name suffix it is written under.
 pub struct NamedFigure {
+    /// Whether some series is dashed (a desired or reference signal).
+    pub has_reference: bool,
     /// File-name suffix, e.g. `"positions"`.
     pub key: &'static str,
     /// What the figure shows, for the report's sentence.
@@ -65,7 +67,7 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
             .collect();
         out.push(named(
             "positions",
-            "the joint positions against their reference",
+            "the joint positions",
             title,
             "joint positions",
             log,
@@ -101,7 +103,7 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
             .collect();
         out.push(named(
             "velocities",
-            "the joint velocities against their reference",
+            "the joint velocities",
             title,
             "joint velocities",
             log,
@@ -172,7 +174,7 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
             .collect();
         out.push(named(
             "position",
-            "the end-effector position against its reference",
+            "the end-effector position",
             title,
             "end-effector position",
             log,
@@ -205,7 +207,7 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
             .collect();
         out.push(named(
             "orientation",
-            "the end-effector orientation (ZYZ Euler angles) against its reference",
+            "the end-effector orientation as ZYZ Euler angles",
             title,
             "end-effector orientation",
             log,
@@ -281,7 +283,7 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
             .collect();
         out.push(named(
             "estimates",
-            "the adaptive controller's parameter estimates against the true values",
+            "the adaptive controller's parameter estimates (dashed: the true values)",
             title,
             "parameter estimates",
             log,
@@ -326,6 +328,10 @@ fn named(
     panels: Vec<Panel>,
 ) -> NamedFigure {
     NamedFigure {
+        has_reference: panels
+            .iter()
+            .flat_map(|p| &p.series)
+            .any(|s| s.stroke == Stroke::Dashed),
         key,
         shows,
         figure: Figure {
@@ -333,5 +339,95 @@ fn named(
             time: log.t.clone(),
             panels,
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn series(width: usize, rows: &[Vec<f64>]) -> LogSeries {
+        let mut s = LogSeries::new(width);
+        for r in rows {
+            s.push(r);
+        }
+        s
+    }
+
+    /// A two-sample log of an operational-space run without contact.
+    fn log() -> Log {
+        let three = |v: f64| vec![vec![v; 3], vec![v + 1.0; 3]];
+        Log {
+            t: vec![0.0, 0.001],
+            q: series(3, &three(0.0)),
+            qd: series(3, &three(0.0)),
+            tau: series(3, &three(1.0)),
+            x_e: series(3, &three(0.5)),
+            x_d: series(3, &three(0.6)),
+            orientation: series(3, &three(0.1)),
+            h_e: series(6, &[vec![0.0; 6], vec![0.0; 6]]),
+            ..Log::default()
+        }
+    }
+
+    #[test]
+    fn a_figure_per_recorded_signal_with_units_by_joint_kind() {
+        let kinds = [
+            JointKind::Revolute,
+            JointKind::Prismatic,
+            JointKind::Revolute,
+        ];
+        let figs = figures("os", &log(), &kinds);
+        let keys: Vec<&str> = figs.iter().map(|f| f.key).collect();
+        // No joint reference, no orientation reference, no contact: no
+        // orientation or force figure, and the joint plots have no dashes.
+        assert_eq!(keys, ["positions", "velocities", "torques", "position"]);
+        assert!(!figs[0].has_reference && figs[3].has_reference);
+        let units: Vec<&str> = figs[0]
+            .figure
+            .panels
+            .iter()
+            .map(|p| p.unit.as_str())
+            .collect();
+        assert_eq!(units, ["rad", "m", "rad"]);
+        let torque_units: Vec<&str> = figs[2]
+            .figure
+            .panels
+            .iter()
+            .map(|p| p.unit.as_str())
+            .collect();
+        assert_eq!(torque_units, ["N m", "N", "N m"]);
+        assert_eq!(figs[3].figure.title, "os: end-effector position");
+        // Every series has one value per sample.
+        for f in &figs {
+            for p in &f.figure.panels {
+                assert!(p.series.iter().all(|s| s.values.len() == 2), "{}", f.key);
+            }
+        }
+    }
+
+    #[test]
+    fn contact_and_estimates_get_their_figures() {
+        let mut log = log();
+        log.h_e = series(6, &[vec![0.0; 6], vec![0.0, 0.0, -3.0, 0.0, 0.0, 0.0]]);
+        log.q = series(1, &[vec![0.0], vec![0.1]]);
+        log.estimates = series(3, &[vec![0.04, 0.0, 1.2], vec![0.05, 0.01, 1.3]]);
+        let figs = figures("x", &log, &[JointKind::Revolute]);
+        let force = figs
+            .iter()
+            .find(|f| f.key == "force")
+            .expect("contact force figure");
+        assert_eq!(force.figure.panels[2].series[0].values, [0.0, -3.0]);
+        let estimates = figs
+            .iter()
+            .find(|f| f.key == "estimates")
+            .expect("estimates figure");
+        // The 1-DoF link's (I, F, G) with their true values dashed.
+        assert_eq!(estimates.figure.panels[2].unit, "N m");
+        assert_eq!(
+            estimates.figure.panels[0].series[0].values,
+            [ONE_LINK_PARAMETERS[0]; 2]
+        );
+        assert!(estimates.has_reference);
     }
 }

@@ -446,8 +446,13 @@ fn scenario_section(entry: &Scenario, out: &Path) -> Result<ScenarioSection, Cli
         let file = format!("{}_{}", entry.name(), fig.key);
         plot::render(&fig.figure, &out.join("plots").join(&file))?;
         doc.image(format!("plots/{file}.png"), fig.figure.title.clone());
+        let style = if fig.has_reference {
+            "solid lines are the simulated robot, dashed lines the reference; "
+        } else {
+            ""
+        };
         doc.paragraph(format!(
-            "{}: {} (desired dashed, actual solid; [SVG](plots/{file}.svg)). The scenario's check {}.",
+            "{}: {} ({style}[SVG](plots/{file}.svg)). The scenario's check {}.",
             fig.figure.title,
             fig.shows,
             if passed { "passed" } else { "FAILED" }
