@@ -327,17 +327,21 @@ pub fn overridable() -> Vec<&'static str> {
 mod tests {
     use super::*;
 
-    /// With nothing overridden the rebuilt runs are the registry's runs, so
-    /// the defaults above are the scenarios' own.
+    /// With the defaults the rebuilt runs are the registry's runs, so the
+    /// defaults above are the scenarios' own (at 100 Hz to keep it quick).
     #[test]
     fn rebuilt_runs_reproduce_the_registry() {
+        let sampling = Sampling {
+            control_period: 0.01,
+            ..Sampling::default()
+        };
         for name in ["joint-pd-no-gravity", "joint-inverse-dynamics-fast"] {
             let entry = scenario::find(name).expect("registered");
-            let registry = entry.run().expect("runs");
-            // An override equal to the default value takes the rebuilt path.
-            let default_duration = registry.t[registry.len() - 1];
+            let registry = entry.run_with(&sampling).expect("runs");
+            // A duration equal to the default takes the rebuilt path.
             let o = Overrides {
-                duration: Some(default_duration),
+                duration: Some(registry.t[registry.len() - 1]),
+                rate: Some(100.0),
                 ..Overrides::default()
             };
             let rebuilt = run_with(entry, &o).expect("runs").log;
