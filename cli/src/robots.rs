@@ -64,7 +64,7 @@ pub fn known_names() -> Vec<String> {
 pub struct Robot {
     /// The validated spec.
     pub spec: Spec,
-    /// `"rpr"` for a known robot, the file's path otherwise.
+    /// `robots/rpr.toml` for a known robot (embedded), the file's path otherwise.
     pub origin: String,
     /// The Robotics Toolbox reference values, for known robots.
     pub fixture: Option<Fixture>,
@@ -94,7 +94,7 @@ pub fn load(arg: &str) -> Result<Robot, CliError> {
     let fixture = Fixture::parse(known.fixture, known.name).map_err(CliError::Model)?;
     Ok(Robot {
         spec,
-        origin: known.name.to_string(),
+        origin: origin.display().to_string(),
         fixture: Some(fixture),
     })
 }
