@@ -194,20 +194,27 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
                     Stroke::Dashed,
                     5,
                 );
-                push(
-                    &mut series,
-                    &log.orientation,
-                    j,
-                    format!("{} actual", angles[j]),
-                    Stroke::Solid,
-                    5,
-                );
+                // Angles are defined up to 2π; show each sample on the
+                // branch of its reference so equal orientations overlap.
+                let desired: Vec<f64> = log.orientation_d.component(j).collect();
+                let actual = log
+                    .orientation
+                    .component(j)
+                    .zip(&desired)
+                    .map(|(a, &d)| nearest_branch(a, d))
+                    .collect();
+                series.push(Series {
+                    label: format!("{} actual", angles[j]),
+                    values: actual,
+                    stroke: Stroke::Solid,
+                    colour: 5,
+                });
                 panel(format!("ZYZ {}", angles[j]), "rad", series)
             })
             .collect();
         out.push(named(
             "orientation",
-            "the end-effector orientation as ZYZ Euler angles",
+            "the end-effector orientation as ZYZ Euler angles (each sample drawn on the 2π-branch of its reference)",
             title,
             "end-effector orientation",
             log,
@@ -291,6 +298,17 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
         ));
     }
     out
+}
+
+/// `angle + 2πk` for the integer `k` that brings it nearest `reference`
+/// (`angle` itself when the reference is missing).
+fn nearest_branch(angle: f64, reference: f64) -> f64 {
+    let turn = 2.0 * std::f64::consts::PI;
+    if reference.is_finite() {
+        angle + turn * ((reference - angle) / turn).round()
+    } else {
+        angle
+    }
 }
 
 fn push(
@@ -404,6 +422,15 @@ mod tests {
                 assert!(p.series.iter().all(|s| s.values.len() == 2), "{}", f.key);
             }
         }
+    }
+
+    #[test]
+    fn angles_are_drawn_on_the_branch_of_their_reference() {
+        use std::f64::consts::PI;
+        assert!((nearest_branch(-PI + 0.01, PI - 0.01) - (PI + 0.01)).abs() < 1e-12);
+        assert!((nearest_branch(0.3, 0.2) - 0.3).abs() < 1e-15);
+        assert!((nearest_branch(0.3, 4.0 * PI) - (0.3 + 4.0 * PI)).abs() < 1e-12);
+        assert_eq!(nearest_branch(0.3, f64::NAN), 0.3);
     }
 
     #[test]
