@@ -128,7 +128,7 @@ def main() -> int:
         print(f"error: {BUILD / 'bench'} is missing: run setup.sh first", file=sys.stderr)
         return 2
     (BUILD / "robots").mkdir(parents=True, exist_ok=True)
-    timed, check_only = [], []
+    timed_files, untimed_files = [], []
     for robot in ROBOTS:
         try:
             model = load_spec(ROOT / "robots" / robot.spec)
@@ -143,10 +143,10 @@ def main() -> int:
             cases.append(errata_case())
         path = BUILD / "robots" / f"{robot.id}.txt"
         write_robot_file(path, robot.id, model, cases)
-        (timed if robot.timed and not args.check_only else check_only).append(path)
+        (timed_files if robot.timed and not args.check_only else untimed_files).append(path)
 
     checks, times, status = [], [], 0
-    for files, only in ((check_only, True), (timed, False)):
+    for files, only in ((untimed_files, True), (timed_files, False)):
         if files:
             c, t, s = run_bench(files, only, args.repetitions)
             checks += c
