@@ -145,10 +145,8 @@ fn schedule_ids(g: &mut Graph, roots: &[Id]) -> Result<Schedule, EvalError> {
             trig.entry(a).or_default().1 = Some(id);
         }
     }
-    let paired = |id: Id, form: &Form| match form {
-        Form::Call(Node::Sin(a) | Node::Cos(a)) => {
-            matches!(trig.get(a), Some((Some(_), Some(_)))) && id != *a
-        }
+    let paired = |form: &Form| match form {
+        Form::Call(Node::Sin(a) | Node::Cos(a)) => matches!(trig.get(a), Some((Some(_), Some(_)))),
         _ => false,
     };
     let mut e = Emitter {
@@ -161,7 +159,7 @@ fn schedule_ids(g: &mut Graph, roots: &[Id]) -> Result<Schedule, EvalError> {
         .copied()
         .filter(|id| {
             let f = &l.forms[id];
-            !matches!(f, Form::Leaf(..)) && (uses[id] > 1 || paired(*id, f))
+            !matches!(f, Form::Leaf(..)) && (uses[id] > 1 || paired(f))
         })
         .collect();
     for &id in &order {
@@ -169,7 +167,7 @@ fn schedule_ids(g: &mut Graph, roots: &[Id]) -> Result<Schedule, EvalError> {
             continue;
         }
         match l.forms[&id].clone() {
-            Form::Call(Node::Sin(a) | Node::Cos(a)) if paired(id, &l.forms[&id]) => {
+            Form::Call(Node::Sin(a) | Node::Cos(a)) if paired(&l.forms[&id]) => {
                 let (Some(s), Some(c)) = trig[&a] else {
                     unreachable!()
                 };

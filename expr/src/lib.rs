@@ -27,6 +27,14 @@
 //! [`Expr::simplify`]'s business, for printing): code generation keeps the
 //! factored, shared form, which is what keeps the emitted op count low.
 //!
+//! # Map
+//!
+//! `num` (exact rationals), `node` and `graph` (the DAG and its interning),
+//! `build` and `trig` (canonical constructors), `handle` (`Expr` and its
+//! operators), `eval`, `diff`, `subs`, [`simplify`] (rules by domain),
+//! `schedule` (the plain-data straight-line program and its op counts),
+//! `cse` (lowering a set of outputs to a schedule), `print` and `latex`.
+//!
 //! # Determinism
 //!
 //! Ids are handed out in creation order and every table iterated for output
