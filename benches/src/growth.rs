@@ -3,7 +3,9 @@
 //! and the size of the code it emits, for the [`synthetic`](crate::synthetic)
 //! family.
 
-use std::time::{Duration, Instant};
+use std::time::Duration;
+
+use crate::cpu_time::thread_cpu_time;
 
 use symdyn_codegen::{Options, format, generate};
 use symdyn_expr::{Expr, OpCount, Schedule, reset};
@@ -55,7 +57,8 @@ pub fn counts(spec: &Spec) -> Result<Counts, String> {
 /// emission of every function (regressor included), as `generate` runs it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Generation {
-    /// Wall-clock time of `symdyn_codegen::generate` (the fastest of the runs).
+    /// Thread CPU time of `symdyn_codegen::generate` (the fastest of the
+    /// runs; CPU time, so other processes on a shared machine do not count).
     pub time: Duration,
     /// Lines of the emitted code, formatted by prettyplease.
     pub lines: usize,
@@ -71,9 +74,9 @@ pub fn generation(spec: &Spec, budget: Duration, max_runs: usize) -> Result<Gene
     let mut spent = Duration::ZERO;
     let mut tokens = None;
     for _ in 0..max_runs.max(1) {
-        let start = Instant::now();
+        let start = thread_cpu_time();
         let t = generate(spec, &options).map_err(|e| format!("{}: {e}", spec.name))?;
-        let elapsed = start.elapsed();
+        let elapsed = thread_cpu_time().saturating_sub(start);
         best = best.min(elapsed);
         spent += elapsed;
         tokens = Some(t);
@@ -129,10 +132,10 @@ pub fn markdown(
     let mut header = "| DOF | joints | τ | B | C | g | J |".to_string();
     let mut rule = "|---:|---|---:|---:|---:|---:|---:|".to_string();
     if let Some((other_profile, _)) = other {
-        header += &format!(" derive, {other_profile} [ms] |");
+        header += &format!(" derive, {other_profile} [ms CPU] |");
         rule += "---:|";
     }
-    header += &format!(" derive, {profile} [ms] | code [lines] | code [KiB] |\n");
+    header += &format!(" derive, {profile} [ms CPU] | code [lines] | code [KiB] |\n");
     rule += "---:|---:|---:|\n";
     let mut s = header + &rule;
     for r in rows {

@@ -132,7 +132,7 @@ fn draw<DB: DrawingBackend>(
         .map(|r| (r.dof as f64, r.generation.bytes as f64 / 1024.0))
         .collect();
     time_lines.push(line("code size [KiB]", kib, 5, true));
-    panel(&right, "derive time [ms]; code size [KiB]", &time_lines)
+    panel(&right, "derive time [ms CPU]; code size [KiB]", &time_lines)
 }
 
 fn panel<DB: DrawingBackend>(
