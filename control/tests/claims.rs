@@ -90,3 +90,74 @@ fn uncompensated_pd_deflection_matches_the_errata_gravity() {
     let e1 = PI / 6.0 - log.q.row(last)[0];
     assert!(e1.abs() < 1e-8, "e1 = {e1}");
 }
+
+#[test]
+fn adaptive_control_runs_on_the_generated_regressor_of_the_arm() {
+    // Slotine–Li on the 3-DoF arm with all 30 inertial parameters estimated
+    // from half their true values, through the polarized generated regressor.
+    use nalgebra::SMatrix;
+    use symdyn_control::controllers::{Adaptive, PolarizedRegressor};
+    use symdyn_control::trajectory::Sinusoid;
+    use symdyn_model::RegressorModel;
+    use symdyn_robots::Rpr;
+    let plant = NumericModel::<3>::new(&Spec::study_rpr()).unwrap();
+    let truth = RegressorModel::<3, 30>::parameters(&Rpr);
+    let reference = Sinusoid {
+        mean: V3::new(PI / 6.0, 0.1, -PI / 3.0),
+        amplitude: V3::new(0.3, 0.05, 0.4),
+        omega: 2.0,
+    };
+    let (lambda, kd, gain) = (5.0, 10.0, 0.5);
+    let mut c = Adaptive::<_, _, 3, 30>::new(
+        PolarizedRegressor { model: &Rpr },
+        reference,
+        V3::repeat(lambda),
+        V3::repeat(kd),
+        SVector::repeat(gain),
+        truth * 0.5,
+    );
+    let start = symdyn_control::trajectory::Trajectory::sample(&reference, 0.0);
+    let log = sampling(4e-3)
+        .simulator(&plant)
+        .run(&mut c, start.position, start.velocity, 8.0)
+        .unwrap();
+    // V = ½ σᵀ B σ + Λ K_D |q̃|² + ½ |π̃|² / gain.
+    let v = |i: usize| {
+        let q = V3::from_column_slice(log.q.row(i));
+        let e = V3::from_column_slice(log.q_d.row(i)) - q;
+        let sigma = V3::from_column_slice(log.qd_d.row(i)) - V3::from_column_slice(log.qd.row(i))
+            + e * lambda;
+        let tilde = SMatrix::<f64, 30, 1>::from_column_slice(log.estimates.row(i)) - truth;
+        0.5 * (sigma.transpose() * plant.mass_matrix(&q) * sigma)[0]
+            + lambda * kd * e.norm_squared()
+            + 0.5 * tilde.norm_squared() / gain
+    };
+    let v0 = v(0);
+    let worst = (0..log.len())
+        .map(|i| (SMatrix::<f64, 30, 1>::from_column_slice(log.estimates.row(i)) - truth).norm())
+        .fold(0.0, f64::max);
+    // Bounded: ½ |π̃|²/gain ≤ V(0). The run starts on the reference, so V(0)
+    // is all parameter error and the bound is attained at t = 0 (round-off
+    // aside); it must never be exceeded later.
+    assert!(
+        worst <= (2.0 * gain * v0).sqrt() * (1.0 + 1e-12),
+        "|pi_hat - pi| = {worst}, bound {}",
+        (2.0 * gain * v0).sqrt()
+    );
+    let ms = |a: usize, b: usize| {
+        (a..b)
+            .map(|i| {
+                (V3::from_column_slice(log.q_d.row(i)) - V3::from_column_slice(log.q.row(i)))
+                    .norm_squared()
+            })
+            .sum::<f64>()
+            / (b - a) as f64
+    };
+    let period = (PI / 4e-3) as usize;
+    let (first, last) = (ms(0, period), ms(log.len() - period, log.len()));
+    assert!(
+        last < 0.1 * first,
+        "mean-square error first period {first:e}, last {last:e}"
+    );
+    assert!(v(log.len() - 1) < v0);
+}
