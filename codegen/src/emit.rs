@@ -56,10 +56,7 @@ struct Function {
 pub type FunctionOps = (&'static str, Ops);
 
 /// The generated items of one robot (`type_name` is the type the impls are for).
-pub fn robot(
-    type_name: &str,
-    out: &Outputs,
-) -> Result<(TokenStream, Vec<FunctionOps>), Error> {
+pub fn robot(type_name: &str, out: &Outputs) -> Result<(TokenStream, Vec<FunctionOps>), Error> {
     let n = out.dof;
     let ty = format_ident!("{}", type_name);
     let mut items = Vec::new();
@@ -358,12 +355,23 @@ fn input_names(kind: &str, n: usize) -> Vec<String> {
     (0..n).map(|i| format!("{kind}{}", i + 1)).collect()
 }
 
+/// Largest robot whose outputs are also tried simplified.
+const SIMPLIFY_MAX_DOF: usize = 3;
+
 /// One function and its op count.
 fn function(f: &Function, n: usize) -> Result<(TokenStream, Ops), Error> {
     let mut names =
         Names::with_inputs(input_kinds(f.inputs).iter().flat_map(|k| input_names(k, n)));
     let mut body = lower(&f.outputs, &f.names, &mut names)?;
-    for alternative in &f.alternatives {
+    // Small robots: the simplifier's expanded, trig-collected form (s² + c² = 1)
+    // is often cheaper; it expands products of sums, so it is not tried on
+    // large graphs.
+    let simplified: Vec<Vec<Expr>> = if n <= SIMPLIFY_MAX_DOF {
+        vec![f.outputs.iter().map(|e| e.simplify()).collect()]
+    } else {
+        Vec::new()
+    };
+    for alternative in f.alternatives.iter().chain(&simplified) {
         let mut alt_names =
             Names::with_inputs(input_kinds(f.inputs).iter().flat_map(|k| input_names(k, n)));
         let candidate = lower(alternative, &f.names, &mut alt_names)?;

@@ -42,6 +42,22 @@ pub fn lower_schedule(schedule: &Schedule, output_names: &[String], names: &mut 
             temp_names.insert(*cos, c);
         }
     }
+    // A lone sine or cosine of a joint variable is still `s1` or `c1`.
+    for step in &schedule.steps {
+        if let Step::Let {
+            temp,
+            op: Op::Sin(arg) | Op::Cos(arg),
+        } = step
+            && let Some(k) = joint(arg)
+        {
+            let prefix = if matches!(step, Step::Let { op: Op::Sin(_), .. }) {
+                "s"
+            } else {
+                "c"
+            };
+            temp_names.insert(*temp, names.claim(&format!("{prefix}{k}")));
+        }
+    }
     // A temporary that is an output takes the output's name (the first one's).
     for (operand, name) in schedule.outputs.iter().zip(output_names) {
         if let Operand::Temp(t) = operand

@@ -203,11 +203,24 @@ fn key_name(key: &str, known: &[&'static str]) -> &'static str {
 /// The entries of an attribute with a known key, each key once; unknown and
 /// duplicate keys are reported.
 fn keys<'a>(attr: &'a Attr, known: &[&str], what: &str, errors: &mut Errors) -> Vec<&'a Entry> {
+    keys_checked(attr, known, what, errors).0
+}
+
+/// [`keys`], and whether every key was known (a row with a misspelt key is
+/// not also told that the key it meant is missing).
+fn keys_checked<'a>(
+    attr: &'a Attr,
+    known: &[&str],
+    what: &str,
+    errors: &mut Errors,
+) -> (Vec<&'a Entry>, bool) {
+    let mut all_known = true;
     let mut seen: std::collections::BTreeSet<String> = std::collections::BTreeSet::new();
     let mut out = Vec::new();
     for entry in &attr.entries {
         let key = entry.key.to_string();
         if !known.contains(&key.as_str()) {
+            all_known = false;
             let hint =
                 closest(&key, known).map_or(String::new(), |k| format!("; did you mean `{k}`?"));
             errors.push(
@@ -226,7 +239,7 @@ fn keys<'a>(attr: &'a Attr, known: &[&str], what: &str, errors: &mut Errors) -> 
             );
         }
     }
-    out
+    (out, all_known)
 }
 
 fn list(keys: &[&str]) -> String {
@@ -355,8 +368,8 @@ fn rows(input: &Input, spec: &mut Spec, spans: &mut Spans, errors: &mut Errors) 
                 link_attr(i, link_row, spans, errors)
             }
             None => {
-                errors.push(
-                    row.span,
+                errors.push_tokens(
+                    &row.tokens,
                     format!(
                         "joint {} has no `#[inertial]` row: give one `#[inertial(mass = …, com = […], inertia = …)]` per `#[dh]` row, in the same order",
                         i + 1
@@ -371,8 +384,8 @@ fn rows(input: &Input, spec: &mut Spec, spans: &mut Spans, errors: &mut Errors) 
         }
     }
     for (i, extra) in input.link.iter().enumerate().skip(input.dh.len()) {
-        errors.push(
-            extra.span,
+        errors.push_tokens(
+            &extra.tokens,
             format!(
                 "link {} has no joint: there are {} `#[dh]` rows and {} `#[inertial]` rows; remove this row or add its `#[dh]` row",
                 i + 1,
@@ -403,7 +416,8 @@ fn dh_row(
     let report = |errors: &mut Errors, e: ValueError| {
         errors.push(e.span, e.message);
     };
-    for entry in keys(row, DH_KEYS, "dh", errors) {
+    let (entries, all_known) = keys_checked(row, DH_KEYS, "dh", errors);
+    for entry in entries {
         let key = key_name(&entry.key.to_string(), DH_KEYS);
         spans.insert(i, field_of_key(key), entry.value_span());
         let result = match key {
@@ -436,13 +450,13 @@ fn dh_row(
             ok = false;
         }
     }
-    if !ok {
+    if !ok || !all_known {
         return None;
     }
     for key in ["theta", "d", "a", "alpha"] {
         if !values.contains_key(key) {
-            errors.push(
-                row.span,
+            errors.push_tokens(
+                &row.tokens,
                 format!("DH row {} has no `{key}`: every row gives theta, d, a and alpha (write `{key} = 0` if it is zero)", i + 1),
             );
             ok = false;
@@ -473,8 +487,8 @@ fn dh_row(
     }
     let (key, var) = match carriers.as_slice() {
         [] => {
-            errors.push(
-                row.span,
+            errors.push_tokens(
+                &row.tokens,
                 format!(
                     "DH row {} has no joint variable: write it where it acts, `theta = q{n}` (revolute) or `d = 0.3 + q{n}` (prismatic)",
                     i + 1,
@@ -532,7 +546,9 @@ fn link_attr(i: usize, row: &Attr, spans: &mut Spans, errors: &mut Errors) -> Op
     let mut com = None;
     let mut inertia: Option<Inertia> = None;
     let mut ok = true;
-    for entry in keys(row, LINK_KEYS, "inertial", errors) {
+    let (entries, all_known) = keys_checked(row, LINK_KEYS, "inertial", errors);
+    ok &= all_known;
+    for entry in entries {
         let key = key_name(&entry.key.to_string(), LINK_KEYS);
         spans.insert(i, field_of_key(key), entry.value_span());
         let result = match key {

@@ -12,6 +12,15 @@ impl Errors {
         self.push_error(syn::Error::new(span, message));
     }
 
+    /// Records `message` underlining all of `tokens` (a whole attribute).
+    pub fn push_tokens(
+        &mut self,
+        tokens: &proc_macro2::TokenStream,
+        message: impl std::fmt::Display,
+    ) {
+        self.push_error(syn::Error::new_spanned(tokens, message));
+    }
+
     /// Records an existing error (possibly itself several).
     pub fn push_error(&mut self, error: syn::Error) {
         match &mut self.0 {

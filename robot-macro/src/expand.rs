@@ -2,6 +2,7 @@
 
 use proc_macro2::TokenStream;
 use quote::quote;
+use symdyn_model::Field;
 use syn::DeriveInput;
 
 use crate::check::{self, Checked};
@@ -29,8 +30,17 @@ fn try_derive(input: &DeriveInput) -> Result<TokenStream, syn::Error> {
         files,
     } = check::check(&parsed)?;
     let mut errors = Errors::default();
-    for e in spec.validation_errors() {
-        errors.push(spans.of_error(&e), e);
+    let all = spec.validation_errors();
+    // An inertia from a shape scales with the mass: a bad mass is the one error.
+    let bad_mass = |i: Option<usize>| {
+        all.iter()
+            .any(|e| e.field() == Field::Mass && e.joint() == i)
+    };
+    for e in &all {
+        if e.field() == Field::Inertia && bad_mass(e.joint()) {
+            continue;
+        }
+        errors.push(spans.of_error(e), e);
     }
     errors.finish(())?;
     let mut tokens = symdyn_codegen::generate(&spec, &options).map_err(|e| {

@@ -36,8 +36,11 @@ pub struct Input {
 
 /// One attribute: its whole span (for errors about the row) and its entries.
 pub struct Attr {
-    /// Span of the whole attribute, `#[dh(...)]`.
+    /// Span of the whole attribute, `#[dh(...)]` (its first token on
+    /// compilers that cannot join spans).
     pub span: Span,
+    /// The attribute's tokens, for errors that underline all of it.
+    pub tokens: proc_macro2::TokenStream,
     /// The `key = value` entries.
     pub entries: Vec<Entry>,
 }
@@ -158,6 +161,7 @@ fn parse_attr(attr: &Attribute) -> Result<Attr, syn::Error> {
     let entries = attr.parse_args_with(Punctuated::<Entry, Token![,]>::parse_terminated)?;
     Ok(Attr {
         span: attr.span(),
+        tokens: quote::ToTokens::to_token_stream(attr),
         entries: entries.into_iter().collect(),
     })
 }

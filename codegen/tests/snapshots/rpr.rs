@@ -61,73 +61,73 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::jacobian`], counted on the emitted code: 15 mul, 3 add, 2 sin/cos.
+    /// Operations of [`Self::jacobian`], counted on the emitted code: 11 mul, 2 add, 2 sin/cos.
     pub const JACOBIAN_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 3,
+        add: 2,
+        mul: 11,
+        div: 0,
+        trig: 2,
+        sqrt: 0,
+        atan2: 0,
+    };
+    /// Operations of [`Self::jacobian_dot`], counted on the emitted code: 21 mul, 6 add, 2 sin/cos.
+    pub const JACOBIAN_DOT_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
+        add: 6,
+        mul: 21,
+        div: 0,
+        trig: 2,
+        sqrt: 0,
+        atan2: 0,
+    };
+    /// Operations of [`Self::analytic_jacobian`], counted on the emitted code: 15 mul, 2 add, 2 sin/cos.
+    pub const ANALYTIC_JACOBIAN_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
+        add: 2,
         mul: 15,
         div: 0,
         trig: 2,
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::jacobian_dot`], counted on the emitted code: 27 mul, 7 add, 2 sin/cos.
-    pub const JACOBIAN_DOT_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 7,
-        mul: 27,
-        div: 0,
-        trig: 2,
-        sqrt: 0,
-        atan2: 0,
-    };
-    /// Operations of [`Self::analytic_jacobian`], counted on the emitted code: 19 mul, 3 add, 2 sin/cos.
-    pub const ANALYTIC_JACOBIAN_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 3,
-        mul: 19,
-        div: 0,
-        trig: 2,
-        sqrt: 0,
-        atan2: 0,
-    };
-    /// Operations of [`Self::analytic_jacobian_dot`], counted on the emitted code: 39 mul, 8 add, 2 sin/cos.
+    /// Operations of [`Self::analytic_jacobian_dot`], counted on the emitted code: 35 mul, 8 add, 2 sin/cos.
     pub const ANALYTIC_JACOBIAN_DOT_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
         add: 8,
-        mul: 39,
+        mul: 35,
         div: 0,
         trig: 2,
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::mass_matrix`], counted on the emitted code: 11 mul, 8 add, 1 sin/cos.
+    /// Operations of [`Self::mass_matrix`], counted on the emitted code: 4 mul, 2 add, 1 sin/cos.
     pub const MASS_MATRIX_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 8,
-        mul: 11,
+        add: 2,
+        mul: 4,
         div: 0,
         trig: 1,
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::mass_matrix_dot`], counted on the emitted code: 10 mul, 4 add, 1 sin/cos.
+    /// Operations of [`Self::mass_matrix_dot`], counted on the emitted code: 6 mul, 1 add, 1 sin/cos.
     pub const MASS_MATRIX_DOT_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 4,
+        add: 1,
+        mul: 6,
+        div: 0,
+        trig: 1,
+        sqrt: 0,
+        atan2: 0,
+    };
+    /// Operations of [`Self::coriolis`], counted on the emitted code: 10 mul, 2 add, 1 sin/cos.
+    pub const CORIOLIS_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
+        add: 2,
         mul: 10,
         div: 0,
         trig: 1,
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::coriolis`], counted on the emitted code: 25 mul, 6 add, 1 sin/cos.
-    pub const CORIOLIS_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 6,
-        mul: 25,
-        div: 0,
-        trig: 1,
-        sqrt: 0,
-        atan2: 0,
-    };
-    /// Operations of [`Self::gravity`], counted on the emitted code: 4 mul, 2 add, 1 sin/cos.
+    /// Operations of [`Self::gravity`], counted on the emitted code: 1 mul, 0 add, 1 sin/cos.
     pub const GRAVITY_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 2,
-        mul: 4,
+        add: 0,
+        mul: 1,
         div: 0,
         trig: 1,
         sqrt: 0,
@@ -142,37 +142,37 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::inverse_dynamics`], counted on the emitted code: 40 mul, 21 add, 1 sin/cos.
+    /// Operations of [`Self::inverse_dynamics`], counted on the emitted code: 22 mul, 11 add, 1 sin/cos.
     pub const INVERSE_DYNAMICS_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 21,
-        mul: 40,
+        add: 11,
+        mul: 22,
         div: 0,
         trig: 1,
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::kinetic_energy`], counted on the emitted code: 26 mul, 12 add, 1 sin/cos.
+    /// Operations of [`Self::kinetic_energy`], counted on the emitted code: 13 mul, 5 add, 1 sin/cos.
     pub const KINETIC_ENERGY_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 12,
-        mul: 26,
+        add: 5,
+        mul: 13,
         div: 0,
         trig: 1,
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::potential_energy`], counted on the emitted code: 5 mul, 7 add, 1 sin/cos.
+    /// Operations of [`Self::potential_energy`], counted on the emitted code: 2 mul, 2 add, 1 sin/cos.
     pub const POTENTIAL_ENERGY_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 7,
-        mul: 5,
+        add: 2,
+        mul: 2,
         div: 0,
         trig: 1,
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::regressor`], counted on the emitted code: 64 mul, 36 add, 1 sin/cos.
+    /// Operations of [`Self::regressor`], counted on the emitted code: 52 mul, 24 add, 1 sin/cos.
     pub const REGRESSOR_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 36,
-        mul: 64,
+        add: 24,
+        mul: 52,
         div: 0,
         trig: 1,
         sqrt: 0,
@@ -261,7 +261,7 @@ impl Rpr {
         let j21 = 0.4 * c1 - 0.24 * c1 * s3;
         let j13 = -(0.24 * c1 * c3);
         let j23 = -(0.24 * s1 * c3);
-        let j33 = -(0.24 * (c1 * c1 * s3 + s1 * s1 * s3));
+        let j33 = -(0.24 * s3);
         let j53 = -c1;
         ::symdyn::from_columns([
             [j11, j21, 0.0, 0.0, 0.0, 1.0],
@@ -281,15 +281,13 @@ impl Rpr {
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
         let (s1, c1) = ::symdyn::math::sin_cos(q1);
         let t1 = qd3 * c3;
-        let t2 = c1 * s3;
-        let t3 = s1 * s3;
-        let jd53 = qd1 * s1;
         let jd43 = qd1 * c1;
-        let jd11 = 0.24 * t1 * s1 - qd1 * (0.4 * c1 - 0.24 * t2);
-        let jd21 = -(0.24 * t1 * c1 + qd1 * (0.4 * s1 - 0.24 * t3));
-        let jd13 = 0.24 * (qd3 * t2 + jd53 * c3);
-        let jd23 = 0.24 * (qd3 * t3 - jd43 * c3);
-        let jd33 = -(0.24 * qd3 * (c1 * c1 * c3 + s1 * s1 * c3));
+        let jd53 = qd1 * s1;
+        let jd11 = 0.24 * (t1 * s1 + jd43 * s3) - 0.4 * jd43;
+        let jd21 = -(0.24 * (t1 * c1 - jd53 * s3) + 0.4 * jd53);
+        let jd13 = 0.24 * (qd3 * c1 * s3 + jd53 * c3);
+        let jd23 = 0.24 * (qd3 * s1 * s3 - jd43 * c3);
+        let jd33 = -(0.24 * qd3 * c3);
         ::symdyn::from_columns([
             [jd11, jd21, 0.0, 0.0, 0.0, 0.0],
             [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -320,7 +318,7 @@ impl Rpr {
         let j21 = 0.4 * c1 - 0.24 * c1 * s3;
         let j13 = -(0.24 * c1 * c3);
         let j23 = -(0.24 * s1 * c3);
-        let j33 = -(0.24 * (c1 * c1 * s3 + s1 * s1 * s3));
+        let j33 = -(0.24 * s3);
         let j53 = -t1;
         let r = ::symdyn::from_columns([
             [r11, r21, c3],
@@ -370,13 +368,13 @@ impl Rpr {
         let j11 = -t6;
         let j13 = -(0.24 * c1 * c3);
         let j23 = -(0.24 * s1 * c3);
-        let j33 = -(0.24 * (c1 * c1 * s3 + s1 * s1 * s3));
+        let j33 = -(0.24 * (t1 * c1 + t2 * s1));
         let j53 = -t5;
         let jd11 = 0.24 * qd3 * t4 - qd1 * j21;
         let jd21 = -(0.24 * qd3 * t3 + qd1 * t6);
         let jd13 = 0.24 * (qd3 * t1 + jd53 * c3);
         let jd23 = 0.24 * (qd3 * t2 - jd43 * c3);
-        let jd33 = -(0.24 * qd3 * (c1 * c1 * c3 + s1 * s1 * c3));
+        let jd33 = -(0.24 * qd3 * (t3 * c1 + t4 * s1));
         let r = ::symdyn::from_columns([
             [r11, r21, c3],
             [r12, r22, r32],
@@ -405,17 +403,12 @@ impl Rpr {
         q: &::symdyn::nalgebra::SVector<f64, 3>,
     ) -> ::symdyn::nalgebra::SMatrix<f64, 3, 3> {
         let [_, _, q3] = q.data.0[0];
-        let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let t1 = 0.12 * s3 - 0.4;
-        let t2 = c3 * c3;
-        let b11 = s3 * (0.012070083333333334 * s3 + 0.2892 * t1)
-            + 0.0010041666666666669 * t2 - 0.4 * (2.41 * t1 - 1.5677200000000002)
-            - 0.0921962916666667;
-        let b22 = 2.41 * (t2 + s3 * s3) + 2.16;
+        let s3 = ::symdyn::math::sin(q3);
+        let b11 = 0.04576991666666667 * s3 * s3 - 0.23136 * s3 + 0.9214958750000003;
         let b23 = -(0.2892 * s3);
         ::symdyn::from_columns([
             [b11, 0.0, 0.0],
-            [0.0, b22, b23],
+            [0.0, 4.57, b23],
             [0.0, b23, 0.046774083333333334],
         ])
     }
@@ -429,11 +422,9 @@ impl Rpr {
         let [_, _, q3] = q.data.0[0];
         let [_, _, qd3] = qd.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let bd11 = -(qd3
-            * (0.11568 * c3
-                - c3 * (0.012070083333333334 * s3 + 0.2892 * (0.12 * s3 - 0.4))
-                - 0.04476575 * c3 * s3));
-        let bd23 = -(0.2892 * qd3 * c3);
+        let t1 = 0.2892 * qd3 * c3;
+        let bd11 = 0.31652777777777774 * t1 * s3 - 0.23136 * qd3 * c3;
+        let bd23 = -t1;
         ::symdyn::from_columns([[bd11, 0.0, 0.0], [0.0, 0.0, bd23], [0.0, bd23, 0.0]])
     }
     /// Coriolis and centrifugal matrix `C(q, q̇)` from the Christoffel symbols `c_ijk = ½(∂b_ij/∂q_k + ∂b_ik/∂q_j − ∂b_jk/∂q_i)`, `C_ij = Σ_k c_ijk q̇_k`, so `Ḃ − 2C` is skew-symmetric.
@@ -448,14 +439,11 @@ impl Rpr {
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
         let t1 = 0.2892 * qd3 * c3;
         let t2 = qd1 * c3;
-        let t3 = t2 * s3;
-        let t4 = 0.8 * t2 - 0.24 * t3;
-        let c11 = -(0.5 * (0.23136 * qd3 * c3 - 0.31652777777777774 * t1 * s3));
-        let c21 = -(1.205 * (s3 * t4 - c3 * (0.8 * qd1 * s3 - 0.24 * qd1 * s3 * s3)));
-        let c31 = -(0.5 * (0.022131833333333333 * t3 - 0.2892 * t4));
-        let c13 = -(0.5 * (0.23136 * t2 - 0.09153983333333333 * t3));
+        let c31 = 0.11568 * t2 - 0.04576991666666667 * t2 * s3;
+        let c11 = 0.15826388888888887 * t1 * s3 - 0.11568 * qd3 * c3;
+        let c13 = -c31;
         let c23 = -t1;
-        ::symdyn::from_columns([[c11, c21, c31], [0.0, 0.0, 0.0], [c13, c23, 0.0]])
+        ::symdyn::from_columns([[c11, 0.0, c31], [0.0, 0.0, 0.0], [c13, c23, 0.0]])
     }
     /// Gravity torques `g(q) = ∂U/∂q` (the robot's gravity vector in the world frame).
     #[inline]
@@ -464,10 +452,8 @@ impl Rpr {
         q: &::symdyn::nalgebra::SVector<f64, 3>,
     ) -> ::symdyn::nalgebra::SVector<f64, 3> {
         let [_, _, q3] = q.data.0[0];
-        let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let g2 = 23.642100000000003 * (c3 * c3 + s3 * s3) + 21.189600000000002;
-        let g3 = -(2.8370520000000004 * s3);
-        ::symdyn::vector([0.0, g2, g3])
+        let g3 = -(2.8370520000000004 * ::symdyn::math::sin(q3));
+        ::symdyn::vector([0.0, 44.831700000000005, g3])
     }
     /// Drive friction `τ_f(q̇) = F_v q̇ + τ_c(sign q̇)` (viscous, then Coulomb `τ_c⁺` for `q̇ > 0`, `τ_c⁻` for `q̇ < 0`, 0 at rest), included in [`Self::inverse_dynamics`]; zero for joints without drive parameters.
     #[inline]
@@ -489,26 +475,15 @@ impl Rpr {
         let [qd1, _, qd3] = qd.data.0[0];
         let [qdd1, qdd2, qdd3] = qdd.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let t1 = qd1 * qd3;
-        let t2 = t1 * c3;
-        let t3 = qdd1 * s3;
-        let t4 = 0.4 * qdd1 - 0.12 * (t3 + 2.0 * t2);
-        let t5 = qdd2 + 9.81;
-        let t6 = qd1 * qd1 * s3;
-        let t7 = t6 * c3;
-        let t8 = 0.12 * (qdd3 - t7) + 0.4 * qd1 * qd1 * c3 - s3 * t5;
-        let tau1 = 0.0010041666666666669 * c3 * (qdd1 * c3 - t1 * s3)
-            - 0.0921962916666667 * qdd1
-            + s3
-                * (0.011065916666666667 * t2 + 0.012070083333333334 * (t3 + t2)
-                    - 0.2892 * t4) + 0.4 * (1.5677200000000002 * qdd1 + 2.41 * t4);
-        let tau2 = 2.16 * t5
-            - 2.41
-                * (s3 * t8
-                    - c3
-                        * (c3 * t5 + 0.4 * t6
-                            - 0.12 * (qd3 * qd3 + qd1 * qd1 * s3 * s3)));
-        let tau3 = 0.012070083333333334 * qdd3 - 0.011065916666666667 * t7 + 0.2892 * t8;
+        let t1 = qdd1 * s3;
+        let t2 = qd1 * qd3 * c3;
+        let t3 = qd1 * qd1 * c3;
+        let tau1 = 0.9214958750000003 * qdd1 - 0.23136 * (t1 + t2)
+            + 0.09153983333333332 * t2 * s3 + 0.04576991666666667 * t1 * s3;
+        let tau2 = 4.57 * qdd2 - 0.2892 * (qdd3 * s3 + qd3 * qd3 * c3)
+            + 44.831700000000005;
+        let tau3 = 0.046774083333333334 * qdd3 + 0.11568 * t3
+            - 0.04576991666666667 * t3 * s3 - s3 * (0.2892 * qdd2 + 2.8370520000000004);
         ::symdyn::vector([tau1, tau2, tau3])
     }
     /// Kinetic energy `T(q, q̇) = ½ q̇ᵀ B(q) q̇`.
@@ -520,18 +495,11 @@ impl Rpr {
     ) -> f64 {
         let [_, _, q3] = q.data.0[0];
         let [qd1, qd2, qd3] = qd.data.0[0];
-        let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let t1 = 0.12 * qd3 - qd2 * s3;
-        let t2 = qd1 * s3;
-        let t3 = 0.4 * qd1 - 0.12 * t2;
-        let kinetic = 0.5
-            * (qd2 * (2.16 * qd2 - 2.41 * (s3 * t1 - qd2 * c3 * c3))
-                + qd3 * (0.012070083333333334 * qd3 + 0.2892 * t1)
-                - qd1
-                    * (0.0921962916666667 * qd1
-                        - s3 * (0.012070083333333334 * t2 - 0.2892 * t3)
-                        - 0.0010041666666666669 * qd1 * c3 * c3
-                        - 0.4 * (1.5677200000000002 * qd1 + 2.41 * t3)));
+        let s3 = ::symdyn::math::sin(q3);
+        let t1 = qd1 * qd1;
+        let kinetic = 0.46074793750000015 * t1 + 0.022884958333333334 * t1 * s3 * s3
+            + 0.023387041666666667 * qd3 * qd3 + 2.285 * qd2 * qd2
+            - s3 * (0.11568 * t1 + 0.2892 * qd2 * qd3);
         kinetic
     }
     /// Gravitational potential energy `U(q) = −Σ m_i g₀ᵀ p_Ci` (zero at the world origin).
@@ -539,10 +507,8 @@ impl Rpr {
     #[must_use]
     pub fn potential_energy(q: &::symdyn::nalgebra::SVector<f64, 3>) -> f64 {
         let [_, q2, q3] = q.data.0[0];
-        let t1 = ::symdyn::math::cos(q3);
-        let potential = 9.81
-            * (2.16 * (q2 + 0.44999999999999996) - 0.2892 * t1
-                + 2.41 * (q2 + 0.24 * t1 + 0.44999999999999996) - 0.324) + 5.1776199;
+        let potential = 44.831700000000005 * q2
+            + 2.8370520000000004 * ::symdyn::math::cos(q3) + 22.1734449;
         potential
     }
     /// Dynamic regressor `Y(q, q̇, q̈)`: `τ = Y π` with [`Self::PARAMETERS`] (friction excluded), N × 10N.
@@ -560,47 +526,38 @@ impl Rpr {
         let y11 = 0.16000000000000003 * qdd1;
         let y12 = 0.8 * qdd1;
         let y2_11 = qdd2 + 9.81;
-        let t1 = qdd1 * s3;
-        let t2 = qd1 * qd3;
-        let t3 = t2 * c3;
-        let t4 = t1 + 2.0 * t3;
-        let t5 = 0.4 * qdd1 - 0.24 * t4;
-        let t6 = qd1 * qd1 * s3;
-        let t7 = qd3 * qd3;
-        let t8 = qd1 * qd1 * s3 * s3;
-        let t9 = t7 + t8;
-        let t10 = c3 * y2_11 + 0.4 * t6 - 0.24 * t9;
-        let y3_25 = t6 * c3;
-        let t11 = qdd3 - y3_25;
-        let t12 = 0.24 * t11 + 0.4 * qd1 * qd1 * c3 - s3 * y2_11;
+        let t1 = qd1 * qd3;
+        let t2 = t1 * c3;
+        let t3 = 0.192 * (qdd1 * s3 + t2);
+        let t4 = t1 * s3;
+        let t5 = t4 * c3;
+        let t6 = qdd1 * s3;
+        let y1_28 = 2.0 * t5 + t6 * s3;
+        let t7 = qdd3 * s3 + qd3 * qd3 * c3;
+        let t8 = qd1 * qd1 * s3;
+        let y3_25 = t8 * c3;
+        let t9 = 0.0576 * (qdd3 - y3_25);
+        let t10 = qd1 * qd1 * c3;
         let y3_27 = qdd1 * c3;
-        let t13 = t2 * s3;
-        let t14 = y3_27 - 2.0 * t13;
-        let t15 = s3 * t14;
-        let t16 = qdd3 + y3_25;
-        let t17 = qd1 * qd1 * c3 * c3;
-        let t18 = t7 + t17;
-        let t19 = t8 + t17;
-        let t20 = t13 * c3;
-        let y1_21 = 0.4 * t5 - 0.24 * s3 * t5;
-        let y2_21 = c3 * t10 - s3 * t12;
-        let y3_21 = 0.24 * t12;
-        let y1_22 = -(0.4 * t4 + s3 * (t5 - 0.24 * t4));
-        let y2_22 = -(c3 * t9 + s3 * t11);
-        let y3_22 = t12 + 0.24 * t11;
-        let y1_23 = 0.24 * t15 - c3 * t5 - 0.4 * t14;
-        let y2_23 = s3 * t18 - c3 * t16;
-        let y3_23 = -(t10 + 0.24 * t18);
-        let y1_24 = 0.4 * t19 - c3 * t12 - s3 * (t10 + 0.24 * t19);
+        let t11 = 2.0 * (y3_27 * s3 + t2 * c3 - t4 * s3);
+        let y1_27 = qdd3 * c3 - qd3 * qd3 * s3;
+        let y3_26 = t10 * c3 - t8 * s3;
+        let y1_21 = 0.16000000000000003 * qdd1 - t3 + 0.0576 * y1_28;
+        let y2_21 = qdd2 - 0.24 * t7 + 9.81;
+        let y3_21 = t9 + 0.096 * t10 - s3 * (0.24 * qdd2 + 2.3544);
+        let y1_22 = 0.48 * y1_28 - 4.166666666666667 * t3;
+        let y2_22 = -t7;
+        let y3_22 = 8.333333333333332 * t9 + 0.4 * t10 - s3 * y2_11;
+        let y1_23 = 0.24 * t11 - 0.8 * (y3_27 - t4);
+        let y2_23 = -y1_27;
+        let y3_23 = -(c3 * y2_11 + 0.4 * t8 + 0.24 * y3_26);
+        let y1_24 = -(0.24 * y1_27);
         let y3_24 = -(0.24 * qdd1 * c3);
-        let y1_25 = c3 * (y3_27 - t13) - t20;
-        let y1_26 = -(t15 + c3 * t4);
-        let y3_26 = t17 - t8;
-        let y1_27 = c3 * t11 - s3 * (t7 - t17);
-        let y1_28 = t20 + s3 * (t1 + t3);
-        let y3_28 = -(t6 * c3);
-        let y1_29 = -(c3 * (t7 - t8) + s3 * t16);
-        let y3_29 = -(qdd1 * s3);
+        let y1_25 = y3_27 * c3 - 2.0 * t5;
+        let y1_26 = -t11;
+        let y3_28 = -(t8 * c3);
+        let y1_29 = -t7;
+        let y3_29 = -t6;
         ::symdyn::from_columns([
             [y11, 0.0, 0.0],
             [y12, 0.0, 0.0],
