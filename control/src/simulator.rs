@@ -227,6 +227,19 @@ impl<'p, P: RobotModel<N>, const N: usize> Simulator<'p, P, N> {
                 self.viscous_friction
             ));
         }
+        if let Some(surface) = &self.environment {
+            let fields = [surface.stiffness, surface.damping];
+            let mut values = surface
+                .point
+                .iter()
+                .chain(surface.normal.iter())
+                .chain(fields.iter());
+            if !values.all(|v| v.is_finite()) || surface.stiffness <= 0.0 || surface.damping < 0.0 {
+                return bad(format!(
+                    "contact surface {surface:?} has non-finite or negative parameters"
+                ));
+            }
+        }
         if let Integrator::Rk4 {
             steps_per_sample: 0,
         } = self.integrator
@@ -595,6 +608,14 @@ mod tests {
             )
             .unwrap_err();
         assert!(e.to_string().contains("initial state"), "{e}");
+        let mut s = Simulator::new(&m);
+        let mut surface = PlanarSurface::new(Vector3::zeros(), Vector3::z(), 10.0).unwrap();
+        surface.stiffness = f64::NAN;
+        s.environment = Some(surface);
+        let e = s
+            .run(&mut fixed(V3::zeros()), V3::zeros(), V3::zeros(), 1.0)
+            .unwrap_err();
+        assert!(e.to_string().contains("contact surface"), "{e}");
     }
 
     #[test]

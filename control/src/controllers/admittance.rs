@@ -92,7 +92,10 @@ impl<M: RobotModel<N>, T: Trajectory<3>, const N: usize> Controller<N> for Admit
         let r = self.trajectory.sample(m.t);
         self.last = r;
         let m_t_inv = self.m_t.try_inverse().ok_or_else(|| {
-            ControlError::SingularJacobian(format!("M_t is singular: {}", self.m_t))
+            ControlError::InvalidParameter(format!(
+                "the impedance mass M_t is singular: {}",
+                self.m_t
+            ))
         })?;
         let f_e = m.h_e.fixed_rows::<3>(0).into_owned();
         let dz = self.impedance(&self.z, &f_e, &m_t_inv);

@@ -70,9 +70,9 @@ pub(crate) fn inner_loop<M: RobotModel<N>, const N: usize>(
     m_d: &Matrix3<f64>,
     a: &Vector3<f64>,
 ) -> Result<SVector<f64, N>, ControlError> {
-    let m_d_inv = m_d
-        .try_inverse()
-        .ok_or_else(|| ControlError::SingularJacobian(format!("M_d is singular: {m_d}")))?;
+    let m_d_inv = m_d.try_inverse().ok_or_else(|| {
+        ControlError::InvalidParameter(format!("the desired mass M_d is singular: {m_d}"))
+    })?;
     let f_e = m.h_e.fixed_rows::<3>(0).into_owned();
     let y = solve_jacobian(
         &s.jacobian,

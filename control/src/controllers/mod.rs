@@ -74,6 +74,8 @@ pub enum ControlError {
     RepresentationSingularity(String),
     /// The computed torque is NaN or infinite.
     NonFinite(String),
+    /// A gain or parameter is unusable (a singular desired mass, ...).
+    InvalidParameter(String),
 }
 
 impl fmt::Display for ControlError {
@@ -85,6 +87,7 @@ impl fmt::Display for ControlError {
                 write!(f, "Euler-angle representation singularity: {w}")
             }
             ControlError::NonFinite(w) => write!(f, "non-finite value: {w}"),
+            ControlError::InvalidParameter(w) => write!(f, "invalid controller parameter: {w}"),
         }
     }
 }
