@@ -238,7 +238,7 @@ fn functions(out: &Outputs) -> Vec<Function> {
         },
         Function {
             name: "analytic_jacobian",
-            doc: "Analytical Jacobian `J_A(q) = diag(I, T(φ)⁻¹) J(q)` for the Euler angles `φ` of the end-effector rotation (world frame, rows `[ṗ; φ̇]`), or the representation singularity.".into(),
+            doc: "Analytical Jacobian `J_A(q) = diag(I, T(φ)⁻¹) J(q)` for the Euler angles `φ` of the end-effector rotation (world frame, rows `[ṗ; φ̇]`), or the representation singularity. `T(φ)⁻¹` is applied by `symdyn::analytic` from the rotation's entries (no trigonometry; one square root, two divisions), which `ANALYTIC_JACOBIAN_OPS` does not count.".into(),
             inputs: Inputs::Q,
             outputs: rotation(&out.fkine).into_iter().chain(out.jacobian.data.iter().copied()).collect(),
             names: rotation_names.iter().cloned().chain(mat_names("j", &out.jacobian)).collect(),
@@ -248,7 +248,7 @@ fn functions(out: &Outputs) -> Vec<Function> {
         },
         Function {
             name: "analytic_jacobian_dot",
-            doc: "Time derivative `J̇_A(q, q̇)` of the analytical Jacobian (operational-space inverse dynamics needs `J̇_A q̇`), or the representation singularity.".into(),
+            doc: "Time derivative `J̇_A(q, q̇)` of the analytical Jacobian (operational-space inverse dynamics needs `J̇_A q̇`), or the representation singularity. The `T(φ)⁻¹` terms are applied by `symdyn::analytic` (not counted in `ANALYTIC_JACOBIAN_DOT_OPS`).".into(),
             inputs: Inputs::QQd,
             outputs: rotation(&out.fkine)
                 .into_iter()

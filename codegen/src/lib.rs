@@ -147,3 +147,35 @@ pub fn format(tokens: TokenStream) -> String {
         Err(_) => tokens.to_string(),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn skipping_the_regressor_drops_it_and_its_trait() {
+        let mut options = Options::new("Rpr");
+        options.regressor = false;
+        let source = generate_source(&Spec::study_rpr(), &options).unwrap();
+        assert!(!source.contains("fn regressor") && !source.contains("PARAMETERS"));
+        assert!(source.contains("::symdyn::__impl_traits!(Rpr, 3);"));
+        let full = generate_source(&Spec::study_rpr(), &Options::new("Rpr")).unwrap();
+        assert!(
+            full.contains("fn regressor") && full.contains("::symdyn::__impl_traits!(Rpr, 3, 30);")
+        );
+    }
+
+    #[test]
+    fn bad_type_names_and_specs_are_errors() {
+        assert_eq!(
+            generate(&Spec::study_rpr(), &Options::new("not a type")).unwrap_err(),
+            Error::TypeName("not a type".into())
+        );
+        let mut spec = Spec::study_rpr();
+        spec.joints[0].link.mass = -1.0;
+        assert!(matches!(
+            generate(&spec, &Options::new("Rpr")),
+            Err(Error::Invalid(_))
+        ));
+    }
+}

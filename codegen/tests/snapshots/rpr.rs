@@ -294,7 +294,7 @@ impl Rpr {
             [jd13, jd23, jd33, jd43, jd53, 0.0],
         ])
     }
-    /// Analytical Jacobian `J_A(q) = diag(I, T(φ)⁻¹) J(q)` for the Euler angles `φ` of the end-effector rotation (world frame, rows `[ṗ; φ̇]`), or the representation singularity.
+    /// Analytical Jacobian `J_A(q) = diag(I, T(φ)⁻¹) J(q)` for the Euler angles `φ` of the end-effector rotation (world frame, rows `[ṗ; φ̇]`), or the representation singularity. `T(φ)⁻¹` is applied by `symdyn::analytic` from the rotation's entries (no trigonometry; one square root, two divisions), which `ANALYTIC_JACOBIAN_OPS` does not count.
     #[inline]
     #[must_use]
     pub fn analytic_jacobian(
@@ -335,7 +335,7 @@ impl Rpr {
             euler,
         )
     }
-    /// Time derivative `J̇_A(q, q̇)` of the analytical Jacobian (operational-space inverse dynamics needs `J̇_A q̇`), or the representation singularity.
+    /// Time derivative `J̇_A(q, q̇)` of the analytical Jacobian (operational-space inverse dynamics needs `J̇_A q̇`), or the representation singularity. The `T(φ)⁻¹` terms are applied by `symdyn::analytic` (not counted in `ANALYTIC_JACOBIAN_DOT_OPS`).
     #[inline]
     #[must_use]
     pub fn analytic_jacobian_dot(
