@@ -39,7 +39,12 @@ impl Series {
     }
 
     /// Appends a row; a row shorter than the width is padded with NaN (the
-    /// signal was not available at that sample), extra components are an error.
+    /// signal was not available at that sample).
+    ///
+    /// # Panics
+    ///
+    /// If the row is longer than the width (a programming error of the
+    /// caller: the simulator sizes every series from the first sample).
     pub fn push(&mut self, row: &[f64]) {
         assert!(
             row.len() <= self.width,
