@@ -2,8 +2,8 @@
 //!
 //! A [`Figure`] is a stack of panels sharing one time axis; each panel has its
 //! own quantity and unit and holds named series. Desired/reference signals
-//! are drawn dashed, measured/actual ones solid, in the same colour when they
-//! belong together (set [`Series::colour`]).
+//! are drawn dashed (on top, in a darker shade), measured/actual ones solid,
+//! in the same colour when they belong together (set [`Series::colour`]).
 //!
 //! Text is drawn with the DejaVu Sans font embedded in the binary
 //! (`assets/DejaVuSans.ttf`, registered with plotters' `ab_glyph` backend),
@@ -220,8 +220,19 @@ fn draw_panel<DB: DrawingBackend>(
         mesh.x_desc("time [s]");
     }
     mesh.draw()?;
-    for s in &panel.series {
-        let colour = PALETTE[s.colour % PALETTE.len()];
+    // Actual (solid) curves first, references (dashed) on top in a darker
+    // shade of the same colour, so a reference followed exactly stays visible.
+    let solid_then_dashed = panel
+        .series
+        .iter()
+        .filter(|s| s.stroke == Stroke::Solid)
+        .chain(panel.series.iter().filter(|s| s.stroke == Stroke::Dashed));
+    for s in solid_then_dashed {
+        let RGBColor(r, g, b) = PALETTE[s.colour % PALETTE.len()];
+        let colour = match s.stroke {
+            Stroke::Solid => RGBColor(r, g, b),
+            Stroke::Dashed => RGBColor(r / 2, g / 2, b / 2),
+        };
         let style = ShapeStyle::from(&colour).stroke_width(2);
         let mut points = decimate(time, &s.values);
         points.retain(|(_, v)| v.is_finite());
