@@ -342,3 +342,16 @@ fn eval_rejects_a_state_of_the_wrong_size_and_unknown_robots() {
         "{err}"
     );
 }
+
+#[test]
+fn an_unwritable_output_is_a_failure_naming_the_path() {
+    let run = symdyn(&[
+        "generate",
+        &robot_file("pendulum"),
+        "--out",
+        "/proc/symdyn/none.rs",
+    ]);
+    assert_eq!(run.code, Some(1), "stderr: {}", run.stderr);
+    run.no_panic();
+    assert!(run.stderr.contains("/proc/symdyn"), "{}", run.stderr);
+}
