@@ -16,6 +16,9 @@
 //! - `Ḃ` both as `C + Cᵀ` (the Christoffel form's identity `Ḃ − 2C` skew)
 //!   and as the time derivative of `B`'s graph; emission keeps the cheaper;
 //! - `T = ½ q̇ᵀ (B q̇)` with `B q̇ = RNE(q, 0, q̇)` without gravity.
+//!
+//! The model's own `B`, `Ḃ` and Christoffel `C` are kept as alternatives:
+//! emission schedules each and keeps the one with the fewest operations.
 
 use nalgebra::SVector;
 use symdyn_expr::{Expr, reset};
@@ -111,9 +114,9 @@ fn from_derivation(spec: &Spec, d: &Derivation, dynamics: Dynamics, regressor: b
         fkine: pose(&d.end_effector),
         jacobian: mat(&d.jacobian),
         jacobian_dot: mat(&d.jacobian_dot),
-        mass_matrix: dynamics.mass_matrix,
-        mass_matrix_dot: dynamics.mass_matrix_dot,
-        coriolis: dynamics.coriolis,
+        mass_matrix: vec![dynamics.mass_matrix, mat(&d.mass_matrix)],
+        mass_matrix_dot: [dynamics.mass_matrix_dot, vec![mat(&d.mass_matrix_dot)]].concat(),
+        coriolis: vec![dynamics.coriolis, mat(&d.coriolis)],
         gravity: d.gravity.iter().copied().collect(),
         inverse_dynamics: d.tau.iter().copied().collect(),
         friction: d

@@ -59,13 +59,13 @@ pub struct Outputs {
     pub jacobian: Mat,
     /// Its time derivative (in `q`, `q̇`).
     pub jacobian_dot: Mat,
-    /// `B(q)`, N×N symmetric.
-    pub mass_matrix: Mat,
+    /// `B(q)`, N×N symmetric: equal alternatives, the cheapest is emitted.
+    pub mass_matrix: Vec<Mat>,
     /// `Ḃ(q, q̇)`, N×N symmetric: equal alternatives (emission keeps the
     /// one with the fewest operations).
     pub mass_matrix_dot: Vec<Mat>,
-    /// `C(q, q̇)` from the Christoffel symbols, N×N.
-    pub coriolis: Mat,
+    /// `C(q, q̇)` from the Christoffel symbols, N×N: equal alternatives.
+    pub coriolis: Vec<Mat>,
     /// `g(q)`, N.
     pub gravity: Vec<Expr>,
     /// `τ(q, q̇, q̈)` of the symbolic Newton–Euler recursion (friction excluded), N.
