@@ -110,7 +110,12 @@ fn draw<DB: DrawingBackend>(
         line("Featherstone RNEA", reference(featherstone_rnea), 0, true),
         line("Featherstone CRBA", reference(featherstone_crba), 1, true),
     ];
-    panel(&left, "operations (mul + add)", &op_lines)?;
+    panel(
+        &left,
+        "operations (mul + add)",
+        &op_lines,
+        SeriesLabelPosition::LowerRight,
+    )?;
     let ms = |times: Vec<(usize, Duration)>| -> Vec<(f64, f64)> {
         times
             .into_iter()
@@ -132,13 +137,19 @@ fn draw<DB: DrawingBackend>(
         .map(|r| (r.dof as f64, r.generation.bytes as f64 / 1024.0))
         .collect();
     time_lines.push(line("code size [KiB]", kib, 5, true));
-    panel(&right, "derive time [ms CPU]; code size [KiB]", &time_lines)
+    panel(
+        &right,
+        "derive time [ms CPU]; code size [KiB]",
+        &time_lines,
+        SeriesLabelPosition::UpperLeft,
+    )
 }
 
 fn panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     y_desc: &str,
     lines: &[Line],
+    legend: SeriesLabelPosition,
 ) -> DrawResult<DB> {
     let values = lines.iter().flat_map(|l| l.points.iter().map(|p| p.1));
     let (lo, hi) = values
@@ -159,7 +170,12 @@ fn panel<DB: DrawingBackend>(
         .margin(12)
         .x_label_area_size(44)
         .y_label_area_size(70)
-        .build_cartesian_2d((0.9..max_dof * 1.1).log_scale(), (lo..hi).log_scale())?;
+        .build_cartesian_2d(
+            (0.9..max_dof * 1.1)
+                .log_scale()
+                .with_key_points(vec![1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 10.0, 12.0]),
+            (lo..hi).log_scale(),
+        )?;
     chart
         .configure_mesh()
         .x_desc("joints")
@@ -168,7 +184,6 @@ fn panel<DB: DrawingBackend>(
         .axis_desc_style(("sans-serif", 16))
         .light_line_style(RGBColor(235, 235, 235))
         .bold_line_style(RGBColor(205, 205, 205))
-        .x_labels(12)
         .x_label_formatter(&|x| format!("{x:.0}"))
         .y_label_formatter(&|y| {
             if *y >= 1.0 {
@@ -201,7 +216,7 @@ fn panel<DB: DrawingBackend>(
     }
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
+        .position(legend)
         .background_style(WHITE.mix(0.85))
         .border_style(RGBColor(160, 160, 160))
         .label_font(("sans-serif", 14))

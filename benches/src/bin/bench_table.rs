@@ -1,6 +1,8 @@
-//! Prints the Markdown table of the criterion results: generated and numeric
-//! medians per robot and quantity, their ratio, and Pinocchio's figures
-//! given for this machine with the generated/Pinocchio ratio.
+//! Prints the Markdown tables of the criterion results: generated and
+//! numeric medians per quantity and robot with their ratio, then the rows
+//! Pinocchio's figures were given for (on this machine) with both ratios.
+//! `benches/pinocchio/compare.py` prints the table against Pinocchio
+//! measured in the same run.
 //!
 //! ```sh
 //! cargo bench -p symdyn-benches -- --warm-up-time 1 --measurement-time 3
@@ -60,34 +62,51 @@ fn main() -> ExitCode {
         eprintln!("bench_table: no criterion results under {}", dir.display());
         return ExitCode::FAILURE;
     }
+    let get = |robot: &str, quantity: &str, variant: &str| {
+        results
+            .get(&format!("{robot}/{quantity}/{variant}"))
+            .copied()
+    };
+    println!("generated / numeric [ns] (ratio)\n");
+    let header: Vec<&str> = ROBOTS.iter().map(|(robot, _)| *robot).collect();
+    println!("| quantity | {} |", header.join(" | "));
+    println!("|---|{}", "---:|".repeat(ROBOTS.len()));
+    for (quantity, label) in QUANTITIES {
+        let cells: Vec<String> = ROBOTS
+            .iter()
+            .map(|(robot, _)| {
+                let (g, n) = (
+                    get(robot, quantity, "generated"),
+                    get(robot, quantity, "numeric"),
+                );
+                format!("{} / {} ({})", ns(g), ns(n), ratio(g, n))
+            })
+            .collect();
+        println!("| {label} | {} |", cells.join(" | "));
+    }
+    println!("\nagainst Pinocchio's figures given for this machine [ns]\n");
     println!(
-        "| robot | quantity | generated [ns] | numeric [ns] | generated/numeric | Pinocchio, given [ns] | generated/Pinocchio |"
+        "| robot | quantity | generated | numeric | Pinocchio | generated/Pinocchio | numeric/Pinocchio |"
     );
     println!("|---|---|---:|---:|---:|---:|---:|");
-    for (robot, _) in ROBOTS {
-        for (quantity, label) in QUANTITIES {
-            let get = |variant: &str| {
-                results
-                    .get(&format!("{robot}/{quantity}/{variant}"))
-                    .copied()
-            };
-            let (generated, numeric) = (get("generated"), get("numeric"));
-            if generated.is_none() && numeric.is_none() {
-                continue;
-            }
-            let pinocchio = PINOCCHIO_TOLD
-                .iter()
-                .find(|(r, q, _)| *r == robot && *q == quantity)
-                .map(|(_, _, ns)| *ns);
-            println!(
-                "| {robot} | {label} | {} | {} | {} | {} | {} |",
-                ns(generated),
-                ns(numeric),
-                ratio(generated, numeric),
-                ns(pinocchio),
-                ratio(generated, pinocchio)
-            );
-        }
+    for (robot, quantity, pinocchio) in PINOCCHIO_TOLD {
+        let label = QUANTITIES
+            .iter()
+            .find(|(q, _)| *q == quantity)
+            .map_or(quantity, |(_, l)| l);
+        let (g, n, p) = (
+            get(robot, quantity, "generated"),
+            get(robot, quantity, "numeric"),
+            Some(pinocchio),
+        );
+        println!(
+            "| {robot} | {label} | {} | {} | {} | {} | {} |",
+            ns(g),
+            ns(n),
+            ns(p),
+            ratio(g, p),
+            ratio(n, p)
+        );
     }
     ExitCode::SUCCESS
 }
