@@ -17,13 +17,15 @@
 //!   and as the time derivative of `B`'s graph; emission keeps the cheaper;
 //! - `T = ½ q̇ᵀ (B q̇)` with `B q̇ = RNE(q, 0, q̇)` without gravity.
 //!
+//! `J̇` is also taken column by column (`ż_j = ω × z_j`, the model's
+//! `jacobian_dot` on `Expr`) beside the time derivative of `J`'s graph.
 //! The model's own `B`, `Ḃ` and Christoffel `C` are kept as alternatives:
 //! emission schedules each and keeps the one with the fewest operations.
 
 use nalgebra::SVector;
 use symdyn_expr::{Expr, reset};
 use symdyn_model::symbolic::{self, Derivation};
-use symdyn_model::{Chain, Spec, rne};
+use symdyn_model::{Chain, Spec, jacobian, rne};
 
 use crate::Error;
 use crate::outputs::{Friction, Mat, Outputs};
@@ -39,6 +41,7 @@ pub fn outputs(spec: &Spec, regressor: bool) -> Result<Outputs, Error> {
 
 /// `B`, `Ḃ`, `C` and `T` from the Newton–Euler recursion.
 struct Dynamics {
+    jacobian_dot: Mat,
     mass_matrix: Mat,
     mass_matrix_dot: Vec<Mat>,
     coriolis: Mat,
@@ -90,7 +93,11 @@ fn velocity_dynamics_n<const N: usize>(spec: &Spec) -> Result<Dynamics, Error> {
     let momentum = rne::rne(&chain, &q, &zero, &qd, false);
     let kinetic_energy =
         Expr::sum_of(&(0..N).map(|i| qd[i] * momentum[i]).collect::<Vec<_>>()) * half;
+    // J̇ column by column from the axes' and origins' velocities.
+    let jd = jacobian::jacobian_dot(&chain, &q, &qd);
+    let jacobian_dot = Mat::from_fn(6, N, |r, c| jd[(r, c)]);
     Ok(Dynamics {
+        jacobian_dot,
         mass_matrix,
         mass_matrix_dot,
         coriolis,
@@ -113,7 +120,7 @@ fn from_derivation(spec: &Spec, d: &Derivation, dynamics: Dynamics, regressor: b
         frames: d.frames.iter().map(pose).collect(),
         fkine: pose(&d.end_effector),
         jacobian: mat(&d.jacobian),
-        jacobian_dot: mat(&d.jacobian_dot),
+        jacobian_dot: vec![mat(&d.jacobian_dot), dynamics.jacobian_dot],
         mass_matrix: vec![dynamics.mass_matrix, mat(&d.mass_matrix)],
         mass_matrix_dot: [dynamics.mass_matrix_dot, vec![mat(&d.mass_matrix_dot)]].concat(),
         coriolis: vec![dynamics.coriolis, mat(&d.coriolis)],

@@ -195,6 +195,13 @@ fn functions(out: &Outputs) -> Vec<Function> {
         .map(|(r, c)| entry("r", r, c))
         .collect();
 
+    let analytic_dot = |jd: &Mat| -> Vec<Expr> {
+        rotation(&out.fkine)
+            .into_iter()
+            .chain(out.jacobian.data.iter().copied())
+            .chain(jd.data.iter().copied())
+            .collect()
+    };
     let mut fs = vec![
         Function {
             name: "fkine",
@@ -230,11 +237,11 @@ fn functions(out: &Outputs) -> Vec<Function> {
             name: "jacobian_dot",
             doc: "Time derivative `J̇(q, q̇)` of the geometric Jacobian (world frame, rows `[v; ω]`): the end-effector acceleration is `J q̈ + J̇ q̇`.".into(),
             inputs: Inputs::QQd,
-            outputs: out.jacobian_dot.data.clone(),
-            names: mat_names("jd", &out.jacobian_dot),
+            outputs: out.jacobian_dot[0].data.clone(),
+            alternatives: out.jacobian_dot[1..].iter().map(|m| m.data.clone()).collect(),
+            names: mat_names("jd", &out.jacobian_dot[0]),
             shape: Shape::Matrix(6, n),
             friction: None,
-            alternatives: Vec::new(),
         },
         Function {
             name: "analytic_jacobian",
@@ -250,20 +257,16 @@ fn functions(out: &Outputs) -> Vec<Function> {
             name: "analytic_jacobian_dot",
             doc: "Time derivative `J̇_A(q, q̇)` of the analytical Jacobian (operational-space inverse dynamics needs `J̇_A q̇`), or the representation singularity. The `T(φ)⁻¹` terms are applied by `symdyn::analytic` (not counted in `ANALYTIC_JACOBIAN_DOT_OPS`).".into(),
             inputs: Inputs::QQd,
-            outputs: rotation(&out.fkine)
-                .into_iter()
-                .chain(out.jacobian.data.iter().copied())
-                .chain(out.jacobian_dot.data.iter().copied())
-                .collect(),
+            outputs: analytic_dot(&out.jacobian_dot[0]),
+            alternatives: out.jacobian_dot[1..].iter().map(analytic_dot).collect(),
             names: rotation_names
                 .iter()
                 .cloned()
                 .chain(mat_names("j", &out.jacobian))
-                .chain(mat_names("jd", &out.jacobian_dot))
+                .chain(mat_names("jd", &out.jacobian_dot[0]))
                 .collect(),
             shape: Shape::Analytic { dot: true },
             friction: None,
-            alternatives: Vec::new(),
         },
         Function {
             name: "mass_matrix",

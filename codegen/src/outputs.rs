@@ -57,8 +57,8 @@ pub struct Outputs {
     pub fkine: Mat,
     /// Geometric Jacobian of the end effector, world frame, rows `[v; ω]`, 6×N.
     pub jacobian: Mat,
-    /// Its time derivative (in `q`, `q̇`).
-    pub jacobian_dot: Mat,
+    /// Its time derivative (in `q`, `q̇`): equal alternatives, the cheapest is emitted.
+    pub jacobian_dot: Vec<Mat>,
     /// `B(q)`, N×N symmetric: equal alternatives, the cheapest is emitted.
     pub mass_matrix: Vec<Mat>,
     /// `Ḃ(q, q̇)`, N×N symmetric: equal alternatives (emission keeps the
