@@ -13,6 +13,9 @@ use symdyn_model::JointKind;
 
 use crate::plot::{Figure, Panel, Series, Stroke};
 
+/// Most parameter estimates drawn one panel each.
+const MAX_PANELS: usize = 6;
+
 /// The parameters of the 1-DoF link's adaptive controller, in the order of
 /// `ONE_LINK_PARAMETERS`: name, symbol, unit.
 const ONE_LINK: [(&str, &str, &str); 3] = [
@@ -261,36 +264,57 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
         // The 1-DoF adaptive scenarios estimate π = (I, F, G) of the link,
         // whose true values the control crate publishes.
         let one_link = log.q.width() == 1 && log.estimates.width() == ONE_LINK.len();
-        let panels = (0..log.estimates.width())
-            .map(|j| {
-                let mut series = Vec::new();
-                let (quantity, unit, label) = if one_link {
-                    let (name, symbol, unit) = ONE_LINK[j];
-                    series.push(Series {
-                        label: format!("{symbol} true"),
-                        values: vec![ONE_LINK_PARAMETERS[j]; log.len()],
-                        stroke: Stroke::Dashed,
-                        colour: j,
-                    });
-                    (
-                        format!("{symbol}, {name}"),
-                        unit,
-                        format!("{symbol} estimate"),
-                    )
-                } else {
-                    (
-                        format!("parameter {}", j + 1),
-                        "SI",
-                        format!("estimate {}", j + 1),
-                    )
-                };
-                push(&mut series, &log.estimates, j, label, Stroke::Solid, j);
-                panel(quantity, unit, series)
-            })
-            .collect();
+        let width = log.estimates.width();
+        let panels = if !one_link && width > MAX_PANELS {
+            // Too many for a panel each: one panel with every estimate.
+            let mut series = Vec::new();
+            for j in 0..width {
+                push(
+                    &mut series,
+                    &log.estimates,
+                    j,
+                    format!("estimate {}", j + 1),
+                    Stroke::Solid,
+                    j,
+                );
+            }
+            vec![panel("parameter estimates".into(), "SI", series)]
+        } else {
+            (0..width)
+                .map(|j| {
+                    let mut series = Vec::new();
+                    let (quantity, unit, label) = if one_link {
+                        let (name, symbol, unit) = ONE_LINK[j];
+                        series.push(Series {
+                            label: format!("{symbol} true"),
+                            values: vec![ONE_LINK_PARAMETERS[j]; log.len()],
+                            stroke: Stroke::Dashed,
+                            colour: j,
+                        });
+                        (
+                            format!("{symbol}, {name}"),
+                            unit,
+                            format!("{symbol} estimate"),
+                        )
+                    } else {
+                        (
+                            format!("parameter {}", j + 1),
+                            "SI",
+                            format!("estimate {}", j + 1),
+                        )
+                    };
+                    push(&mut series, &log.estimates, j, label, Stroke::Solid, j);
+                    panel(quantity, unit, series)
+                })
+                .collect()
+        };
         out.push(named(
             "estimates",
-            "the adaptive controller's parameter estimates (dashed: the true values)",
+            if one_link {
+                "the adaptive controller's parameter estimates (dashed: the true values)"
+            } else {
+                "the adaptive controller's parameter estimates"
+            },
             title,
             "parameter estimates",
             log,
@@ -456,5 +480,15 @@ mod tests {
             [ONE_LINK_PARAMETERS[0]; 2]
         );
         assert!(estimates.has_reference);
+        // Thirty estimates of an arm share one panel.
+        log.q = series(3, &[vec![0.0; 3], vec![0.1; 3]]);
+        log.estimates = series(30, &[vec![1.0; 30], vec![2.0; 30]]);
+        let figs = figures("x", &log, &[JointKind::Revolute; 3]);
+        let estimates = figs
+            .iter()
+            .find(|f| f.key == "estimates")
+            .expect("estimates figure");
+        assert_eq!(estimates.figure.panels.len(), 1);
+        assert_eq!(estimates.figure.panels[0].series.len(), 30);
     }
 }
