@@ -1,16 +1,53 @@
-//! Numeric RNE and CRBA of the study's 3-DoF arm and the 6-DoF Puma 560.
+//! The numeric reference model's hot paths (the baseline the generated code
+//! is compared against) on the study's 3-DoF arm, the Puma 560 and the Panda.
 
+use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::SVector;
+use rustix::time::{ClockId, clock_gettime};
 use std::hint::black_box;
+use std::time::Duration;
 use symdyn_model::{NumericModel, RobotModel, Spec, toml_spec};
 
-fn puma() -> Spec {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/puma560.toml");
+/// The calling thread's CPU time (`CLOCK_THREAD_CPUTIME_ID`, the clock the
+/// Pinocchio harness reports), so that figures stay comparable on a loaded
+/// machine.
+struct ThreadCpuTime;
+
+fn thread_cpu_time() -> Duration {
+    let t = clock_gettime(ClockId::ThreadCPUTime);
+    Duration::new(t.tv_sec as u64, t.tv_nsec as u32)
+}
+
+impl Measurement for ThreadCpuTime {
+    type Intermediate = Duration;
+    type Value = Duration;
+    fn start(&self) -> Duration {
+        thread_cpu_time()
+    }
+    fn end(&self, start: Duration) -> Duration {
+        thread_cpu_time().saturating_sub(start)
+    }
+    fn add(&self, a: &Duration, b: &Duration) -> Duration {
+        *a + *b
+    }
+    fn zero(&self) -> Duration {
+        Duration::ZERO
+    }
+    fn to_f64(&self, value: &Duration) -> f64 {
+        value.as_nanos() as f64
+    }
+    fn formatter(&self) -> &dyn ValueFormatter {
+        WallTime.formatter()
+    }
+}
+
+fn robot(file: &str) -> Spec {
+    let path = format!("{}/../robots/{file}.toml", env!("CARGO_MANIFEST_DIR"));
     toml_spec::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 
-fn bench<const N: usize>(c: &mut Criterion, name: &str, spec: &Spec) {
+fn bench<const N: usize>(c: &mut Criterion<ThreadCpuTime>, name: &str, spec: &Spec) {
     let model = NumericModel::<N>::new(spec).unwrap();
     let q = SVector::<f64, N>::from_fn(|i, _| 0.3 + 0.1 * i as f64);
     let qd = SVector::<f64, N>::from_fn(|i, _| 0.5 - 0.2 * i as f64);
@@ -21,12 +58,32 @@ fn bench<const N: usize>(c: &mut Criterion, name: &str, spec: &Spec) {
     c.bench_function(&format!("crba {name}"), |b| {
         b.iter(|| model.mass_matrix(black_box(&q)))
     });
+    c.bench_function(&format!("gravity {name}"), |b| {
+        b.iter(|| model.gravity(black_box(&q)))
+    });
+    c.bench_function(&format!("coriolis {name}"), |b| {
+        b.iter(|| model.coriolis(black_box(&q), black_box(&qd)))
+    });
+    c.bench_function(&format!("fkine {name}"), |b| {
+        b.iter(|| model.fkine(black_box(&q)))
+    });
+    c.bench_function(&format!("jacobian {name}"), |b| {
+        b.iter(|| model.jacobian(black_box(&q)))
+    });
+    c.bench_function(&format!("jacobian_dot {name}"), |b| {
+        b.iter(|| model.jacobian_dot(black_box(&q), black_box(&qd)))
+    });
 }
 
-fn numeric(c: &mut Criterion) {
-    bench::<3>(c, "rpr (3 DoF)", &Spec::study_rpr());
-    bench::<6>(c, "puma560 (6 DoF)", &puma());
+fn numeric(c: &mut Criterion<ThreadCpuTime>) {
+    bench::<3>(c, "rpr", &Spec::study_rpr());
+    bench::<6>(c, "puma560", &robot("puma560"));
+    bench::<7>(c, "panda", &robot("panda"));
 }
 
-criterion_group!(benches, numeric);
+criterion_group! {
+    name = benches;
+    config = Criterion::default().with_measurement(ThreadCpuTime);
+    targets = numeric
+}
 criterion_main!(benches);

@@ -43,6 +43,7 @@ pub enum Rotation<S: Scalar> {
 
 impl<S: Scalar> Rotation<S> {
     /// The identity, as an axial rotation by zero.
+    #[inline]
     pub fn identity() -> Self {
         Rotation::Axial {
             axis: Axis::Z,
@@ -52,6 +53,7 @@ impl<S: Scalar> Rotation<S> {
     }
 
     /// `R v`.
+    #[inline]
     pub fn apply(&self, v: &Vector3<S>) -> Vector3<S> {
         let (x, y, z) = (v.x, v.y, v.z);
         match *self {
@@ -69,6 +71,7 @@ impl<S: Scalar> Rotation<S> {
     }
 
     /// `Rᵀ v`: a vector of the outer frame expressed in the rotated frame.
+    #[inline]
     pub fn apply_transpose(&self, v: &Vector3<S>) -> Vector3<S> {
         let (x, y, z) = (v.x, v.y, v.z);
         match *self {
@@ -85,25 +88,16 @@ impl<S: Scalar> Rotation<S> {
         }
     }
 
-    /// `M R`, column operations only for an axial rotation.
+    /// `M R`, column operations only for an axial rotation: columns `i, j`
+    /// (the plane of the rotation) become `c mᵢ + s mⱼ` and `c mⱼ − s mᵢ`.
+    #[inline]
     pub fn right_multiply(&self, m: &Matrix3<S>) -> Matrix3<S> {
         match *self {
-            Rotation::Axial {
-                axis,
-                sin: s,
-                cos: c,
-            } => {
-                let (i, j) = match axis {
-                    Axis::X => (1, 2),
-                    Axis::Y => (2, 0),
-                    Axis::Z => (0, 1),
-                };
-                let (ci, cj) = (m.column(i).into_owned(), m.column(j).into_owned());
-                let mut out = *m;
-                out.set_column(i, &(ci * c + cj * s));
-                out.set_column(j, &(cj * c - ci * s));
-                out
-            }
+            Rotation::Axial { axis, sin, cos } => match axis {
+                Axis::X => rotate_columns::<S, 1, 2>(m, sin, cos),
+                Axis::Y => rotate_columns::<S, 2, 0>(m, sin, cos),
+                Axis::Z => rotate_columns::<S, 0, 1>(m, sin, cos),
+            },
             Rotation::Matrix(r) => m * r,
         }
     }
@@ -112,6 +106,23 @@ impl<S: Scalar> Rotation<S> {
     pub fn matrix(&self) -> Matrix3<S> {
         self.right_multiply(&Matrix3::identity())
     }
+}
+
+/// `M R` for the rotation by `(s, c)` in the plane of axes `I, J` (constant
+/// indices, so the numeric build is straight-line code).
+#[inline]
+fn rotate_columns<S: Scalar, const I: usize, const J: usize>(
+    m: &Matrix3<S>,
+    s: S,
+    c: S,
+) -> Matrix3<S> {
+    let mut out = *m;
+    for r in 0..3 {
+        let (mi, mj) = (m[(r, I)], m[(r, J)]);
+        out[(r, I)] = mi * c + mj * s;
+        out[(r, J)] = mj * c - mi * s;
+    }
+    out
 }
 
 /// A fixed rigid placement from a source frame to a destination frame:
@@ -131,6 +142,7 @@ pub struct Placement<S: Scalar> {
 
 impl<S: Scalar> Placement<S> {
     /// No rotation, no offset.
+    #[inline]
     pub fn identity() -> Self {
         Placement {
             rotations: [Rotation::identity(); 3],
@@ -148,6 +160,7 @@ impl<S: Scalar> Placement<S> {
     }
 
     /// `Rᵀ v`: a source-frame vector in destination axes.
+    #[inline]
     pub fn to_destination(&self, v: &Vector3<S>) -> Vector3<S> {
         self.rotations[..self.count]
             .iter()
@@ -155,6 +168,7 @@ impl<S: Scalar> Placement<S> {
     }
 
     /// `R v`: a destination-frame vector in source axes.
+    #[inline]
     pub fn to_source(&self, v: &Vector3<S>) -> Vector3<S> {
         self.rotations[..self.count]
             .iter()
@@ -163,6 +177,7 @@ impl<S: Scalar> Placement<S> {
     }
 
     /// The world pose of the destination frame given the source's.
+    #[inline]
     pub fn advance(&self, pose: &Pose<S>) -> Pose<S> {
         let rotation = self.rotations[..self.count]
             .iter()
@@ -185,6 +200,7 @@ pub struct Pose<S: Scalar> {
 
 impl<S: Scalar> Pose<S> {
     /// The identity pose.
+    #[inline]
     pub fn identity() -> Self {
         Pose {
             rotation: Matrix3::identity(),
@@ -201,6 +217,7 @@ impl<S: Scalar> Pose<S> {
     }
 
     /// `self · other`.
+    #[inline]
     pub fn compose(&self, other: &Pose<S>) -> Pose<S> {
         Pose {
             rotation: self.rotation * other.rotation,
@@ -246,6 +263,7 @@ impl<S: Scalar> JointAxis<S> {
     }
 
     /// The unit vector `u`.
+    #[inline]
     pub fn unit(&self) -> Vector3<S> {
         match *self {
             JointAxis::Principal { axis, negative } => {
@@ -260,6 +278,7 @@ impl<S: Scalar> JointAxis<S> {
 
     /// The rotation by the angle with sine `s` and cosine `c` about `u`
     /// (Rodrigues: `R = c I + s [u]× + (1 − c) u uᵀ`).
+    #[inline]
     pub fn rotation(&self, s: S, c: S) -> Rotation<S> {
         match *self {
             JointAxis::Principal { axis, negative } => Rotation::Axial {
@@ -496,6 +515,7 @@ impl<S: Scalar, const N: usize> Chain<S, N> {
 
     /// The joint-variable contribution to the joint's motion: `(sin, cos)`
     /// of `q + offset` for a revolute joint.
+    #[inline]
     pub(crate) fn joint_angle(&self, i: usize, q: S) -> (S, S) {
         (q + self.joints[i].offset).sin_cos()
     }

@@ -13,6 +13,7 @@ use crate::spec::JointKind;
 /// relative to the origin. Built once per link from the six products
 /// `ω_j ω_k`, it serves the link offset, the centre of mass and the first
 /// moment alike.
+#[inline]
 fn offset_acceleration<S: Scalar>(omega: &Vector3<S>, omega_dot: &Vector3<S>) -> Matrix3<S> {
     let (x, y, z) = (omega.x, omega.y, omega.z);
     let (xx, yy, zz, xy, xz, yz) = (x * x, y * y, z * z, x * y, x * z, y * z);
