@@ -12,6 +12,7 @@
 #![warn(missing_docs)]
 
 pub mod chain;
+pub mod coriolis;
 pub mod crba;
 pub mod energy;
 pub mod error;

@@ -7,7 +7,7 @@ use crate::error::ModelError;
 use crate::kinematics::{Kinematics, forward_kinematics};
 use crate::robot_model::{RegressorModel, RobotModel};
 use crate::spec::Spec;
-use crate::{crba, energy, jacobian, rne};
+use crate::{coriolis, crba, energy, jacobian, rne};
 
 /// An `N`-joint robot evaluated numerically. Built once from a [`Spec`]
 /// (validated); every method is fixed-size and allocation-free.
@@ -81,20 +81,9 @@ impl<const N: usize> RobotModel<N> for NumericModel<N> {
         crba::mass_matrix(&self.chain, q)
     }
 
-    /// Column `j` is the symmetric bilinear form of the velocity terms,
-    /// `C e_j = ½ (R(q̇ + e_j) − R(q̇) − R(e_j))` with `R(v) = RNE(q, v, 0)`
-    /// without gravity; its coefficients are the Christoffel symbols.
+    /// One pass over world-frame composites ([`coriolis::coriolis_matrix`]).
     fn coriolis(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-        let zero = SVector::<f64, N>::zeros();
-        let velocity_terms = |v: &SVector<f64, N>| rne::rne(&self.chain, q, v, &zero, false);
-        let r_qd = velocity_terms(qd);
-        let mut c = SMatrix::<f64, N, N>::zeros();
-        for j in 0..N {
-            let e_j = SVector::<f64, N>::from_fn(|i, _| if i == j { 1.0 } else { 0.0 });
-            let column = (velocity_terms(&(qd + e_j)) - r_qd - velocity_terms(&e_j)) * 0.5;
-            c.set_column(j, &column);
-        }
-        c
+        coriolis::coriolis_matrix(&self.chain, q, qd)
     }
 
     fn coriolis_torque(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> SVector<f64, N> {

@@ -36,6 +36,22 @@ where
         let qdd: SVector<f64, N> = random_vector(&mut rng, 3.0);
         let b = model.mass_matrix(&q);
         let c = model.coriolis(&q, &qd);
+        // Independently: column j of the Christoffel C is the symmetric
+        // bilinear form of the RNE's velocity terms R(v) = RNE(q, v, 0),
+        // C e_j = ½ (R(q̇ + e_j) − R(q̇) − R(e_j)).
+        let velocity_terms = |v: &SVector<f64, N>| {
+            symdyn_model::rne::rne(model.chain(), &q, v, &SVector::zeros(), false)
+        };
+        for j in 0..N {
+            let e_j = SVector::<f64, N>::from_fn(|i, _| if i == j { 1.0 } else { 0.0 });
+            let column =
+                (velocity_terms(&(qd + e_j)) - velocity_terms(&qd) - velocity_terms(&e_j)) * 0.5;
+            assert!(
+                max_abs(&(c.column(j) - column)) < 1e-9 * (1.0 + max_abs(&column)),
+                "{}: C column {j} ≠ the RNE's bilinear velocity form",
+                spec.name
+            );
+        }
         let g = model.gravity(&q);
         let tau = model.inverse_dynamics(&q, &qd, &qdd);
         let scale = 1.0 + tau.abs().max();
