@@ -323,7 +323,7 @@ fn scenarios_section(doc: &mut Document, spec: &Spec, out: &Path) -> Result<Vec<
         ));
         return Ok(Vec::new());
     }
-    doc.paragraph("Each scenario is simulated by `symdyn_control` with the numeric model as the plant (and, unless the scenario perturbs it, as the controller's model), sampled like a real controller: zero-order hold at the control rate, the plant integrated in between. In the plots, desired signals are dashed and actual ones solid. The check is the physical claim of the study the scenario must reproduce (ERRATA, \"What the control studies must show\"), measured on the log against a prediction computed from the set-up.");
+    doc.paragraph("Each scenario is simulated by `symdyn_control` with the numeric model as the plant and the generated code (`symdyn_robots::Rpr`) as the controller's model (perturbed where the scenario says so), so every scenario also checks the generated model against an independent plant; sampled like a real controller: zero-order hold at the control rate, the plant integrated in between. In the plots, desired signals are dashed and actual ones solid. The check is the physical claim of the study the scenario must reproduce (ERRATA, \"What the control studies must show\"), measured on the log against a prediction computed from the set-up.");
     let progress = progress_bar(entries.len());
     let results = run_in_parallel(entries, out, &progress);
     progress.finish_and_clear();
