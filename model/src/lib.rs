@@ -4,16 +4,19 @@
 //! [`urdf`], or the derive macro) produces a [`Spec`]; [`Spec::validate`]
 //! checks it; a [`Chain`] (fixed placements and joint axes) is built from it
 //! over a [`Scalar`] (`f64` or `symdyn_expr::Expr`); the generic algorithms
-//! ([`kinematics`], [`jacobian`], [`rne`], [`crba`], [`energy`]) run on the
-//! chain. [`NumericModel`] is the `f64` reference behind the [`RobotModel`]
-//! trait; [`symbolic::derive`] is the `Expr` run for code generation.
+//! ([`kinematics`], [`jacobian`], [`rne`], [`crba`], [`aba`], [`energy`]) run
+//! on the chain, on `f64`, on `Expr` or on [`Dual`] numbers (exact
+//! derivatives). [`NumericModel`] is the `f64` reference behind the
+//! [`RobotModel`] trait; [`symbolic::derive`] is the `Expr` run for code generation.
 
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod aba;
 pub mod chain;
 pub mod coriolis;
 pub mod crba;
+pub mod dual;
 pub mod energy;
 pub mod error;
 pub mod euler;
@@ -32,6 +35,7 @@ pub mod urdf;
 pub mod validate;
 
 pub use chain::{Chain, PARAMS_PER_LINK, Pose};
+pub use dual::Dual;
 pub use error::ModelError;
 pub use numeric::NumericModel;
 pub use robot_model::{RegressorModel, RobotModel, solve_spd};

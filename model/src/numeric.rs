@@ -3,17 +3,20 @@
 use nalgebra::{Matrix4, SMatrix, SVector};
 
 use crate::chain::{Chain, ChainLink, PARAMS_PER_LINK};
+use crate::dual::Dual;
 use crate::error::ModelError;
 use crate::kinematics::{Kinematics, forward_kinematics};
 use crate::robot_model::{RegressorModel, RobotModel};
 use crate::spec::Spec;
-use crate::{coriolis, crba, energy, jacobian, rne};
+use crate::{aba, coriolis, crba, energy, jacobian, rne};
 
 /// An `N`-joint robot evaluated numerically. Built once from a [`Spec`]
 /// (validated); every method is fixed-size and allocation-free.
 #[derive(Clone, Debug)]
 pub struct NumericModel<const N: usize> {
     chain: Chain<f64, N>,
+    /// The same chain over dual numbers with `N` directions, for the derivatives.
+    dual: Chain<Dual<N>, N>,
     spec: Spec,
 }
 
@@ -24,6 +27,7 @@ impl<const N: usize> NumericModel<N> {
         spec.validate()?;
         Ok(NumericModel {
             chain: Chain::from_spec(spec)?,
+            dual: Chain::from_spec(spec)?,
             spec: spec.clone(),
         })
     }
@@ -61,6 +65,71 @@ impl<const N: usize> NumericModel<N> {
         qdd: &SVector<f64, N>,
     ) -> SVector<f64, N> {
         rne::rne(&self.chain, q, qd, qdd, true)
+    }
+
+    /// `q̈ = ABA(q, q̇, τ)` with gravity, the inverse of [`Self::rne`]
+    /// (no friction; [`RobotModel::forward_dynamics`] subtracts it first).
+    /// Not a factorisation: for a `B` that is not positive definite the
+    /// result is not finite or meaningless, which the trait method reports.
+    pub fn aba(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        tau: &SVector<f64, N>,
+    ) -> SVector<f64, N> {
+        aba::aba(&self.chain, q, qd, tau).qdd
+    }
+
+    /// `B(q)⁻¹`, by the composite-rigid-body algorithm and a Cholesky
+    /// factorisation. `B` of a validated spec is positive definite at every
+    /// finite `q`; where it is not (a non-finite `q`) every entry is NaN.
+    pub fn mass_matrix_inverse(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
+        match crba::mass_matrix(&self.chain, q).cholesky() {
+            Some(chol) => chol.inverse(),
+            None => SMatrix::from_element(f64::NAN),
+        }
+    }
+
+    /// `(∂τ/∂q, ∂τ/∂q̇)` of [`RobotModel::inverse_dynamics`] at `(q, q̇, q̈)`
+    /// (`∂τ/∂q̈` is `B`), exact: the RNE run on dual numbers seeded with the
+    /// `N` joint positions, then the `N` velocities. Friction contributes
+    /// its viscous term to `∂τ/∂q̇`; its Coulomb term is constant away from
+    /// `q̇_i = 0`, where it jumps, and is taken as constant there too.
+    pub fn inverse_dynamics_derivatives(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        qdd: &SVector<f64, N>,
+    ) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
+        let seeded =
+            |x: &SVector<f64, N>| SVector::<Dual<N>, N>::from_fn(|i, _| Dual::variable(x[i], i));
+        let constant = |x: &SVector<f64, N>| x.map(Dual::constant);
+        let by_q = rne::rne(&self.dual, &seeded(q), &constant(qd), &constant(qdd), true);
+        let by_qd = rne::rne(&self.dual, &constant(q), &seeded(qd), &constant(qdd), true);
+        let d_q = SMatrix::from_fn(|i, j| by_q[i].eps[j]);
+        let mut d_qd = SMatrix::from_fn(|i, j| by_qd[i].eps[j]);
+        for (i, drive) in self.chain.drives.iter().enumerate() {
+            d_qd[(i, i)] += drive.viscous;
+        }
+        (d_q, d_qd)
+    }
+
+    /// `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ)` of [`RobotModel::forward_dynamics`] at
+    /// `(q, q̇, τ)`. Differentiating `ID(q, q̇, FD(q, q̇, τ)) = τ` gives
+    /// `∂q̈/∂x = −B⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)` and `∂q̈/∂τ = B⁻¹`
+    /// (Carpentier & Mansard, RSS 2018, §III-B). Friction as in
+    /// [`Self::inverse_dynamics_derivatives`]; NaN where `B` is not positive
+    /// definite (see [`Self::mass_matrix_inverse`]).
+    pub fn forward_dynamics_derivatives(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        tau: &SVector<f64, N>,
+    ) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
+        let qdd = self.aba(q, qd, &(tau - self.friction(qd)));
+        let (d_q, d_qd) = self.inverse_dynamics_derivatives(q, qd, &qdd);
+        let b_inv = self.mass_matrix_inverse(q);
+        (-(b_inv * d_q), -(b_inv * d_qd), b_inv)
     }
 }
 
@@ -116,6 +185,32 @@ impl<const N: usize> RobotModel<N> for NumericModel<N> {
         qdd: &SVector<f64, N>,
     ) -> SVector<f64, N> {
         self.rne(q, qd, qdd) + self.friction(qd)
+    }
+
+    /// By the articulated-body algorithm ([`aba::aba`]) on `τ − τ_f(q̇)`;
+    /// `Err` when an articulated pivot is not positive, i.e. when `B(q)` is
+    /// not positive definite.
+    fn forward_dynamics(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        tau: &SVector<f64, N>,
+    ) -> Result<SVector<f64, N>, ModelError> {
+        let fd = aba::aba(&self.chain, q, qd, &(tau - self.friction(qd)));
+        // The pivots are computed tip to base: the tip-most bad one is the cause.
+        match fd
+            .pivots
+            .iter()
+            .rposition(|d| d.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater))
+        {
+            None => Ok(fd.qdd),
+            Some(i) => Err(ModelError::Singular(format!(
+                "the inertia matrix is not positive definite at q = {:?}: the articulated pivot of joint {} is {}",
+                q.as_slice(),
+                i + 1,
+                fd.pivots[i]
+            ))),
+        }
     }
 
     fn kinetic_energy(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> f64 {
