@@ -1,6 +1,6 @@
 //! No controller allocates in `step`: a counting global allocator sees zero
-//! allocations across many steps of each of the nine controllers on the
-//! study's arm (and the adaptive one on the 1-DoF link and, through the
+//! allocations across many steps of each of the nine controllers and the
+//! LQR on the study's arm (and the adaptive one on the 1-DoF link and, through the
 //! polarized rigid-body regressor, on the arm).
 //!
 //! The `unsafe` is confined to this test helper: `GlobalAlloc` is an unsafe
@@ -12,8 +12,8 @@ use std::cell::Cell;
 use std::f64::consts::PI;
 use symdyn_control::controllers::{
     Adaptive, Admittance, Compliance, Controller, ForceControl, ForceLaw, GravityCompensation,
-    InverseDynamics, JointPd, Measurement, OneLinkRegressor, OpSpaceInverseDynamics, OpSpacePd,
-    ParallelForcePosition, PolarizedRegressor,
+    InverseDynamics, JointPd, Lqr, LqrWeights, Measurement, OneLinkRegressor,
+    OpSpaceInverseDynamics, OpSpacePd, ParallelForcePosition, PolarizedRegressor,
 };
 use symdyn_control::trajectory::{OperationalFromJoint, PointToPoint, Sinusoid};
 use symdyn_model::{NumericModel, Spec};
@@ -204,6 +204,16 @@ fn no_controller_allocates_in_step() {
     counts.push((
         "adaptive (1-DoF link)",
         count(&mut adaptive_link, Vector1::new(0.1)),
+    ));
+
+    let weights = LqrWeights {
+        position: SVector::repeat(1e4),
+        velocity: SVector::repeat(10.0),
+        torque: SVector::repeat(1.0),
+    };
+    counts.push((
+        "LQR",
+        count(&mut Lqr::design(&m, q0, &weights, 1e-3).unwrap(), q0),
     ));
 
     // The counter itself works: a Vec allocates.

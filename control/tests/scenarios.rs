@@ -64,4 +64,5 @@ scenario_tests! {
     force_control_p => "force-control-p",
     parallel_force_position_pi => "parallel-force-position-pi",
     parallel_force_position_p => "parallel-force-position-p",
+    lqr_impulse => "lqr-impulse",
 }

@@ -19,6 +19,7 @@
 mod adaptive;
 mod interaction;
 mod joint;
+mod lqr;
 mod operational;
 
 use nalgebra::{DMatrix, DVector, SMatrix, SVector};
@@ -237,7 +238,7 @@ pub fn find(name: &str) -> Option<&'static Scenario> {
     SCENARIOS.iter().find(|s| s.name == name)
 }
 
-static SCENARIOS: [Scenario; 20] = [
+static SCENARIOS: [Scenario; 21] = [
     joint::PD_GRAVITY,
     joint::PD_NO_GRAVITY,
     joint::PD_DESIRED_GRAVITY,
@@ -258,6 +259,7 @@ static SCENARIOS: [Scenario; 20] = [
     interaction::FORCE_P,
     interaction::PARALLEL_PI,
     interaction::PARALLEL_P,
+    lqr::IMPULSE,
 ];
 
 // ---- shared set-up -------------------------------------------------------
