@@ -9,7 +9,7 @@ use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use crate::chain::Chain;
 use crate::kinematics::forward_kinematics;
 use crate::scalar::Scalar;
-use crate::spec::JointKind;
+use crate::crba::shifted_inertia;
 
 /// A spatial motion `(ω, v)`, `v` the velocity of the point at the world origin.
 type Motion<S> = (Vector3<S>, Vector3<S>);
@@ -57,13 +57,7 @@ pub fn coriolis_matrix<S: Scalar, const N: usize>(
 ) -> SMatrix<S, N, N> {
     let kin = forward_kinematics(chain, q);
     let zero = Vector3::<S>::zeros();
-    let axes: [Motion<S>; N] = std::array::from_fn(|j| {
-        let z = kin.joint_axes[j];
-        match chain.joints[j].kind {
-            JointKind::Revolute => (z, kin.joint_origins[j].cross(&z)),
-            JointKind::Prismatic => (zero, z),
-        }
-    });
+    let axes: [Motion<S>; N] = kin.motion_axes(chain);
     let mut velocity = [(zero, zero); N];
     let mut v_body = (zero, zero);
     for j in 0..N {
@@ -91,16 +85,8 @@ pub fn coriolis_matrix<S: Scalar, const N: usize>(
         let p = pose.translation;
         let h_p = pose.rotation * link.first_moment;
         let i_p = pose.rotation * link.inertia * pose.rotation.transpose();
-        // About the world origin: h = m p + h_p, I = I_p + (2 h_pᵀp + m pᵀp) 1 − p hᵀ − h_p pᵀ.
-        let h = h_p + p * link.mass;
-        let mut i = i_p;
-        let diagonal = h_p.dot(&p) * two + p.dot(&p) * link.mass;
-        for r in 0..3 {
-            for col in 0..3 {
-                i[(r, col)] -= p[r] * h[col] + h_p[r] * p[col];
-            }
-            i[(r, r)] += diagonal;
-        }
+        // About the world origin, by the parallel-axis theorem.
+        let (h, i) = shifted_inertia(link.mass, &h_p, &i_p, &p);
         let body = WorldInertia { m: link.mass, h, i };
         let (omega, v) = velocity[k];
         let (n_k, f_k) = body.act(&velocity[k]);

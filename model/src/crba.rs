@@ -7,7 +7,6 @@ use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use crate::chain::Chain;
 use crate::kinematics::forward_kinematics;
 use crate::scalar::Scalar;
-use crate::spec::JointKind;
 
 /// `B(q)`: `B_ij = S_iᵀ I^c_{max(i,j)} S_j` plus the armature on the diagonal.
 ///
@@ -23,13 +22,7 @@ pub fn mass_matrix<S: Scalar, const N: usize>(
 ) -> SMatrix<S, N, N> {
     let kin = forward_kinematics(chain, q);
     let zero = Vector3::<S>::zeros();
-    let motion: [(Vector3<S>, Vector3<S>); N] = std::array::from_fn(|i| {
-        let z = kin.joint_axes[i];
-        match chain.joints[i].kind {
-            JointKind::Revolute => (z, kin.joint_origins[i].cross(&z)),
-            JointKind::Prismatic => (zero, z),
-        }
-    });
+    let motion = kin.motion_axes(chain);
     let mut b = SMatrix::<S, N, N>::zeros();
     let mut mass = S::zero();
     let mut h_o = zero;
@@ -64,7 +57,7 @@ pub fn mass_matrix<S: Scalar, const N: usize>(
 /// (`[a]×[b]× = b aᵀ − aᵀb 1`, so no 3×3 products):
 /// `h' = h + m p`, `I' = I + (2 hᵀp + m pᵀp) 1 − p (h + m p)ᵀ − h pᵀ`.
 #[inline]
-fn shifted_inertia<S: Scalar>(
+pub(crate) fn shifted_inertia<S: Scalar>(
     m: S,
     h: &Vector3<S>,
     i: &Matrix3<S>,

@@ -64,6 +64,18 @@ pub fn end_effector<S: Scalar, const N: usize>(chain: &Chain<S, N>, q: &SVector<
 }
 
 impl<S: Scalar, const N: usize> Kinematics<S, N> {
+    /// Every joint's spatial motion axis about the world origin, `(ω, v)`:
+    /// `(z_i, p_i × z_i)` (revolute) or `(0, z_i)` (prismatic) (Featherstone §4.4).
+    pub fn motion_axes(&self, chain: &Chain<S, N>) -> [(Vector3<S>, Vector3<S>); N] {
+        std::array::from_fn(|i| {
+            let z = self.joint_axes[i];
+            match chain.joints[i].kind {
+                JointKind::Revolute => (z, self.joint_origins[i].cross(&z)),
+                JointKind::Prismatic => (Vector3::zeros(), z),
+            }
+        })
+    }
+
     /// World position of link `i`'s centre of mass, `p_i + R_i h / m`; a
     /// massless link's centre is taken at its frame origin.
     pub fn com(&self, chain: &Chain<S, N>, i: usize) -> Vector3<S> {
