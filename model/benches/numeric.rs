@@ -7,7 +7,7 @@ use nalgebra::SVector;
 use rustix::time::{ClockId, clock_gettime};
 use std::hint::black_box;
 use std::time::Duration;
-use symdyn_model::{NumericModel, RobotModel, Spec, toml_spec};
+use symdyn_model::{Chain, Dual, NumericModel, RobotModel, Spec, rne, toml_spec};
 
 /// The calling thread's CPU time (`CLOCK_THREAD_CPUTIME_ID`, the clock the
 /// Pinocchio harness reports), so that figures stay comparable on a loaded
@@ -73,6 +73,52 @@ fn bench<const N: usize>(c: &mut Criterion<ThreadCpuTime>, name: &str, spec: &Sp
     c.bench_function(&format!("jacobian_dot {name}"), |b| {
         b.iter(|| model.jacobian_dot(black_box(&q), black_box(&qd)))
     });
+    let tau = model.rne(&q, &qd, &qdd);
+    c.bench_function(&format!("aba {name}"), |b| {
+        b.iter(|| model.aba(black_box(&q), black_box(&qd), black_box(&tau)))
+    });
+    c.bench_function(&format!("mass_matrix_inverse {name}"), |b| {
+        b.iter(|| model.mass_matrix_inverse(black_box(&q)))
+    });
+    c.bench_function(&format!("inverse_dynamics_derivatives {name}"), |b| {
+        b.iter(|| {
+            model.inverse_dynamics_derivatives(black_box(&q), black_box(&qd), black_box(&qdd))
+        })
+    });
+    c.bench_function(&format!("forward_dynamics_derivatives {name}"), |b| {
+        b.iter(|| {
+            model.forward_dynamics_derivatives(black_box(&q), black_box(&qd), black_box(&tau))
+        })
+    });
+    // The alternative to N directions per pass: 2N passes of a one-direction dual.
+    let dual1 = Chain::<Dual<1>, N>::from_spec(spec).unwrap();
+    c.bench_function(
+        &format!("rne derivatives by 2N one-direction passes {name}"),
+        |b| {
+            b.iter(|| {
+                let (q, qd, qdd) = (black_box(&q), black_box(&qd), black_box(&qdd));
+                let mut out = [[[0.0; N]; N]; 2];
+                for (w, seeded) in out.iter_mut().enumerate() {
+                    for j in 0..N {
+                        let lift = |x: &SVector<f64, N>, k: usize| {
+                            SVector::<Dual<1>, N>::from_fn(|i, _| {
+                                if k == w && i == j {
+                                    Dual::variable(x[i], 0)
+                                } else {
+                                    Dual::constant(x[i])
+                                }
+                            })
+                        };
+                        let tau = rne::rne(&dual1, &lift(q, 0), &lift(qd, 1), &lift(qdd, 2), true);
+                        for (c, t) in seeded[j].iter_mut().zip(tau.iter()) {
+                            *c = t.eps[0];
+                        }
+                    }
+                }
+                out
+            })
+        },
+    );
 }
 
 fn numeric(c: &mut Criterion<ThreadCpuTime>) {
