@@ -87,6 +87,65 @@ macro_rules! __impl_traits {
             fn potential_energy(&self, q: &$crate::nalgebra::SVector<f64, $n>) -> f64 {
                 <$ty>::potential_energy(q)
             }
+            #[inline]
+            fn coriolis_torque(
+                &self,
+                q: &$crate::nalgebra::SVector<f64, $n>,
+                qd: &$crate::nalgebra::SVector<f64, $n>,
+            ) -> $crate::nalgebra::SVector<f64, $n> {
+                <$ty>::coriolis_torque(q, qd)
+            }
+            #[inline]
+            fn mass_matrix_inverse(
+                &self,
+                q: &$crate::nalgebra::SVector<f64, $n>,
+            ) -> $crate::nalgebra::SMatrix<f64, $n, $n> {
+                <$ty>::mass_matrix_inverse(q)
+            }
+            /// The generated LDLᵀ forward dynamics; `Err` when a pivot of
+            /// `B` vanishes (a non-finite `q̈`).
+            #[inline]
+            fn forward_dynamics(
+                &self,
+                q: &$crate::nalgebra::SVector<f64, $n>,
+                qd: &$crate::nalgebra::SVector<f64, $n>,
+                tau: &$crate::nalgebra::SVector<f64, $n>,
+            ) -> ::core::result::Result<$crate::nalgebra::SVector<f64, $n>, $crate::model::ModelError>
+            {
+                let qdd = <$ty>::forward_dynamics(q, qd, tau);
+                if qdd.iter().all(|x| x.is_finite()) {
+                    Ok(qdd)
+                } else {
+                    Err($crate::model::ModelError::Singular(::std::format!(
+                        "the inertia matrix is not positive definite at q = {q}"
+                    )))
+                }
+            }
+            #[inline]
+            fn inverse_dynamics_derivatives(
+                &self,
+                q: &$crate::nalgebra::SVector<f64, $n>,
+                qd: &$crate::nalgebra::SVector<f64, $n>,
+                qdd: &$crate::nalgebra::SVector<f64, $n>,
+            ) -> (
+                $crate::nalgebra::SMatrix<f64, $n, $n>,
+                $crate::nalgebra::SMatrix<f64, $n, $n>,
+            ) {
+                <$ty>::inverse_dynamics_derivatives(q, qd, qdd)
+            }
+            #[inline]
+            fn forward_dynamics_derivatives(
+                &self,
+                q: &$crate::nalgebra::SVector<f64, $n>,
+                qd: &$crate::nalgebra::SVector<f64, $n>,
+                tau: &$crate::nalgebra::SVector<f64, $n>,
+            ) -> (
+                $crate::nalgebra::SMatrix<f64, $n, $n>,
+                $crate::nalgebra::SMatrix<f64, $n, $n>,
+                $crate::nalgebra::SMatrix<f64, $n, $n>,
+            ) {
+                <$ty>::forward_dynamics_derivatives(q, qd, tau)
+            }
         }
     };
     ($ty:ident, $n:literal, $p:literal) => {

@@ -40,12 +40,12 @@ pub fn counts(spec: &Spec) -> Result<Counts, String> {
     };
     let upper: Vec<Expr> = (0..n)
         .flat_map(|i| (i..n).map(move |j| (i, j)))
-        .map(|(i, j)| d.mass_matrix[(i, j)])
+        .map(|(i, j)| symbolic::primary(&d.mass_matrix)[(i, j)])
         .collect();
     let counts = Counts {
         tau: count("tau", d.tau.as_slice())?,
         mass_matrix: count("B", &upper)?,
-        coriolis: count("C", d.coriolis.as_slice())?,
+        coriolis: count("C", symbolic::primary(&d.coriolis).as_slice())?,
         gravity: count("g", d.gravity.as_slice())?,
         jacobian: count("J", d.jacobian.as_slice())?,
     };

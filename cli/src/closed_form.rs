@@ -135,41 +135,6 @@ pub fn derive<const N: usize>(
     })
 }
 
-/// The unsimplified graph of the quantities `symdyn eval` shows, in the
-/// symbols `q1..qN`, `qd1..qdN`, `qdd1..qddN`.
-pub struct Graph {
-    /// `T_E^B`, 4×4.
-    pub fkine: ExprMatrix,
-    /// Geometric Jacobian, 6×N.
-    pub jacobian: ExprMatrix,
-    /// `B(q)`.
-    pub mass_matrix: ExprMatrix,
-    /// `C(q, q̇)` (Christoffel symbols).
-    pub coriolis: ExprMatrix,
-    /// `g(q)`, N×1.
-    pub gravity: ExprMatrix,
-    /// `τ(q, q̇, q̈)` of the symbolic Newton–Euler recursion, friction excluded.
-    pub inverse_dynamics: ExprMatrix,
-}
-
-/// Builds the [`Graph`] of `spec` on this thread's expression graph.
-pub fn graph<const N: usize>(spec: &Spec) -> Result<Graph, CliError> {
-    let chain = Chain::<Expr, N>::from_spec(spec).map_err(|e| CliError::Model(e.to_string()))?;
-    let symbols =
-        |prefix: &str| SVector::<Expr, N>::from_fn(|i, _| Expr::sym(&format!("{prefix}{}", i + 1)));
-    let (q, qd, qdd) = (symbols("q"), symbols("qd"), symbols("qdd"));
-    let zero = SVector::<Expr, N>::zeros();
-    let b = crba::mass_matrix(&chain, &q);
-    Ok(Graph {
-        fkine: ExprMatrix::of(&kinematics::end_effector(&chain, &q).to_homogeneous()),
-        jacobian: ExprMatrix::of(&jacobian::jacobian(&chain, &q)),
-        mass_matrix: ExprMatrix::of(&b),
-        coriolis: ExprMatrix::of(&christoffel(&b, &q, &qd)),
-        gravity: ExprMatrix::of(&rne::rne(&chain, &q, &zero, &zero, true)),
-        inverse_dynamics: ExprMatrix::of(&rne::rne(&chain, &q, &qd, &qdd, true)),
-    })
-}
-
 /// `T_i^{i-1}`: joint `i` alone, from its parent link frame to its link frame.
 fn single_joint<const N: usize>(chain: &Chain<Expr, N>, i: usize) -> Pose<Expr> {
     let one = Chain::<Expr, 1> {

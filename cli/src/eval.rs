@@ -6,11 +6,11 @@ use std::fmt::Write;
 
 use nalgebra::SVector;
 use serde::Serialize;
+use symdyn_codegen::table::Shape;
 use symdyn_expr::{Env, eval_many};
 use symdyn_model::{NumericModel, RobotModel, Spec};
 
 use crate::cli::EvalArgs;
-use crate::closed_form::{self, ExprMatrix};
 use crate::dof::with_dof;
 use crate::error::CliError;
 use crate::robots;
@@ -214,22 +214,45 @@ fn row(values: &[f64]) -> String {
         .join(" ")
 }
 
-/// The same quantities from the symbolic graph of the spec (the generic
-/// algorithms run on `Expr`, as code generation does), evaluated at the state.
+/// The same quantities from the expressions the generated code computes
+/// (`symdyn_codegen::compiled`: the derivation's cheapest form per entry),
+/// evaluated at the state.
 fn symbolic(spec: &Spec, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<Vec<Vec<f64>>, CliError> {
-    symdyn_expr::reset();
-    let graph = with_dof!(spec.dof(), N => closed_form::graph::<N>(spec)?, _ => {
-        return Err(CliError::Model(format!("{} joints are not supported", spec.dof())))
-    });
+    let compiled = symdyn_codegen::compiled(spec).map_err(|e| CliError::Model(e.to_string()))?;
+    let n = spec.dof();
     let mut env = Env::new();
     for (i, ((q, qd), qdd)) in q.iter().zip(qd).zip(qdd).enumerate() {
         env.set(&format!("q{}", i + 1), *q);
         env.set(&format!("qd{}", i + 1), *qd);
         env.set(&format!("qdd{}", i + 1), *qdd);
     }
-    let eval = |m: &ExprMatrix| {
-        eval_many(&m.entries, &env)
-            .map_err(|e| CliError::Model(format!("evaluating the symbolic model: {e}")))
+    // Row-major values of one function's matrix, from its emitted layout.
+    let values = |name: &str| -> Result<Vec<f64>, CliError> {
+        let (_, shape, exprs) = compiled
+            .iter()
+            .find(|c| c.0 == name)
+            .ok_or_else(|| CliError::Model(format!("no generated `{name}`")))?;
+        let v = eval_many(exprs, &env)
+            .map_err(|e| CliError::Model(format!("evaluating the generated `{name}`: {e}")))?;
+        let row_major = |rows: usize, cols: usize, at: &dyn Fn(usize, usize) -> f64| {
+            (0..rows)
+                .flat_map(|r| (0..cols).map(move |c| (r, c)))
+                .map(|(r, c)| at(r, c))
+                .collect::<Vec<f64>>()
+        };
+        Ok(match shape {
+            Shape::Pose => row_major(4, 4, &|r, c| match r {
+                3 => f64::from(u8::from(c == 3)),
+                _ => v[3 * c + r],
+            }),
+            Shape::Jacobian => row_major(6, n, &|r, c| v[6 * c + r]),
+            Shape::Square => row_major(n, n, &|r, c| v[n * c + r]),
+            Shape::Symmetric => row_major(n, n, &|r, c| {
+                let (i, j) = (r.min(c), r.max(c));
+                v[i * n - i * (i + 1) / 2 + j]
+            }),
+            _ => v,
+        })
     };
     // Friction is not polynomial; the generated code adds it the same way.
     let friction = spec.joints.iter().zip(qd).map(|(j, &v)| {
@@ -243,16 +266,16 @@ fn symbolic(spec: &Spec, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<Vec<Vec<f
                 0.0
             }
     });
-    let mut tau = eval(&graph.inverse_dynamics)?;
+    let mut tau = values("inverse_dynamics")?;
     for (t, f) in tau.iter_mut().zip(friction) {
         *t += f;
     }
     Ok(vec![
-        eval(&graph.fkine)?,
-        eval(&graph.jacobian)?,
-        eval(&graph.mass_matrix)?,
-        eval(&graph.coriolis)?,
-        eval(&graph.gravity)?,
+        values("fkine")?,
+        values("jacobian")?,
+        values("mass_matrix")?,
+        values("coriolis")?,
+        values("gravity")?,
         tau,
     ])
 }

@@ -137,6 +137,24 @@ impl Body {
         ops
     }
 
+    /// The name of the first `let` (or `output k`) holding a constant that
+    /// is not finite (a folded constant that overflowed `f64`): such code
+    /// cannot be emitted.
+    pub fn first_non_finite(&self) -> Option<String> {
+        for l in &self.lets {
+            let (name, value) = match l {
+                Let::Value(name, value) | Let::SinCos(name, _, value) => (name, value),
+            };
+            if !value.is_finite() {
+                return Some(name.clone());
+            }
+        }
+        self.outputs
+            .iter()
+            .position(|o| !o.is_finite())
+            .map(|k| format!("output {}", k + 1))
+    }
+
     /// The statements as tokens.
     pub fn let_tokens(&self) -> TokenStream {
         let lets = self.lets.iter().map(|l| match l {
@@ -160,8 +178,21 @@ pub fn ident(name: &str) -> Ident {
     Ident::new(name, Span::call_site())
 }
 
-/// An `f64` literal (always with a decimal point or exponent).
+/// An `f64` literal (always with a decimal point or exponent). A value
+/// that is not finite has no literal: emission checks for it first
+/// ([`Body::first_non_finite`]) and reports an error; here it becomes the
+/// `f64` constant, never a panic.
 pub fn float(x: f64) -> TokenStream {
+    if x.is_nan() {
+        return quote! { f64::NAN };
+    }
+    if x.is_infinite() {
+        return if x > 0.0 {
+            quote! { f64::INFINITY }
+        } else {
+            quote! { f64::NEG_INFINITY }
+        };
+    }
     let lit = Literal::f64_unsuffixed(x.abs());
     if x.is_sign_negative() && x != 0.0 {
         quote! { -#lit }
@@ -183,6 +214,21 @@ fn precedence(c: &Code) -> u8 {
 }
 
 impl Code {
+    /// `false` when some constant in the expression is infinite or NaN.
+    pub fn is_finite(&self) -> bool {
+        match self {
+            Code::Num(x) => x.is_finite(),
+            Code::Var(_) => true,
+            Code::Coulomb { pos, neg, .. } => pos.is_finite() && neg.is_finite(),
+            Code::Sum(ts) => ts.iter().all(|t| t.1.is_finite()),
+            Code::Product(fs) => fs.iter().all(Code::is_finite),
+            Code::Div(a, b) | Code::Atan2(a, b) => a.is_finite() && b.is_finite(),
+            Code::Neg(a) | Code::Sqrt(a) | Code::Sin(a) | Code::Cos(a) | Code::Abs(a) => {
+                a.is_finite()
+            }
+        }
+    }
+
     /// Operations to evaluate this expression once.
     pub fn op_count(&self) -> Ops {
         let one = |f: fn(&mut Ops)| {

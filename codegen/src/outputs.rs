@@ -1,7 +1,10 @@
 //! The symbolic outputs codegen emits, as plain data: every entry an `Expr`
-//! of the thread's graph in the symbols `q1..qN`, `qd1..qdN`, `qdd1..qddN`.
+//! of the thread's graph in the symbols `q1..qN`, `qd1..qdN`, `qdd1..qddN`,
+//! `tau1..tauN`. Quantities with several derivations keep each, named by
+//! the model's [`Algorithm`]; emission picks the cheapest per entry.
 
 use symdyn_expr::Expr;
+pub use symdyn_model::symbolic::Algorithm;
 
 /// A dense matrix of expressions, column-major (as nalgebra stores it).
 #[derive(Clone, Debug)]
@@ -42,6 +45,19 @@ pub struct Friction {
     pub coulomb: [f64; 2],
 }
 
+/// The analytical derivatives of the dynamics.
+#[derive(Clone, Debug)]
+pub struct Derivatives {
+    /// `∂τ/∂q` (friction-free: friction does not depend on `q`), N×N.
+    pub tau_dq: Mat,
+    /// `∂τ/∂q̇`, viscous friction on the diagonal, N×N.
+    pub tau_dqd: Mat,
+    /// `∂q̈/∂q` at `q̈ = FD(q, q̇, τ)`, in the symbols `tau1..tauN` = `τ − τ_f`.
+    pub qdd_dq: Mat,
+    /// `∂q̈/∂q̇` at `q̈ = FD(q, q̇, τ)`, same symbols.
+    pub qdd_dqd: Mat,
+}
+
 /// Everything one robot's code is made of.
 #[derive(Clone, Debug)]
 pub struct Outputs {
@@ -57,23 +73,30 @@ pub struct Outputs {
     pub fkine: Mat,
     /// Geometric Jacobian of the end effector, world frame, rows `[v; ω]`, 6×N.
     pub jacobian: Mat,
-    /// Its time derivative (in `q`, `q̇`): equal alternatives, the cheapest is emitted.
-    pub jacobian_dot: Vec<Mat>,
-    /// `B(q)`, N×N symmetric: equal alternatives, the cheapest is emitted.
-    pub mass_matrix: Vec<Mat>,
-    /// `Ḃ(q, q̇)`, N×N symmetric: equal alternatives (emission keeps the
-    /// one with the fewest operations).
-    pub mass_matrix_dot: Vec<Mat>,
-    /// `C(q, q̇)` from the Christoffel symbols, N×N: equal alternatives.
-    pub coriolis: Vec<Mat>,
+    /// Its time derivative (in `q`, `q̇`), each derivation.
+    pub jacobian_dot: Vec<(Algorithm, Mat)>,
+    /// `B(q)`, N×N symmetric, each derivation.
+    pub mass_matrix: Vec<(Algorithm, Mat)>,
+    /// `Ḃ(q, q̇)`, N×N symmetric, each derivation.
+    pub mass_matrix_dot: Vec<(Algorithm, Mat)>,
+    /// `C(q, q̇)`, the Christoffel matrix, N×N, each derivation.
+    pub coriolis: Vec<(Algorithm, Mat)>,
+    /// `C(q, q̇) q̇` by the recursion, N.
+    pub coriolis_torque: Vec<Expr>,
     /// `g(q)`, N.
     pub gravity: Vec<Expr>,
     /// `τ(q, q̇, q̈)` of the symbolic Newton–Euler recursion (friction excluded), N.
     pub inverse_dynamics: Vec<Expr>,
     /// Per-joint friction (all zero: none).
     pub friction: Vec<Friction>,
-    /// `T(q, q̇)`.
-    pub kinetic_energy: Expr,
+    /// `q̈` of `B q̈ + C q̇ + g = tau1..tauN` (the symbols standing for `τ − τ_f`), N.
+    pub forward_dynamics: Vec<Expr>,
+    /// `B⁻¹(q)`, N×N symmetric.
+    pub mass_matrix_inverse: Mat,
+    /// The derivatives of the dynamics; `None` when skipped.
+    pub derivatives: Option<Derivatives>,
+    /// `T(q, q̇)`, each derivation.
+    pub kinetic_energy: Vec<(Algorithm, Expr)>,
     /// `U(q)`.
     pub potential_energy: Expr,
     /// `Y(q, q̇, q̈)` with `τ = Y π` (friction excluded), N×10N; `None` when skipped.
@@ -81,4 +104,11 @@ pub struct Outputs {
     /// `π`, 10 per link: `m, m c_x, m c_y, m c_z, I_xx, I_xy, I_xz, I_yy, I_yz, I_zz`
     /// (the order the model's regressor uses).
     pub parameters: Vec<f64>,
+}
+
+impl Outputs {
+    /// `true` when some drive has friction.
+    pub fn has_friction(&self) -> bool {
+        self.friction.iter().any(|f| *f != Friction::default())
+    }
 }

@@ -47,6 +47,69 @@ pub trait RobotModel<const N: usize> {
         self.coriolis(q, qd) * qd
     }
 
+    /// `B⁻¹(q)`. The default inverts `B` by Cholesky (every entry NaN if
+    /// `B` is not positive definite); generated robots emit it closed-form.
+    fn mass_matrix_inverse(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
+        self.mass_matrix(q)
+            .cholesky()
+            .map_or(SMatrix::from_element(f64::NAN), |c| c.inverse())
+    }
+
+    /// `(∂τ/∂q, ∂τ/∂q̇)` of [`RobotModel::inverse_dynamics`] (`∂τ/∂q̈ = B`).
+    ///
+    /// The default is numerical: central differences of `inverse_dynamics`
+    /// with the step `ε^⅓ (1 + |x|)` (relative error about 1e-10 on smooth
+    /// dynamics; Coulomb friction makes it wrong within a step of `q̇ = 0`).
+    /// Generated robots override it with the differentiated Newton–Euler
+    /// graph.
+    fn inverse_dynamics_derivatives(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        qdd: &SVector<f64, N>,
+    ) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
+        let step = |x: f64| f64::EPSILON.cbrt() * (1.0 + x.abs());
+        let mut dq = SMatrix::<f64, N, N>::zeros();
+        let mut dqd = SMatrix::<f64, N, N>::zeros();
+        for k in 0..N {
+            let (mut plus, mut minus) = (*q, *q);
+            let h = step(q[k]);
+            plus[k] += h;
+            minus[k] -= h;
+            let column =
+                (self.inverse_dynamics(&plus, qd, qdd) - self.inverse_dynamics(&minus, qd, qdd)) / (plus[k] - minus[k]);
+            dq.set_column(k, &column);
+            let (mut plus, mut minus) = (*qd, *qd);
+            let h = step(qd[k]);
+            plus[k] += h;
+            minus[k] -= h;
+            let column =
+                (self.inverse_dynamics(q, &plus, qdd) - self.inverse_dynamics(q, &minus, qdd)) / (plus[k] - minus[k]);
+            dqd.set_column(k, &column);
+        }
+        (dq, dqd)
+    }
+
+    /// `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ)` of the forward dynamics at `(q, q̇, τ)`.
+    ///
+    /// Differentiating `inverse_dynamics(q, q̇, q̈) = τ` at fixed `τ`:
+    /// `∂q̈/∂x = −B⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)`, and `∂q̈/∂τ = B⁻¹`
+    /// (the default composes the other methods; a non-positive-definite `B`
+    /// gives NaN entries).
+    fn forward_dynamics_derivatives(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        tau: &SVector<f64, N>,
+    ) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
+        let inverse = self.mass_matrix_inverse(q);
+        let qdd = self
+            .forward_dynamics(q, qd, tau)
+            .unwrap_or(SVector::from_element(f64::NAN));
+        let (dq, dqd) = self.inverse_dynamics_derivatives(q, qd, &qdd);
+        (-inverse * dq, -inverse * dqd, inverse)
+    }
+
     /// `q̈ = B⁻¹ (τ − C q̇ − g − τ_f)` by Cholesky; `Err` if `B` is not
     /// positive definite.
     fn forward_dynamics(

@@ -7,7 +7,6 @@ use common::{random_vector, rng};
 use nalgebra::{DMatrix, SMatrix, SVector};
 use std::path::PathBuf;
 use symdyn_expr::{Env, Expr, Schedule, eval_many};
-use symdyn_model::euler::{EulerKind, analytic_jacobian};
 use symdyn_model::symbolic::{Derivation, derive};
 use symdyn_model::{NumericModel, RegressorModel, RobotModel, Spec, toml_spec};
 
@@ -79,37 +78,38 @@ where
         }
         let j = model.jacobian(&q);
         assert_matches("J", &flat(&d.jacobian), j.as_slice(), &env);
-        assert_matches(
-            "J̇",
-            &flat(&d.jacobian_dot),
-            model.jacobian_dot(&q, &qd).as_slice(),
-            &env,
-        );
-        let r = t.fixed_view::<3, 3>(0, 0).into_owned();
-        for (kind, exprs) in [
-            (EulerKind::Zyz, &d.analytic_jacobian_zyz),
-            (EulerKind::Rpy, &d.analytic_jacobian_rpy),
-        ] {
-            if let Ok(ja) = analytic_jacobian::<N>(kind, &r, &j) {
-                assert_matches("J_A", &flat(exprs), ja.as_slice(), &env);
-            }
+        for (algorithm, jd) in &d.jacobian_dot {
+            assert_matches(
+                &format!("J̇ ({algorithm})"),
+                &flat(jd),
+                model.jacobian_dot(&q, &qd).as_slice(),
+                &env,
+            );
         }
         let b = model.mass_matrix(&q);
-        assert_matches("B", &flat(&d.mass_matrix), b.as_slice(), &env);
+        for (algorithm, form) in &d.mass_matrix {
+            assert_matches(&format!("B ({algorithm})"), &flat(form), b.as_slice(), &env);
+        }
         let h = 1e-6;
         let b_dot: SMatrix<f64, N, N> =
             (model.mass_matrix(&(q + qd * h)) - model.mass_matrix(&(q - qd * h))) / (2.0 * h);
-        let bd = eval_many(&flat(&d.mass_matrix_dot), &env).unwrap();
-        for (a, e) in bd.iter().zip(b_dot.iter()) {
-            assert!(
-                (a - e).abs() < 1e-6 * (1.0 + e.abs()),
-                "Ḃ: {a} vs finite differences {e}"
-            );
+        for (algorithm, form) in &d.mass_matrix_dot {
+            let bd = eval_many(&flat(form), &env).unwrap();
+            for (a, e) in bd.iter().zip(b_dot.iter()) {
+                assert!(
+                    (a - e).abs() < 1e-6 * (1.0 + e.abs()),
+                    "Ḃ ({algorithm}): {a} vs finite differences {e}"
+                );
+            }
+        }
+        let c = model.coriolis(&q, &qd);
+        for (algorithm, form) in &d.coriolis {
+            assert_matches(&format!("C ({algorithm})"), &flat(form), c.as_slice(), &env);
         }
         assert_matches(
-            "C",
-            &flat(&d.coriolis),
-            model.coriolis(&q, &qd).as_slice(),
+            "C q̇",
+            d.coriolis_torque.as_slice(),
+            (c * qd).as_slice(),
             &env,
         );
         assert_matches(
@@ -124,12 +124,39 @@ where
             model.rne(&q, &qd, &qdd).as_slice(),
             &env,
         );
-        assert_matches(
-            "T",
-            &[d.kinetic_energy],
-            &[model.kinetic_energy(&q, &qd)],
-            &env,
-        );
+        for (algorithm, t) in &d.kinetic_energy {
+            assert_matches(
+                &format!("T ({algorithm})"),
+                &[*t],
+                &[model.kinetic_energy(&q, &qd)],
+                &env,
+            );
+        }
+        // FD∘ID = identity, B⁻¹ against the numeric B, ∂τ by central differences.
+        let mut env = env;
+        let u = model.inverse_dynamics(&q, &qd, &qdd) - model.friction(&qd);
+        for i in 0..N {
+            env.set(&d.tau_in[i].symbol_name().unwrap(), u[i]);
+        }
+        assert_matches("FD(ID)", d.forward_dynamics.as_slice(), qdd.as_slice(), &env);
+        let inverse = b.try_inverse().unwrap();
+        assert_matches("B⁻¹", &flat(&d.mass_matrix_inverse), inverse.as_slice(), &env);
+        let (dq, dqd) = &d.tau_derivatives;
+        let (dq, dqd) = (eval_many(&flat(dq), &env).unwrap(), eval_many(&flat(dqd), &env).unwrap());
+        for k in 0..N {
+            let step = SVector::<f64, N>::from_fn(|i, _| if i == k { h } else { 0.0 });
+            let by_q = (model.inverse_dynamics(&(q + step), &qd, &qdd)
+                - model.inverse_dynamics(&(q - step), &qd, &qdd))
+                / (2.0 * h);
+            let by_qd = (model.inverse_dynamics(&q, &(qd + step), &qdd)
+                - model.inverse_dynamics(&q, &(qd - step), &qdd))
+                / (2.0 * h);
+            for i in 0..N {
+                for (what, a, e) in [("∂τ/∂q", dq[k * N + i], by_q[i]), ("∂τ/∂q̇", dqd[k * N + i], by_qd[i])] {
+                    assert!((a - e).abs() < 1e-6 * (1.0 + e.abs()), "{what}[{i},{k}]: {a} vs {e}");
+                }
+            }
+        }
         assert_matches(
             "U",
             &[d.potential_energy],
@@ -200,6 +227,7 @@ fn exact_constants_fold() {
     // Joint 1 of the study's arm is vertical and never feels gravity.
     assert!(d.gravity[0].is_zero(), "g1 = {}", d.gravity[0]);
     // The base link turns about z only: B's first row couples nothing.
-    assert!(d.mass_matrix[(0, 1)].is_zero() && d.mass_matrix[(0, 2)].is_zero());
+    let b = symdyn_model::symbolic::primary(&d.mass_matrix);
+    assert!(b[(0, 1)].is_zero() && b[(0, 2)].is_zero());
     assert!(d.jacobian[(5, 1)].is_zero() && d.jacobian[(3, 0)].is_zero());
 }

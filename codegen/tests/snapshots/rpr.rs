@@ -70,10 +70,10 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::jacobian_dot`], counted on the emitted code: 21 mul, 6 add, 2 sin/cos.
+    /// Operations of [`Self::jacobian_dot`], counted on the emitted code: 20 mul, 6 add, 2 sin/cos.
     pub const JACOBIAN_DOT_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
         add: 6,
-        mul: 21,
+        mul: 20,
         div: 0,
         trig: 2,
         sqrt: 0,
@@ -124,6 +124,15 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
+    /// Operations of [`Self::coriolis_torque`], counted on the emitted code: 13 mul, 2 add, 1 sin/cos.
+    pub const CORIOLIS_TORQUE_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
+        add: 2,
+        mul: 13,
+        div: 0,
+        trig: 1,
+        sqrt: 0,
+        atan2: 0,
+    };
     /// Operations of [`Self::gravity`], counted on the emitted code: 1 mul, 0 add, 1 sin/cos.
     pub const GRAVITY_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
         add: 0,
@@ -165,6 +174,42 @@ impl Rpr {
         add: 2,
         mul: 2,
         div: 0,
+        trig: 1,
+        sqrt: 0,
+        atan2: 0,
+    };
+    /// Operations of [`Self::forward_dynamics`], counted on the emitted code: 35 mul, 16 add, 10 div, 1 sin/cos.
+    pub const FORWARD_DYNAMICS_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
+        add: 16,
+        mul: 35,
+        div: 10,
+        trig: 1,
+        sqrt: 0,
+        atan2: 0,
+    };
+    /// Operations of [`Self::mass_matrix_inverse`], counted on the emitted code: 6 mul, 4 add, 4 div, 1 sin/cos.
+    pub const MASS_MATRIX_INVERSE_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
+        add: 4,
+        mul: 6,
+        div: 4,
+        trig: 1,
+        sqrt: 0,
+        atan2: 0,
+    };
+    /// Operations of [`Self::inverse_dynamics_derivatives`], counted on the emitted code: 33 mul, 12 add, 1 sin/cos.
+    pub const INVERSE_DYNAMICS_DERIVATIVES_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
+        add: 12,
+        mul: 33,
+        div: 0,
+        trig: 1,
+        sqrt: 0,
+        atan2: 0,
+    };
+    /// Operations of [`Self::forward_dynamics_derivatives`], counted on the emitted code: 114 mul, 38 add, 23 div, 1 sin/cos.
+    pub const FORWARD_DYNAMICS_DERIVATIVES_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
+        add: 38,
+        mul: 114,
+        div: 23,
         trig: 1,
         sqrt: 0,
         atan2: 0,
@@ -248,7 +293,7 @@ impl Rpr {
             ]),
         ]
     }
-    /// Geometric Jacobian `J(q)` of the end effector in the world frame, rows `[v; ω]` (linear velocity of the end-effector origin, then angular velocity): `[v; ω] = J q̇`.
+    /// Geometric Jacobian `J(q)` of the end effector in the world frame, rows `[v; ω]` (linear velocity of the end-effector origin, then angular velocity): `[v; ω] = J q̇`. Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
     #[inline]
     #[must_use]
     pub fn jacobian(
@@ -269,7 +314,7 @@ impl Rpr {
             [j13, j23, j33, s1, j53, 0.0],
         ])
     }
-    /// Time derivative `J̇(q, q̇)` of the geometric Jacobian (world frame, rows `[v; ω]`): the end-effector acceleration is `J q̈ + J̇ q̇`.
+    /// Time derivative `J̇(q, q̇)` of the geometric Jacobian (world frame, rows `[v; ω]`): the end-effector acceleration is `J q̈ + J̇ q̇`. Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
     #[inline]
     #[must_use]
     pub fn jacobian_dot(
@@ -278,15 +323,16 @@ impl Rpr {
     ) -> ::symdyn::nalgebra::SMatrix<f64, 6, 3> {
         let [q1, _, q3] = q.data.0[0];
         let [qd1, _, qd3] = qd.data.0[0];
-        let (s3, c3) = ::symdyn::math::sin_cos(q3);
         let (s1, c1) = ::symdyn::math::sin_cos(q1);
-        let t1 = qd3 * c3;
+        let (s3, c3) = ::symdyn::math::sin_cos(q3);
+        let t1 = qd3 * s1;
         let jd43 = qd1 * c1;
+        let t2 = qd3 * c1;
         let jd53 = qd1 * s1;
-        let jd11 = 0.24 * (t1 * s1 + jd43 * s3) - 0.4 * jd43;
-        let jd21 = -(0.24 * (t1 * c1 - jd53 * s3) + 0.4 * jd53);
-        let jd13 = 0.24 * (qd3 * c1 * s3 + jd53 * c3);
-        let jd23 = 0.24 * (qd3 * s1 * s3 - jd43 * c3);
+        let jd11 = 0.24 * (t1 * c3 + jd43 * s3) - 0.4 * jd43;
+        let jd21 = -(0.24 * (t2 * c3 - jd53 * s3) + 0.4 * jd53);
+        let jd13 = 0.24 * (t2 * s3 + jd53 * c3);
+        let jd23 = 0.24 * (t1 * s3 - jd43 * c3);
         let jd33 = -(0.24 * qd3 * c3);
         ::symdyn::from_columns([
             [jd11, jd21, 0.0, 0.0, 0.0, 0.0],
@@ -294,7 +340,7 @@ impl Rpr {
             [jd13, jd23, jd33, jd43, jd53, 0.0],
         ])
     }
-    /// Analytical Jacobian `J_A(q) = diag(I, T(φ)⁻¹) J(q)` for the Euler angles `φ` of the end-effector rotation (world frame, rows `[ṗ; φ̇]`), or the representation singularity. `T(φ)⁻¹` is applied by `symdyn::analytic` from the rotation's entries (no trigonometry; one square root, two divisions), which `ANALYTIC_JACOBIAN_OPS` does not count.
+    /// Analytical Jacobian `J_A(q) = diag(I, T(φ)⁻¹) J(q)` for the Euler angles `φ` of the end-effector rotation (world frame, rows `[ṗ; φ̇]`), or the representation singularity. `T(φ)⁻¹` is applied by `symdyn::analytic` from the rotation's entries (no trigonometry; one square root, two divisions), which `ANALYTIC_JACOBIAN_OPS` does not count. Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
     #[inline]
     #[must_use]
     pub fn analytic_jacobian(
@@ -335,7 +381,7 @@ impl Rpr {
             euler,
         )
     }
-    /// Time derivative `J̇_A(q, q̇)` of the analytical Jacobian (operational-space inverse dynamics needs `J̇_A q̇`), or the representation singularity. The `T(φ)⁻¹` terms are applied by `symdyn::analytic` (not counted in `ANALYTIC_JACOBIAN_DOT_OPS`).
+    /// Time derivative `J̇_A(q, q̇)` of the analytical Jacobian (operational-space inverse dynamics needs `J̇_A q̇`), or the representation singularity. The `T(φ)⁻¹` terms are applied by `symdyn::analytic` (not counted in `ANALYTIC_JACOBIAN_DOT_OPS`). Emitted form: the time derivative Σ_k ∂/∂q_k · q̇_k.
     #[inline]
     #[must_use]
     pub fn analytic_jacobian_dot(
@@ -396,7 +442,7 @@ impl Rpr {
             euler,
         )
     }
-    /// Joint-space inertia matrix `B(q)` (symmetric positive definite; drive armature on the diagonal): `T = ½ q̇ᵀ B q̇`. Each symmetric pair is computed once.
+    /// Joint-space inertia matrix `B(q)` (symmetric positive definite; drive armature on the diagonal): `T = ½ q̇ᵀ B q̇`. Each symmetric pair is computed once. Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
     #[inline]
     #[must_use]
     pub fn mass_matrix(
@@ -412,7 +458,7 @@ impl Rpr {
             [0.0, b23, 0.046774083333333334],
         ])
     }
-    /// Time derivative `Ḃ(q, q̇)` of the inertia matrix (symmetric; `Ḃ − 2C` is skew-symmetric).
+    /// Time derivative `Ḃ(q, q̇)` of the inertia matrix (symmetric; `Ḃ − 2C` is skew-symmetric). Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
     #[inline]
     #[must_use]
     pub fn mass_matrix_dot(
@@ -422,12 +468,12 @@ impl Rpr {
         let [_, _, q3] = q.data.0[0];
         let [_, _, qd3] = qd.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let t1 = 0.2892 * qd3 * c3;
-        let bd11 = 0.31652777777777774 * t1 * s3 - 0.23136 * qd3 * c3;
-        let bd23 = -t1;
+        let t1 = qd3 * c3;
+        let bd11 = 0.09153983333333333 * t1 * s3 - 0.23136 * t1;
+        let bd23 = -(0.2892 * qd3 * c3);
         ::symdyn::from_columns([[bd11, 0.0, 0.0], [0.0, 0.0, bd23], [0.0, bd23, 0.0]])
     }
-    /// Coriolis and centrifugal matrix `C(q, q̇)` from the Christoffel symbols `c_ijk = ½(∂b_ij/∂q_k + ∂b_ik/∂q_j − ∂b_jk/∂q_i)`, `C_ij = Σ_k c_ijk q̇_k`, so `Ḃ − 2C` is skew-symmetric.
+    /// Coriolis and centrifugal matrix `C(q, q̇)` of the Christoffel symbols `c_ijk = ½(∂b_ij/∂q_k + ∂b_ik/∂q_j − ∂b_jk/∂q_i)`, `C_ij = Σ_k c_ijk q̇_k`, so `Ḃ − 2C` is skew-symmetric. Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
     #[inline]
     #[must_use]
     pub fn coriolis(
@@ -437,15 +483,32 @@ impl Rpr {
         let [_, _, q3] = q.data.0[0];
         let [qd1, _, qd3] = qd.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let t1 = 0.2892 * qd3 * c3;
+        let t1 = qd3 * c3;
         let t2 = qd1 * c3;
         let c31 = 0.11568 * t2 - 0.04576991666666667 * t2 * s3;
-        let c11 = 0.15826388888888887 * t1 * s3 - 0.11568 * qd3 * c3;
+        let c11 = 0.04576991666666667 * t1 * s3 - 0.11568 * t1;
         let c13 = -c31;
-        let c23 = -t1;
+        let c23 = -(0.2892 * qd3 * c3);
         ::symdyn::from_columns([[c11, 0.0, c31], [0.0, 0.0, 0.0], [c13, c23, 0.0]])
     }
-    /// Gravity torques `g(q) = ∂U/∂q` (the robot's gravity vector in the world frame).
+    /// Coriolis and centrifugal torques `C(q, q̇) q̇` from the Newton–Euler recursion `RNE(q, q̇, 0)` without gravity or friction (cheaper than forming `C`). Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    #[inline]
+    #[must_use]
+    pub fn coriolis_torque(
+        q: &::symdyn::nalgebra::SVector<f64, 3>,
+        qd: &::symdyn::nalgebra::SVector<f64, 3>,
+    ) -> ::symdyn::nalgebra::SVector<f64, 3> {
+        let [_, _, q3] = q.data.0[0];
+        let [qd1, _, qd3] = qd.data.0[0];
+        let (s3, c3) = ::symdyn::math::sin_cos(q3);
+        let t1 = qd1 * qd3 * c3;
+        let t2 = qd1 * qd1 * c3;
+        let h1 = 0.09153983333333333 * t1 * s3 - 0.23136 * t1;
+        let h2 = -(0.2892 * qd3 * qd3 * c3);
+        let h3 = 0.11568 * t2 - 0.04576991666666667 * t2 * s3;
+        ::symdyn::vector([h1, h2, h3])
+    }
+    /// Gravity torques `g(q) = ∂U/∂q` (the robot's gravity vector in the world frame). Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
     #[inline]
     #[must_use]
     pub fn gravity(
@@ -463,7 +526,7 @@ impl Rpr {
     ) -> ::symdyn::nalgebra::SVector<f64, 3> {
         ::symdyn::vector([0.0, 0.0, 0.0])
     }
-    /// Inverse dynamics `τ = B(q) q̈ + C(q, q̇) q̇ + g(q) (+ friction)` from the symbolic recursive Newton–Euler algorithm (linear in the number of joints; drive armature and friction included).
+    /// Inverse dynamics `τ = B(q) q̈ + C(q, q̇) q̇ + g(q) (+ friction)` from the symbolic recursive Newton–Euler algorithm (linear in the number of joints; drive armature and friction included). Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
     #[inline]
     #[must_use]
     pub fn inverse_dynamics(
@@ -475,18 +538,18 @@ impl Rpr {
         let [qd1, _, qd3] = qd.data.0[0];
         let [qdd1, qdd2, qdd3] = qdd.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let t1 = qdd1 * s3;
-        let t2 = qd1 * qd3 * c3;
+        let t1 = qd1 * qd3 * c3;
+        let t2 = qdd1 * s3;
         let t3 = qd1 * qd1 * c3;
         let tau1 = 0.9214958750000003 * qdd1 - 0.23136 * (t1 + t2)
-            + 0.09153983333333332 * t2 * s3 + 0.04576991666666667 * t1 * s3;
-        let tau2 = 4.57 * qdd2 - 0.2892 * (qdd3 * s3 + qd3 * qd3 * c3)
+            + 0.09153983333333332 * t1 * s3 + 0.04576991666666667 * t2 * s3;
+        let tau2 = 4.57 * qdd2 - 0.2892 * (qd3 * qd3 * c3 + qdd3 * s3)
             + 44.831700000000005;
         let tau3 = 0.046774083333333334 * qdd3 + 0.11568 * t3
             - 0.04576991666666667 * t3 * s3 - s3 * (0.2892 * qdd2 + 2.8370520000000004);
         ::symdyn::vector([tau1, tau2, tau3])
     }
-    /// Kinetic energy `T(q, q̇) = ½ q̇ᵀ B(q) q̇`.
+    /// Kinetic energy `T(q, q̇) = ½ q̇ᵀ B(q) q̇`. Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
     #[inline]
     #[must_use]
     pub fn kinetic_energy(
@@ -511,7 +574,185 @@ impl Rpr {
             + 2.8370520000000004 * ::symdyn::math::cos(q3) + 22.1734449;
         potential
     }
-    /// Dynamic regressor `Y(q, q̇, q̈)`: `τ = Y π` with [`Self::PARAMETERS`] (friction excluded), N × 10N.
+    /// Forward dynamics: the `q̈` with `inverse_dynamics(q, q̇, q̈) = τ` (friction included exactly as there), `q̈ = B⁻¹ (τ − τ_f − C q̇ − g)` by an unrolled LDLᵀ factorisation of `B` (no pivoting: `B` is positive definite), straight-line and allocation-free. Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    #[inline]
+    #[must_use]
+    pub fn forward_dynamics(
+        q: &::symdyn::nalgebra::SVector<f64, 3>,
+        qd: &::symdyn::nalgebra::SVector<f64, 3>,
+        tau: &::symdyn::nalgebra::SVector<f64, 3>,
+    ) -> ::symdyn::nalgebra::SVector<f64, 3> {
+        let [_, _, q3] = q.data.0[0];
+        let [qd1, _, qd3] = qd.data.0[0];
+        let [tau1, tau2, tau3] = tau.data.0[0];
+        let (s3, c3) = ::symdyn::math::sin_cos(q3);
+        let t1 = s3 * s3;
+        let t2 = 0.23136 * s3 - 0.04576991666666667 * t1 - 0.9214958750000003;
+        let t3 = c3 * s3;
+        let t4 = 0.018301234135667397 * t1 - 0.046774083333333334;
+        let t5 = tau2 / t4;
+        let t6 = qd1 * qd1 / t4;
+        let t7 = qd3 * qd3 / t4;
+        let qdd1 = 0.09153983333333333 * (qd1 * qd3 * t3 / t2) - tau1 / t2
+            - 0.23136 * (qd1 * qd3 * c3 / t2);
+        let qdd2 = 0.2188183807439825 * tau2
+            + 0.06328227571115974 * (qd3 * qd3 * c3 - tau3 * (s3 / t4))
+            + 0.007320493654266958 * (qd1 * qd1 * t3 / t4)
+            - 0.004004646419183238 * t5 * t1
+            - t3 * s3 * (0.0028964244857768054 * t6 + 0.0011581437444277926 * t7) - 9.81;
+        let qdd3 = 0.11568 * (qd1 * qd1 * c3 / t4) - tau3 / t4
+            - 0.06328227571115974 * t5 * s3
+            - t3 * (0.04576991666666667 * t6 + 0.018301234135667397 * t7);
+        ::symdyn::vector([qdd1, qdd2, qdd3])
+    }
+    /// Inverse inertia matrix `B⁻¹(q) = L⁻ᵀ D⁻¹ L⁻¹` from the unrolled LDLᵀ factorisation of `B` (symmetric; each pair computed once). Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    #[inline]
+    #[must_use]
+    pub fn mass_matrix_inverse(
+        q: &::symdyn::nalgebra::SVector<f64, 3>,
+    ) -> ::symdyn::nalgebra::SMatrix<f64, 3, 3> {
+        let [_, _, q3] = q.data.0[0];
+        let s3 = ::symdyn::math::sin(q3);
+        let t1 = s3 * s3;
+        let t2 = 0.018301234135667397 * t1 - 0.046774083333333334;
+        let bi11 = -(1.0
+            / (0.23136 * s3 - 0.04576991666666667 * t1 - 0.9214958750000003));
+        let bi22 = 0.2188183807439825 - 0.004004646419183238 * (t1 / t2);
+        let bi23 = -(0.06328227571115974 * s3 / t2);
+        let bi33 = -(1.0 / t2);
+        ::symdyn::from_columns([[bi11, 0.0, 0.0], [0.0, bi22, bi23], [0.0, bi23, bi33]])
+    }
+    /// Partial derivatives `(∂τ/∂q, ∂τ/∂q̇)` of [`Self::inverse_dynamics`] (`∂τ/∂q̈ = B`): the Newton–Euler graph differentiated, scheduled together so shared terms are computed once; viscous friction on the diagonal of `∂τ/∂q̇` (Coulomb friction is constant in `q̇` away from rest). Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    #[inline]
+    #[must_use]
+    pub fn inverse_dynamics_derivatives(
+        q: &::symdyn::nalgebra::SVector<f64, 3>,
+        qd: &::symdyn::nalgebra::SVector<f64, 3>,
+        qdd: &::symdyn::nalgebra::SVector<f64, 3>,
+    ) -> (
+        ::symdyn::nalgebra::SMatrix<f64, 3, 3>,
+        ::symdyn::nalgebra::SMatrix<f64, 3, 3>,
+    ) {
+        let [_, _, q3] = q.data.0[0];
+        let [qd1, _, qd3] = qd.data.0[0];
+        let [qdd1, qdd2, qdd3] = qdd.data.0[0];
+        let (s3, c3) = ::symdyn::math::sin_cos(q3);
+        let t1 = qd1 * qd3 * s3;
+        let t2 = qdd1 * c3;
+        let t3 = qd1 * c3;
+        let t4 = qd3 * c3;
+        let t5 = qd1 * qd1 * s3;
+        let t6 = t3 * s3;
+        let dq13 = 0.23136 * (t1 - t2) + 0.09153983333333332 * (t3 * t4 - t1 * s3)
+            + 0.09153983333333333 * t2 * s3;
+        let dq23 = -(0.2892 * (qdd3 * c3 - qd3 * s3 * qd3));
+        let dq33 = -(0.11568 * t5 + 0.04576991666666667 * (t3 * t3 - t5 * s3)
+            + c3 * (0.2892 * qdd2 + 2.8370520000000004));
+        let dqd11 = 0.09153983333333332 * t4 * s3 - 0.23136 * t4;
+        let dqd31 = 0.23136 * t3 - 0.09153983333333333 * t6;
+        let dqd13 = 0.09153983333333332 * t6 - 0.23136 * t3;
+        let dqd23 = -(0.5784 * qd3 * c3);
+        (
+            ::symdyn::from_columns([
+                [0.0, 0.0, 0.0],
+                [0.0, 0.0, 0.0],
+                [dq13, dq23, dq33],
+            ]),
+            ::symdyn::from_columns([
+                [dqd11, 0.0, dqd31],
+                [0.0, 0.0, 0.0],
+                [dqd13, dqd23, 0.0],
+            ]),
+        )
+    }
+    /// Partial derivatives `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = B⁻¹)` of [`Self::forward_dynamics`]: `∂q̈/∂x = −B⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)` (differentiating `B q̈ + C q̇ + g + τ_f = τ`), the forward dynamics, `B⁻¹` and the differentiated Newton–Euler graph in one schedule. Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    #[inline]
+    #[must_use]
+    pub fn forward_dynamics_derivatives(
+        q: &::symdyn::nalgebra::SVector<f64, 3>,
+        qd: &::symdyn::nalgebra::SVector<f64, 3>,
+        tau: &::symdyn::nalgebra::SVector<f64, 3>,
+    ) -> (
+        ::symdyn::nalgebra::SMatrix<f64, 3, 3>,
+        ::symdyn::nalgebra::SMatrix<f64, 3, 3>,
+        ::symdyn::nalgebra::SMatrix<f64, 3, 3>,
+    ) {
+        let [_, _, q3] = q.data.0[0];
+        let [qd1, _, qd3] = qd.data.0[0];
+        let [tau1, tau2, tau3] = tau.data.0[0];
+        let (s3, c3) = ::symdyn::math::sin_cos(q3);
+        let t1 = s3 * s3;
+        let t2 = 0.23136 * s3 - 0.04576991666666667 * t1 - 0.9214958750000003;
+        let t3 = qd1 / t2;
+        let t4 = t3 * s3;
+        let t5 = qd1 * qd3;
+        let t6 = t5 * c3 * c3 / (t2 * t2);
+        let t7 = 0.018301234135667397 * t1 - 0.046774083333333334;
+        let t8 = c3 / t7;
+        let t9 = qd1 * t8;
+        let t10 = t9 * t9;
+        let t11 = tau3 * t8 / t7;
+        let t12 = tau2 * t8 / t7;
+        let t13 = qd1 * qd1 / t7;
+        let t14 = qd3 * qd3 / t7;
+        let t15 = c3 * c3 * s3;
+        let t16 = t15 * s3;
+        let t17 = qd1 * qd1 / (t7 * t7);
+        let t18 = qd3 * qd3 / (t7 * t7);
+        let t19 = 0.04576991666666667 * t13 + 0.018301234135667397 * t14;
+        let t20 = qd3 * c3;
+        let t21 = t9 * s3;
+        let t22 = 0.06328227571115974 * s3 / t7;
+        let dq13 = 0.23136 * (t4 * qd3 + tau1 * c3 / (t2 * t2))
+            - 0.09153983333333332 * t4 * qd3 * s3 - 0.04235731168000001 * t6 * s3
+            - 0.09153983333333333 * (tau1 * c3 * s3 / (t2 * t2))
+            + 0.008379541086694444 * t6 * t1
+            + c3 * c3
+                * (0.09153983333333332 * (t5 / t2)
+                    + 0.05352744960000001 * (t5 / (t2 * t2)));
+        let dq23 = 0.00732049365426696 * t9 * qd1 * c3
+            - 0.06328227571115974 * (qd3 * qd3 * s3 + tau3 * t8)
+            - 0.007320493654266958 * (qd1 * qd1 * t1 / t7)
+            - 0.008009292838366476 * tau2 * t8 * s3 - 0.00026794813671081406 * t10 * t1
+            + 0.002316287488855585 * t11 * t1 + 0.00014657994349606896 * t12 * t1 * s3
+            + t1 * s3 * (0.0028964244857768054 * t13 + 0.0011581437444277926 * t14)
+            + t16 * s3 * (0.00010601628534096273 * t17 + 0.00004239091965906314 * t18)
+            - t15 * (0.00579284897155361 * t13 + 0.0023162874888555847 * t14);
+        let dq33 = 0.036602468271334794 * t11 * s3 - 0.11568 * (qd1 * qd1 * s3 / t7)
+            - 0.06328227571115974 * tau2 * t8 - 0.004234173529628009 * t10 * s3
+            + 0.002316287488855585 * t12 * t1 + t1 * t19
+            + t16 * (0.0016752919225733042 * t17 + 0.0006698703417770352 * t18)
+            - c3 * c3 * t19;
+        let dqd11 = 0.09153983333333332 * (qd3 * s3 / t2) * c3 - 0.23136 * (t20 / t2);
+        let dqd21 = 0.014640987308533917 * t21 - 0.005792848971553611 * t9 * t1;
+        let dqd31 = 0.23136 * t9 - 0.09153983333333333 * t21;
+        let dqd13 = 0.09153983333333332 * t4 * c3 - 0.23136 * t3 * c3;
+        let dqd23 = 0.12656455142231948 * t20 - 0.002316287488855585 * (t20 * t1 / t7);
+        let dqd33 = -(0.036602468271334794 * t20 * s3 / t7);
+        let bi11 = -(1.0 / t2);
+        let bi22 = 0.2188183807439825 - 0.004004646419183238 * (t1 / t7);
+        let bi32 = -t22;
+        let bi23 = -t22;
+        let bi33 = -(1.0 / t7);
+        (
+            ::symdyn::from_columns([
+                [0.0, 0.0, 0.0],
+                [0.0, 0.0, 0.0],
+                [dq13, dq23, dq33],
+            ]),
+            ::symdyn::from_columns([
+                [dqd11, dqd21, dqd31],
+                [0.0, 0.0, 0.0],
+                [dqd13, dqd23, dqd33],
+            ]),
+            ::symdyn::from_columns([
+                [bi11, 0.0, 0.0],
+                [0.0, bi22, bi32],
+                [0.0, bi23, bi33],
+            ]),
+        )
+    }
+    /// Dynamic regressor `Y(q, q̇, q̈)`: `τ = Y π` with [`Self::PARAMETERS`] (friction excluded), N × 10N. Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
     #[inline]
     #[must_use]
     pub fn regressor(
@@ -528,18 +769,18 @@ impl Rpr {
         let y2_11 = qdd2 + 9.81;
         let t1 = qd1 * qd3;
         let t2 = t1 * c3;
-        let t3 = 0.192 * (qdd1 * s3 + t2);
+        let t3 = 0.192 * (t2 + qdd1 * s3);
         let t4 = t1 * s3;
         let t5 = t4 * c3;
         let t6 = qdd1 * s3;
         let y1_28 = 2.0 * t5 + t6 * s3;
-        let t7 = qdd3 * s3 + qd3 * qd3 * c3;
+        let t7 = qd3 * qd3 * c3 + qdd3 * s3;
         let t8 = qd1 * qd1 * s3;
         let y3_25 = t8 * c3;
         let t9 = 0.0576 * (qdd3 - y3_25);
         let t10 = qd1 * qd1 * c3;
         let y3_27 = qdd1 * c3;
-        let t11 = 2.0 * (y3_27 * s3 + t2 * c3 - t4 * s3);
+        let t11 = 2.0 * (t2 * c3 - t4 * s3 + y3_27 * s3);
         let y1_27 = qdd3 * c3 - qd3 * qd3 * s3;
         let y3_26 = t10 * c3 - t8 * s3;
         let y1_21 = 0.16000000000000003 * qdd1 - t3 + 0.0576 * y1_28;
@@ -548,9 +789,9 @@ impl Rpr {
         let y1_22 = 0.48 * y1_28 - 4.166666666666667 * t3;
         let y2_22 = -t7;
         let y3_22 = 8.333333333333332 * t9 + 0.4 * t10 - s3 * y2_11;
-        let y1_23 = 0.24 * t11 - 0.8 * (y3_27 - t4);
+        let y1_23 = 0.8 * (t4 - y3_27) + 0.24 * t11;
         let y2_23 = -y1_27;
-        let y3_23 = -(c3 * y2_11 + 0.4 * t8 + 0.24 * y3_26);
+        let y3_23 = -(0.4 * t8 + 0.24 * y3_26 + c3 * y2_11);
         let y1_24 = -(0.24 * y1_27);
         let y3_24 = -(0.24 * qdd1 * c3);
         let y1_25 = y3_27 * c3 - 2.0 * t5;

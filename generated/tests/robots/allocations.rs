@@ -100,6 +100,26 @@ macro_rules! no_allocation {
                     "regressor",
                     allocations(|| <$robot>::regressor(&q, &qd, &qdd)),
                 ),
+                (
+                    "coriolis_torque",
+                    allocations(|| <$robot>::coriolis_torque(&q, &qd)),
+                ),
+                (
+                    "forward_dynamics",
+                    allocations(|| <$robot>::forward_dynamics(&q, &qd, &qdd)),
+                ),
+                (
+                    "mass_matrix_inverse",
+                    allocations(|| <$robot>::mass_matrix_inverse(&q)),
+                ),
+                (
+                    "inverse_dynamics_derivatives",
+                    allocations(|| <$robot>::inverse_dynamics_derivatives(&q, &qd, &qdd)),
+                ),
+                (
+                    "forward_dynamics_derivatives",
+                    allocations(|| <$robot>::forward_dynamics_derivatives(&q, &qd, &qdd)),
+                ),
             ];
             for (name, count) in counts {
                 assert_eq!(

@@ -6,6 +6,7 @@
 
 mod allocations;
 mod common;
+mod derivatives;
 mod errata;
 mod fixtures;
 mod identities;

@@ -1,0 +1,270 @@
+//! The symbolic derivation: the generic algorithms run on `Expr`, giving the
+//! expression of every model output for code generation. This is the only
+//! place a quantity is derived; where two algorithms give the same quantity
+//! both are kept, named ([`Algorithm`]), and the code generator emits the
+//! cheaper per entry.
+//!
+//! Symbols: `q1..qN`, `qd1..qdN`, `qdd1..qddN`, `tau1..tauN` (forward
+//! dynamics: the joint torque less the drive friction); for the regressor
+//! the inertial parameters of link `i` (1-based) `m{i}, mx{i}, my{i}, mz{i},
+//! Ixx{i}, Ixy{i}, Ixz{i}, Iyy{i}, Iyz{i}, Izz{i}` (first moments and inertia
+//! about the link frame origin, link axes; see [`ChainLink`]). Constants stay
+//! exact where the spec is (`"pi/2"`), and terms multiplied by exact zeros
+//! never exist.
+
+mod algorithm;
+mod dynamics;
+
+use nalgebra::{DMatrix, DVector, Matrix4, SMatrix, SVector};
+use symdyn_expr::Expr;
+
+use crate::chain::{Chain, ChainLink, PARAMS_PER_LINK};
+use crate::error::ModelError;
+use crate::kinematics::forward_kinematics;
+use crate::spec::{Drive, MAX_DOF, Spec};
+use crate::{crba, energy, jacobian, rne};
+
+pub use algorithm::{Algorithm, Forms, primary};
+pub use dynamics::{ldl, ldl_inverse, ldl_solve};
+
+/// The expression of every output of one robot. Matrices are `nalgebra`
+/// dynamic matrices (the DOF is a run-time value here). A quantity with
+/// several derivations holds all of them, first the one the doc names.
+#[derive(Clone, Debug)]
+pub struct Derivation {
+    /// Number of joints `N`.
+    pub dof: usize,
+    /// Joint position symbols `q1..qN`.
+    pub q: Vec<Expr>,
+    /// Joint velocity symbols `qd1..qdN`.
+    pub qd: Vec<Expr>,
+    /// Joint acceleration symbols `qdd1..qddN`.
+    pub qdd: Vec<Expr>,
+    /// Joint torque symbols `tau1..tauN` of [`Derivation::forward_dynamics`]
+    /// (the applied torque less the drive friction `τ_f(q̇)`).
+    pub tau_in: Vec<Expr>,
+    /// End-effector pose `T_E(q)` (4×4, world frame).
+    pub end_effector: Matrix4<Expr>,
+    /// World pose of each link frame.
+    pub frames: Vec<Matrix4<Expr>>,
+    /// Geometric Jacobian `J(q)`, 6×N, rows `[v; ω]`.
+    pub jacobian: DMatrix<Expr>,
+    /// `J̇(q, q̇)`: the time derivative of `J`'s graph, and column by column
+    /// from the axes' rates.
+    pub jacobian_dot: Forms,
+    /// `B(q)`, armature included: RNE columns, and the CRBA.
+    pub mass_matrix: Forms,
+    /// `Ḃ(q, q̇)`: `C + Cᵀ`, and the time derivative of `B`'s graph.
+    pub mass_matrix_dot: Forms,
+    /// `C(q, q̇)` (the Christoffel matrix, ERRATA item 6): `½ ∂/∂q̇` of the
+    /// velocity torque, and the Christoffel symbols of `∂B/∂q`.
+    pub coriolis: Forms,
+    /// `C(q, q̇) q̇ = RNE(q, q̇, 0)` without gravity.
+    pub coriolis_torque: DVector<Expr>,
+    /// `g(q) = RNE(q, 0, 0)`.
+    pub gravity: DVector<Expr>,
+    /// `τ(q, q̇, q̈)` by the symbolic RNE: rigid body plus armature, without
+    /// friction (see [`Derivation::drives`]).
+    pub tau: DVector<Expr>,
+    /// `(∂τ/∂q, ∂τ/∂q̇)` of `τ + τ_f`: the RNE graph differentiated, the
+    /// viscous friction on the diagonal of `∂τ/∂q̇` (Coulomb friction is
+    /// piecewise constant in `q̇`).
+    pub tau_derivatives: (DMatrix<Expr>, DMatrix<Expr>),
+    /// `q̈ = B⁻¹ (τ − C q̇ − g)` in the symbols `tau1..tauN` (which stand for
+    /// `τ − τ_f`): an unrolled LDLᵀ of the RNE-column `B`.
+    pub forward_dynamics: DVector<Expr>,
+    /// `B⁻¹(q) = L⁻ᵀ D⁻¹ L⁻¹` from the same factorisation.
+    pub mass_matrix_inverse: DMatrix<Expr>,
+    /// `(∂q̈/∂q, ∂q̈/∂q̇)` at `q̈ = FD(q, q̇, τ)`: `−B⁻¹ ∂τ/∂(q, q̇)` (the
+    /// derivative of `B q̈ + n(q, q̇) = τ − τ_f` at fixed `τ`); `∂q̈/∂τ = B⁻¹`.
+    pub forward_dynamics_derivatives: (DMatrix<Expr>, DMatrix<Expr>),
+    /// Kinetic energy `T(q, q̇)`: `½ q̇ᵀ RNE(q, 0, q̇)`, and the sum over links.
+    pub kinetic_energy: Vec<(Algorithm, Expr)>,
+    /// Potential energy `U(q)`.
+    pub potential_energy: Expr,
+    /// Regressor `Y(q, q̇, q̈)`, N×10N, with `τ − I_a q̈ = Y π`.
+    pub regressor: DMatrix<Expr>,
+    /// The parameter symbols `π`, link by link.
+    pub parameters: Vec<Expr>,
+    /// The robot's values of `π`, same order.
+    pub parameter_values: Vec<f64>,
+    /// Drive parameters per joint (friction is not polynomial: the generated
+    /// code adds `viscous q̇ + coulomb(sign q̇)` itself).
+    pub drives: Vec<Drive>,
+}
+
+/// The parameter names of link `i` (0-based), in [`ChainLink::parameters`] order.
+pub fn parameter_names(i: usize) -> [String; PARAMS_PER_LINK] {
+    [
+        "m", "mx", "my", "mz", "Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz",
+    ]
+    .map(|p| format!("{p}{}", i + 1))
+}
+
+/// Validate the spec and derive every output.
+///
+/// Runs in the current thread's expression graph (call `symdyn_expr::reset()`
+/// first for a fresh one).
+pub fn derive(spec: &Spec) -> Result<Derivation, ModelError> {
+    spec.validate()?;
+    macro_rules! dispatch {
+        ($($n:literal)*) => {
+            match spec.dof() {
+                $($n => derive_n::<$n>(spec),)*
+                found => Err(ModelError::Dof { expected: MAX_DOF, found }),
+            }
+        };
+    }
+    dispatch!(1 2 3 4 5 6 7 8 9 10 11 12)
+}
+
+fn symbols<const N: usize>(prefix: &str) -> SVector<Expr, N> {
+    SVector::from_fn(|i, _| Expr::sym(&format!("{prefix}{}", i + 1)))
+}
+
+fn dynamic<const R: usize, const C: usize>(m: &SMatrix<Expr, R, C>) -> DMatrix<Expr> {
+    DMatrix::from_fn(R, C, |r, c| m[(r, c)])
+}
+
+/// `B(q)` column by column, `B e_j = RNE(q, 0, e_j)` without gravity
+/// (Walker–Orin). Its link-frame recursion makes structural zeros exact
+/// (the study arm's `B₁₂`) and usually folds further than the world-frame
+/// CRBA; both are kept.
+pub fn mass_matrix_by_columns<const N: usize>(
+    chain: &Chain<Expr, N>,
+    q: &SVector<Expr, N>,
+) -> SMatrix<Expr, N, N> {
+    let zero = SVector::<Expr, N>::zeros();
+    let mut b = SMatrix::<Expr, N, N>::zeros();
+    for j in 0..N {
+        let mut e_j = zero;
+        e_j[j] = Expr::int(1);
+        let column = rne::rne(chain, q, &zero, &e_j, false);
+        for i in j..N {
+            b[(i, j)] = column[i];
+            b[(j, i)] = column[i];
+        }
+    }
+    b
+}
+
+/// The Christoffel matrix `C_ij = Σ_k c_ijk q̇_k`,
+/// `c_ijk = ½ (∂b_ij/∂q_k + ∂b_ik/∂q_j − ∂b_jk/∂q_i)` (Siciliano eq. 7.45).
+fn christoffel<const N: usize>(
+    db: &[SMatrix<Expr, N, N>],
+    qd: &SVector<Expr, N>,
+) -> SMatrix<Expr, N, N> {
+    let half = Expr::rational(1, 2);
+    SMatrix::<Expr, N, N>::from_fn(|i, j| {
+        let terms: Vec<Expr> = (0..N)
+            .map(|k| (db[k][(i, j)] + db[j][(i, k)] - db[i][(j, k)]) * half * qd[k])
+            .collect();
+        Expr::sum_of(&terms)
+    })
+}
+
+fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
+    use Algorithm::*;
+    let chain = Chain::<Expr, N>::from_spec(spec)?;
+    let (q, qd, qdd) = (symbols::<N>("q"), symbols::<N>("qd"), symbols::<N>("qdd"));
+    let tau_in = symbols::<N>("tau");
+    let zero = SVector::<Expr, N>::zeros();
+    let pairs: Vec<(Expr, Expr)> = (0..N).map(|i| (q[i], qd[i])).collect();
+    let half = Expr::rational(1, 2);
+
+    let kin = forward_kinematics(&chain, &q);
+    let ee = kin.end_effector;
+    let jac = jacobian::point_jacobian(&chain, &kin, N - 1, &ee.translation);
+    let jacobian_dot = vec![
+        (GraphTimeDerivative, dynamic(&jac.map(|e| e.time_derivative(&pairs)))),
+        (AxisRates, dynamic(&jacobian::jacobian_dot(&chain, &q, &qd))),
+    ];
+
+    let b = mass_matrix_by_columns(&chain, &q);
+    // Velocity torque h(q, q̇) = C q̇ = Γ(q̇, q̇): its q̇-Jacobian is 2C.
+    let velocity_torque = rne::rne(&chain, &q, &qd, &zero, false);
+    let c_rne = SMatrix::<Expr, N, N>::from_fn(|i, j| velocity_torque[i].diff(qd[j]) * half);
+    // ∂B/∂q_k once; Ḃ and the Christoffel symbols share them.
+    let db: Vec<SMatrix<Expr, N, N>> = (0..N).map(|k| b.map(|e| e.diff(q[k]))).collect();
+    let mut b_dot = SMatrix::<Expr, N, N>::zeros();
+    for (k, dbk) in db.iter().enumerate() {
+        b_dot += dbk * qd[k];
+    }
+    let momentum = rne::rne(&chain, &q, &zero, &qd, false);
+    let kinetic_by_momentum =
+        Expr::sum_of(&(0..N).map(|i| qd[i] * momentum[i]).collect::<Vec<_>>()) * half;
+
+    let tau = rne::rne(&chain, &q, &qd, &qdd, true);
+    let gravity = rne::rne(&chain, &q, &zero, &zero, true);
+    let drives: Vec<Drive> = spec.joints.iter().map(|j| j.drive).collect();
+    let tau_dq = SMatrix::<Expr, N, N>::from_fn(|i, k| tau[i].diff(q[k]));
+    let tau_dqd = SMatrix::<Expr, N, N>::from_fn(|i, k| {
+        let d = tau[i].diff(qd[k]);
+        if i == k && drives[i].viscous != 0.0 {
+            d + Expr::num(drives[i].viscous)
+        } else {
+            d
+        }
+    });
+    let dynamics = dynamics::forward(&b, &(velocity_torque + gravity), &tau_in);
+    // At q̈ = FD: B q̈ + n = τ − τ_f, so ∂q̈/∂x = −B⁻¹ ∂τ/∂x with q̈ fixed.
+    let at_qdd: Vec<(Expr, Expr)> = (0..N).map(|i| (qdd[i], dynamics.qdd[i])).collect();
+    let neg_inv = -dynamics.inverse;
+    let fd_dq = neg_inv * tau_dq.map(|e| e.subs(&at_qdd));
+    let fd_dqd = neg_inv * tau_dqd.map(|e| e.subs(&at_qdd));
+
+    let mut symbolic = chain.clone();
+    let mut parameters = Vec::with_capacity(PARAMS_PER_LINK * N);
+    let mut parameter_values = Vec::with_capacity(PARAMS_PER_LINK * N);
+    for i in 0..N {
+        let names = parameter_names(i);
+        let p: [Expr; PARAMS_PER_LINK] = std::array::from_fn(|k| Expr::sym(&names[k]));
+        parameters.extend_from_slice(&p);
+        parameter_values.extend(ChainLink::<f64>::from_link(&spec.joints[i].link).parameters());
+        symbolic.links[i] = ChainLink::from_parameters(&p);
+        symbolic.joints[i].armature = Expr::int(0);
+    }
+    let tau_pi = rne::rne(&symbolic, &q, &qd, &qdd, true);
+    let regressor = DMatrix::from_fn(N, PARAMS_PER_LINK * N, |i, k| tau_pi[i].diff(parameters[k]));
+    let vector = |v: &SVector<Expr, N>| DVector::from_iterator(N, v.iter().copied());
+
+    Ok(Derivation {
+        dof: N,
+        q: q.iter().copied().collect(),
+        qd: qd.iter().copied().collect(),
+        qdd: qdd.iter().copied().collect(),
+        tau_in: tau_in.iter().copied().collect(),
+        end_effector: ee.to_homogeneous(),
+        frames: kin.links.iter().map(|p| p.to_homogeneous()).collect(),
+        jacobian: dynamic(&jac),
+        jacobian_dot,
+        mass_matrix: vec![
+            (RneColumns, dynamic(&b)),
+            (Crba, dynamic(&crba::mass_matrix(&chain, &q))),
+        ],
+        mass_matrix_dot: vec![
+            (CoriolisSum, dynamic(&(c_rne + c_rne.transpose()))),
+            (GraphTimeDerivative, dynamic(&b_dot)),
+        ],
+        coriolis: vec![
+            (RneVelocityJacobian, dynamic(&c_rne)),
+            (Christoffel, dynamic(&christoffel(&db, &qd))),
+        ],
+        coriolis_torque: vector(&velocity_torque),
+        gravity: vector(&gravity),
+        tau: vector(&tau),
+        tau_derivatives: (dynamic(&tau_dq), dynamic(&tau_dqd)),
+        forward_dynamics: vector(&dynamics.qdd),
+        mass_matrix_inverse: dynamic(&dynamics.inverse),
+        forward_dynamics_derivatives: (dynamic(&fd_dq), dynamic(&fd_dqd)),
+        kinetic_energy: vec![
+            (RneMomentum, kinetic_by_momentum),
+            (LinkSum, energy::kinetic_energy(&chain, &q, &qd)),
+        ],
+        potential_energy: energy::potential_energy(&chain, &q),
+        regressor,
+        parameters,
+        parameter_values,
+        drives,
+    })
+}
