@@ -1,5 +1,8 @@
 //! The scalar functions generated code calls: the standard library's when
-//! `std` is on, `libm`'s otherwise (so the same code builds in `#![no_std]`).
+//! `std` is on, `libm`'s otherwise (so the same code builds in `#![no_std]`),
+//! and all joint angles' sines and cosines in one vectorised call.
+
+pub use symdyn_core::math::sin_cos_array;
 
 /// `(sin x, cos x)`.
 #[inline(always)]

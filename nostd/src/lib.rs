@@ -51,3 +51,8 @@ pub fn regressor(
 ) -> SMatrix<f64, 3, 30> {
     Rpr::regressor(q, qd, qdd)
 }
+
+/// All three joint angles' sines and cosines in one vectorised call.
+pub fn joint_sin_cos(q: [f64; 3]) -> ([f64; 3], [f64; 3]) {
+    symdyn::math::sin_cos_array(q)
+}
