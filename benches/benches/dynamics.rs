@@ -15,12 +15,12 @@ use std::hint::black_box;
 use criterion::Criterion;
 use criterion::measurement::Measurement;
 use symdyn_benches::agreement;
-use symdyn_benches::cpu_time::ThreadCpuTime;
 use symdyn_benches::robots::numeric;
 use symdyn_benches::rows;
 use symdyn_benches::states::{Cycle, SEED, State, states};
 use symdyn_model::{NumericModel, RegressorModel, RobotModel};
 use symdyn_robots::{Panda, Puma560, Rpr, Stanford};
+use symdyn_testkit::ThreadCpuTime;
 
 /// Times `f` on the next state each iteration.
 fn time<M: Measurement + 'static, const N: usize, T>(

@@ -5,7 +5,7 @@
 
 use std::time::Duration;
 
-use crate::cpu_time::thread_cpu_time;
+use symdyn_testkit::thread_cpu_time;
 
 use symdyn_codegen::{Options, format, generate};
 use symdyn_expr::{Expr, OpCount, Schedule, reset};

@@ -1,9 +1,9 @@
 //! symdyn's benchmarks and cost study: shared pieces of the criterion
 //! benchmarks (`benches/`) and of the `scaling` binary.
 //!
-//! - [`cpu_time`]: the thread-CPU-time clock the benchmarks measure with;
 //! - [`states`]: seeded random states, a different one every timed call;
 //! - [`robots`]: the benchmarked robots' spec files and numeric models;
+//! - [`general_arms`]: the seeded random 6- and 7-DoF arms' generator;
 //! - [`rows`]: the rows that are formulas over trait methods (`nle`,
 //!   forward dynamics), the same on both sides;
 //! - [`agreement`]: generated vs numeric on the same states, before timing;
@@ -17,8 +17,8 @@
 #![warn(missing_docs)]
 
 pub mod agreement;
-pub mod cpu_time;
 pub mod criterion_results;
+pub mod general_arms;
 pub mod growth;
 pub mod growth_plot;
 pub mod references;

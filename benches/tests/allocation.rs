@@ -1,45 +1,16 @@
 //! The numeric reference and the generated code are allocation-free on
 //! every benchmarked row, so neither side of a ratio pays for the heap.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
 use nalgebra::SVector;
 use symdyn_benches::robots::numeric;
 use symdyn_benches::rows;
 use symdyn_benches::states::{SEED, State, states};
 use symdyn_model::{NumericModel, RegressorModel, RobotModel};
 use symdyn_robots::{Panda, Puma560, Rpr, Stanford};
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-/// Counts this thread's allocations, then defers to the system allocator.
-struct Counting;
-
-// SAFETY: every call is forwarded unchanged to `System`; the counter is a
-// const-initialised thread-local `Cell`, which does not allocate.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|a| a.set(a.get() + 1));
-        // SAFETY: the caller upholds `GlobalAlloc::alloc`'s contract.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: `ptr` came from `System.alloc` with this layout.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
+use symdyn_testkit::{CountingAllocator, allocations_in as allocations_of};
 
 #[global_allocator]
-static GLOBAL: Counting = Counting;
-
-fn allocations_of(f: impl FnOnce()) -> usize {
-    let before = ALLOCATIONS.with(Cell::get);
-    f();
-    ALLOCATIONS.with(Cell::get) - before
-}
+static GLOBAL: CountingAllocator = CountingAllocator;
 
 /// Every benchmarked call of `model` on `s`, as the benchmark makes it.
 fn every_row<R: RobotModel<N>, const N: usize>(model: &R, s: &State<N>) -> f64 {

@@ -2,13 +2,9 @@
 //! allocations across many steps of each of the nine controllers on the
 //! study's arm (and the adaptive one on the 1-DoF link and, through the
 //! polarized rigid-body regressor, on the arm).
-//!
-//! The `unsafe` is confined to this test helper: `GlobalAlloc` is an unsafe
-//! trait; the impl forwards to the system allocator and counts.
+//! The counting allocator is `symdyn-testkit`'s.
 
 use nalgebra::{SVector, Vector1, Vector3, Vector6};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 use std::f64::consts::PI;
 use symdyn_control::controllers::{
     Adaptive, Admittance, Compliance, Controller, ForceControl, ForceLaw, GravityCompensation,
@@ -18,37 +14,10 @@ use symdyn_control::controllers::{
 use symdyn_control::trajectory::{OperationalFromJoint, PointToPoint, Sinusoid};
 use symdyn_model::{NumericModel, Spec};
 
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-// SAFETY: every method forwards to `System` with the caller's arguments
-// unchanged; the counter is a thread-local `Cell`, which does not allocate.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|a| a.set(a.get() + 1));
-        // SAFETY: forwarded verbatim (same contract as ours).
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: forwarded verbatim.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.with(|a| a.set(a.get() + 1));
-        // SAFETY: forwarded verbatim.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
+use symdyn_testkit::{CountingAllocator, allocations};
 
 #[global_allocator]
-static GLOBAL: Counting = Counting;
-
-fn allocations() -> usize {
-    ALLOCATIONS.with(|a| a.get())
-}
+static GLOBAL: CountingAllocator = CountingAllocator;
 
 /// Steps `c` 200 times over a moving state in contact; returns the number of
 /// allocations (after one warm-up step, which may touch lazily initialised

@@ -1,46 +1,11 @@
 //! The numeric reference model's hot paths (the baseline the generated code
 //! is compared against) on the study's 3-DoF arm, the Puma 560 and the Panda.
 
-use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::SVector;
-use rustix::time::{ClockId, clock_gettime};
 use std::hint::black_box;
-use std::time::Duration;
 use symdyn_model::{NumericModel, RobotModel, Spec, toml_spec};
-
-/// The calling thread's CPU time (`CLOCK_THREAD_CPUTIME_ID`, the clock the
-/// Pinocchio harness reports), so that figures stay comparable on a loaded
-/// machine.
-struct ThreadCpuTime;
-
-fn thread_cpu_time() -> Duration {
-    let t = clock_gettime(ClockId::ThreadCPUTime);
-    Duration::new(t.tv_sec as u64, t.tv_nsec as u32)
-}
-
-impl Measurement for ThreadCpuTime {
-    type Intermediate = Duration;
-    type Value = Duration;
-    fn start(&self) -> Duration {
-        thread_cpu_time()
-    }
-    fn end(&self, start: Duration) -> Duration {
-        thread_cpu_time().saturating_sub(start)
-    }
-    fn add(&self, a: &Duration, b: &Duration) -> Duration {
-        *a + *b
-    }
-    fn zero(&self) -> Duration {
-        Duration::ZERO
-    }
-    fn to_f64(&self, value: &Duration) -> f64 {
-        value.as_nanos() as f64
-    }
-    fn formatter(&self) -> &dyn ValueFormatter {
-        WallTime.formatter()
-    }
-}
+use symdyn_testkit::ThreadCpuTime;
 
 fn robot(file: &str) -> Spec {
     let path = format!("{}/../robots/{file}.toml", env!("CARGO_MANIFEST_DIR"));

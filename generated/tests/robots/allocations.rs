@@ -1,51 +1,18 @@
 //! A counting global allocator proves that no generated function allocates.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 use std::hint::black_box;
 
 use crate::common::States;
 use crate::common::spec;
 use symdyn::Euler;
 use symdyn::model::Spec;
-use symdyn_robots::{Panda, Pendulum, Puma560, Puma560Rigid, Rpr, Stanford};
-
-/// Counts allocations made on the current thread (other test threads do not
-/// disturb the count).
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-// SAFETY: forwards every call unchanged to the system allocator; the
-// thread-local counter is a const-initialised `Cell`, which never allocates.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|a| a.set(a.get() + 1));
-        // SAFETY: same contract as the caller's.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: same contract as the caller's.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.with(|a| a.set(a.get() + 1));
-        // SAFETY: same contract as the caller's.
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
+use symdyn_robots::{
+    General6, General7, Panda, Pendulum, Puma560, Puma560Rigid, Rpr, Stanford,
+};
+use symdyn_testkit::{CountingAllocator, allocations_in as allocations};
 
 #[global_allocator]
-static COUNTING: Counting = Counting;
-
-/// Allocations made while running `f`.
-fn allocations<T>(f: impl FnOnce() -> T) -> usize {
-    let before = ALLOCATIONS.with(Cell::get);
-    black_box(f());
-    ALLOCATIONS.with(Cell::get) - before
-}
+static COUNTING: CountingAllocator = CountingAllocator;
 
 #[test]
 fn the_counter_sees_an_allocation() {
@@ -124,3 +91,5 @@ no_allocation!(
 );
 no_allocation!(stanford_never_allocates, Stanford, 6, spec("stanford"));
 no_allocation!(panda_never_allocates, Panda, 7, spec("panda"));
+no_allocation!(general6_never_allocates, General6, 6, spec("general6"));
+no_allocation!(general7_never_allocates, General7, 7, spec("general7"));

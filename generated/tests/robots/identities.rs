@@ -7,7 +7,9 @@ use nalgebra::{SMatrix, SVector};
 use symdyn::Euler;
 use symdyn::analytic::euler_angles;
 use symdyn::model::Spec;
-use symdyn_robots::{Panda, Pendulum, Puma560, Puma560Rigid, Rpr, Stanford};
+use symdyn_robots::{
+    General6, General7, Panda, Pendulum, Puma560, Puma560Rigid, Rpr, Stanford,
+};
 
 const STATES: usize = 100;
 /// Central differences with step `H` are accurate to about `H²`·(third derivative).
@@ -157,6 +159,8 @@ identities!(
 );
 identities!(stanford_identities_hold, Stanford, 6, spec("stanford"));
 identities!(panda_identities_hold, Panda, 7, spec("panda"));
+identities!(general6_identities_hold, General6, 6, spec("general6"));
+identities!(general7_identities_hold, General7, 7, spec("general7"));
 
 #[test]
 fn the_pendulum_is_the_one_link_model_of_the_report() {

@@ -3,7 +3,9 @@
 
 use crate::common::{States, assert_close, assert_close_scalar, numeric, spec};
 use symdyn::model::{RegressorModel, RobotModel, Spec};
-use symdyn_robots::{Panda, Pendulum, Puma560, Puma560Rigid, Rpr, Stanford};
+use symdyn_robots::{
+    General6, General7, Panda, Pendulum, Puma560, Puma560Rigid, Rpr, Stanford,
+};
 
 /// Relative tolerance against the numeric model.
 const TOL: f64 = 1e-9;
@@ -135,3 +137,17 @@ against_numeric!(
     spec("stanford")
 );
 against_numeric!(panda_matches_the_numeric_model, Panda, 7, 70, spec("panda"));
+against_numeric!(
+    general6_matches_the_numeric_model,
+    General6,
+    6,
+    60,
+    spec("general6")
+);
+against_numeric!(
+    general7_matches_the_numeric_model,
+    General7,
+    7,
+    70,
+    spec("general7")
+);

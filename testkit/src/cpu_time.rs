@@ -2,7 +2,8 @@
 //! (`CLOCK_THREAD_CPUTIME_ID`), the clock the Pinocchio harness reports: on
 //! a shared machine it does not count the time the scheduler gives other
 //! processes, so figures stay comparable under load, where wall-clock
-//! figures are not.
+//! figures are not. It does not undo everything load does (caches are
+//! shared, and cold after a context switch).
 
 use std::time::Duration;
 
@@ -21,22 +22,8 @@ pub fn thread_cpu_time() -> Duration {
 
 /// Thread CPU time as a criterion [`Measurement`], in nanoseconds (as
 /// criterion's wall clock, whose formatter it shares).
-pub struct ThreadCpuTime {
-    wall: WallTime,
-}
-
-impl ThreadCpuTime {
-    /// The measurement.
-    pub fn new() -> Self {
-        ThreadCpuTime { wall: WallTime }
-    }
-}
-
-impl Default for ThreadCpuTime {
-    fn default() -> Self {
-        ThreadCpuTime::new()
-    }
-}
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ThreadCpuTime;
 
 impl Measurement for ThreadCpuTime {
     type Intermediate = Duration;
@@ -63,7 +50,7 @@ impl Measurement for ThreadCpuTime {
     }
 
     fn formatter(&self) -> &dyn ValueFormatter {
-        self.wall.formatter()
+        WallTime.formatter()
     }
 }
 
@@ -75,7 +62,7 @@ mod tests {
 
     #[test]
     fn the_thread_clock_counts_work_and_not_sleep() {
-        let m = ThreadCpuTime::default();
+        let m = ThreadCpuTime;
         let start = m.start();
         std::thread::sleep(Duration::from_millis(30));
         let slept = m.end(start);
