@@ -19,7 +19,7 @@ use symdyn_benches::robots::numeric;
 use symdyn_benches::rows;
 use symdyn_benches::states::{Cycle, SEED, State, states};
 use symdyn_model::{NumericModel, RegressorModel, RobotModel};
-use symdyn_robots::{Panda, Puma560, Rpr, Stanford};
+use symdyn_robots::{General6, General7, Panda, Puma560, Rpr, Stanford};
 use symdyn_testkit::ThreadCpuTime;
 
 /// Times `f` on the next state each iteration.
@@ -108,6 +108,8 @@ fn benches<M: Measurement + 'static>(mut c: Criterion<M>) {
     robot::<_, _, 6, 60>(&mut c, "puma560", "puma560", &Puma560);
     robot::<_, _, 6, 60>(&mut c, "stanford", "stanford", &Stanford);
     robot::<_, _, 7, 70>(&mut c, "panda", "panda", &Panda);
+    robot::<_, _, 6, 60>(&mut c, "general6", "general6", &General6);
+    robot::<_, _, 7, 70>(&mut c, "general7", "general7", &General7);
     c.final_summary();
 }
 

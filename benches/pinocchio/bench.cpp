@@ -3,7 +3,9 @@
 // Reads robot files written by harness.py (the chain as Pinocchio sees it,
 // converted from robots/*.toml, plus reference cases from the Robotics
 // Toolbox fixtures and ERRATA), checks Pinocchio against every reference
-// value, and times the algorithms of a control loop on seeded random states.
+// value and its forward dynamics and derivatives against identities and
+// finite differences, and times the algorithms of a control loop on seeded
+// random states.
 //
 // Output, one record per line, parsed by harness.py:
 //   check <robot> <source> <quantity> <max |difference|> <tolerance> <cases> <ok|FAIL>
@@ -14,10 +16,13 @@
 
 #include <pinocchio/multibody.hpp>
 
+#include <pinocchio/algorithm/aba-derivatives.hpp>
+#include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
+#include <pinocchio/algorithm/rnea-derivatives.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 
 #include <algorithm>
@@ -246,6 +251,43 @@ namespace
     // or nle would not show in the reference comparison otherwise.
     out["identity:rnea=M*qdd+nle"] = out["tau"] - (m * qdd + out["nle"]);
     out["identity:C*qd=nle-g"] = out["Cqd"] - (out["nle"] - out["g"]);
+
+    // Forward dynamics inverts inverse dynamics; M⁻¹ inverts M.
+    const VectorXd tau = out["tau"];
+    out["identity:aba(rnea)=qdd"] = VectorXd(pinocchio::aba(model, data, q, qd, tau)) - qdd;
+    pinocchio::computeMinverse(model, data, q);
+    MatrixXd minv = data.Minv;
+    minv.triangularView<Eigen::StrictlyLower>() = minv.transpose().triangularView<Eigen::StrictlyLower>();
+    out["identity:Minv*M=I"] = row_major(minv * m - MatrixXd::Identity(n, n));
+
+    // The analytical derivatives against central differences (step h).
+    const double h = 1e-5;
+    pinocchio::computeRNEADerivatives(model, data, q, qd, qdd);
+    const MatrixXd dtau_dq = data.dtau_dq, dtau_dv = data.dtau_dv;
+    pinocchio::computeABADerivatives(model, data, q, qd, tau);
+    const MatrixXd ddq_dq = data.ddq_dq, ddq_dv = data.ddq_dv;
+    // rnea and aba return a reference into `data`: copy each side first.
+    auto tau_of = [&](const VectorXd & qq, const VectorXd & vv) { return VectorXd(pinocchio::rnea(model, data, qq, vv, qdd)); };
+    auto ddq_of = [&](const VectorXd & qq, const VectorXd & vv) { return VectorXd(pinocchio::aba(model, data, qq, vv, tau)); };
+    MatrixXd fd_tau_q(n, n), fd_tau_v(n, n), fd_ddq_q(n, n), fd_ddq_v(n, n);
+    for (Eigen::Index j = 0; j < n; ++j)
+    {
+      VectorXd e = VectorXd::Zero(n);
+      e[j] = h;
+      fd_tau_q.col(j) = (tau_of(q + e, qd) - tau_of(q - e, qd)) / (2 * h);
+      fd_tau_v.col(j) = (tau_of(q, qd + e) - tau_of(q, qd - e)) / (2 * h);
+      fd_ddq_q.col(j) = (ddq_of(q + e, qd) - ddq_of(q - e, qd)) / (2 * h);
+      fd_ddq_v.col(j) = (ddq_of(q, qd + e) - ddq_of(q, qd - e)) / (2 * h);
+    }
+    // Relative to the size of the derivative (central differences lose
+    // digits in proportion to it).
+    auto relative = [&](const MatrixXd & analytic, const MatrixXd & numeric) {
+      return VectorXd(row_major(analytic - numeric) / std::max(1.0, numeric.cwiseAbs().maxCoeff()));
+    };
+    out["finite-difference:dtau/dq"] = relative(dtau_dq, fd_tau_q);
+    out["finite-difference:dtau/dv"] = relative(dtau_dv, fd_tau_v);
+    out["finite-difference:dddq/dq"] = relative(ddq_dq, fd_ddq_q);
+    out["finite-difference:dddq/dv"] = relative(ddq_dv, fd_ddq_v);
     return out;
   }
 
@@ -266,7 +308,7 @@ namespace
   // Compares Pinocchio with every reference case and the identities on the
   // timing states; prints one line per (source, quantity); true when all pass.
   bool check(const Robot & robot, const std::vector<VectorXd> & qs, const std::vector<VectorXd> & qds,
-             const std::vector<VectorXd> & qdds, double identity_tolerance)
+             const std::vector<VectorXd> & qdds, double identity_tolerance, double difference_tolerance)
   {
     Data data(robot.model);
     std::map<std::pair<std::string, std::string>, CheckResult> results;
@@ -286,11 +328,14 @@ namespace
       const auto got = evaluate(robot, data, qs[k], qds[k], qdds[k]);
       for (const auto & [quantity, residual] : got)
       {
-        if (quantity.rfind("identity:", 0) != 0)
+        const bool identity = quantity.rfind("identity:", 0) == 0;
+        const bool difference = quantity.rfind("finite-difference:", 0) == 0;
+        if (!identity && !difference)
           continue;
-        CheckResult & r = results[{"random-states", quantity.substr(9)}];
+        CheckResult & r =
+          results[{"random-states", quantity.substr(quantity.find(':') + 1)}];
         r.max_diff = std::max(r.max_diff, max_abs(residual));
-        r.tolerance = identity_tolerance;
+        r.tolerance = identity ? identity_tolerance : difference_tolerance;
         ++r.cases;
       }
     }
@@ -415,6 +460,31 @@ namespace
       pinocchio::computeFrameJacobian(model, data, qs[k], ee, pinocchio::LOCAL_WORLD_ALIGNED, jacobian);
       escape(jacobian.data());
     });
+    // Forward dynamics from the torques rnea gives at the state, so q̈ is
+    // the state's (any τ would do; these are bounded).
+    std::vector<VectorXd> taus;
+    for (std::size_t k = 0; k < states; ++k)
+      taus.push_back(pinocchio::rnea(model, data, qs[k], qds[k], qdds[k]));
+    measure("aba", [&](std::size_t k) {
+      pinocchio::aba(model, data, qs[k], qds[k], taus[k]);
+      escape(data.ddq.data());
+    });
+    measure("minverse", [&](std::size_t k) {
+      pinocchio::computeMinverse(model, data, qs[k]);
+      escape(data.Minv.data());
+    });
+    measure("rnea_derivatives", [&](std::size_t k) {
+      pinocchio::computeRNEADerivatives(model, data, qs[k], qds[k], qdds[k]);
+      escape(data.dtau_dq.data());
+      escape(data.dtau_dv.data());
+      escape(data.M.data());
+    });
+    measure("aba_derivatives", [&](std::size_t k) {
+      pinocchio::computeABADerivatives(model, data, qs[k], qds[k], taus[k]);
+      escape(data.ddq_dq.data());
+      escape(data.ddq_dv.data());
+      escape(data.Minv.data());
+    });
   }
 } // namespace
 
@@ -475,7 +545,9 @@ int main(int argc, char ** argv)
       qdds.push_back(qdd);
     }
 
-    const bool ok = check(robot, qs, qds, qdds, 1e-9);
+    // Central differences with h = 1e-5: truncation ~h² and rounding
+    // ~1e-16/h, relative, well below 1e-6.
+    const bool ok = check(robot, qs, qds, qdds, 1e-9, 1e-6);
     all_ok = all_ok && ok;
     if (!ok)
       std::printf("# %s FAILED its checks: not timed\n", robot.name.c_str());

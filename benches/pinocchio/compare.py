@@ -25,8 +25,11 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
-ROBOTS = ["rpr", "puma560", "stanford", "panda"]
-QUANTITIES = ["rnea", "crba", "gravity", "coriolis", "nle", "fkine", "jacobian"]
+ROBOTS = ["rpr", "puma560", "stanford", "panda", "general6", "general7"]
+# symdyn's benchmark id -> Pinocchio's quantity (the same where not listed)
+PINOCCHIO_NAME = {"forward_dynamics": "aba"}
+QUANTITIES = ["rnea", "crba", "gravity", "coriolis", "nle", "fkine", "jacobian", "forward_dynamics",
+              "minverse", "rnea_derivatives", "aba_derivatives"]
 VARIANTS = ["generated", "numeric"]
 
 
@@ -61,6 +64,8 @@ def main() -> int:
     parser.add_argument("--skip-cargo", action="store_true", help="reuse the criterion results on disk")
     parser.add_argument("--filter", metavar="REGEX",
                         help="only criterion benchmarks matching REGEX (passed as `cargo bench ... -- REGEX`)")
+    parser.add_argument("--build", default="native", choices=["native", "generic"],
+                        help="which of Pinocchio's builds to compare with (default native)")
     parser.add_argument("--wall", action="store_true",
                         help="Pinocchio's wall-clock medians instead of its thread-CPU-time medians")
     args = parser.parse_args()
@@ -77,8 +82,10 @@ def main() -> int:
         print(f"compare: {results_path} is missing: run harness.py (or drop --skip-harness)", file=sys.stderr)
         return 2
     results = json.loads(results_path.read_text())
+    build = args.build
     clock = "wall_median_ns" if args.wall else "median_ns"
-    pinocchio = {(t["robot"], t["quantity"]): t[clock] for t in results["times"]}
+    pinocchio = {(t["robot"], t["quantity"]): t[clock] for t in results["times"]
+                 if t.get("build", "native") == build}
 
     if not args.skip_cargo:
         print("\nrunning cargo bench -p symdyn-benches ...", flush=True)
@@ -91,29 +98,34 @@ def main() -> int:
     ours = {key: value for key, value in symdyn.items() if key.count("/") == 2}
     have_symdyn = any(f"{r}/{q}/{v}" in ours for r in ROBOTS for q in QUANTITIES for v in VARIANTS)
 
-    print(f"\nns/call on {results['cpu']}; Pinocchio {results['pinocchio']} ({results['flags']})")
+    flags = results["flags"]
+    flags = flags.get(build, "?") if isinstance(flags, dict) else flags
+    print(f"\nns/call on {results['cpu']}; Pinocchio {results['pinocchio']}, {build} build ({flags})")
     print(f"Pinocchio: median {'wall-clock' if args.wall else 'thread CPU'} time of its repetitions; "
-          "symdyn: criterion's median (wall clock)")
+          "symdyn: criterion's median (thread CPU time unless SYMDYN_BENCH_CLOCK=wall); "
+          "for both symdyn builds and the op-count limits: cargo run -p symdyn-benches --bin bench_table")
     if not have_symdyn:
         print(f"no criterion results with ids <robot>/<quantity>/<generated|numeric> under {criterion_dir()}: "
               "Pinocchio only")
-        print(f"{'robot':<10} {'quantity':<10} {'Pinocchio':>10}")
+        print(f"{'robot':<10} {'quantity':<17} {'Pinocchio':>10}")
         for r in ROBOTS:
             for q in QUANTITIES:
-                if (r, q) in pinocchio:
-                    print(f"{r:<10} {q:<10} {ns(pinocchio[(r, q)]):>10}")
+                if (r, PINOCCHIO_NAME.get(q, q)) in pinocchio:
+                    print(f"{r:<10} {q:<17} {ns(pinocchio[(r, PINOCCHIO_NAME.get(q, q))]):>10}")
         return 0
 
-    print(f"{'robot':<10} {'quantity':<10} {'generated':>10} {'numeric':>10} {'Pinocchio':>10} "
+    print(f"{'robot':<10} {'quantity':<17} {'generated':>10} {'numeric':>10} {'Pinocchio':>10} "
           f"{'gen/num':>8} {'gen/pin':>8} {'num/pin':>8}")
     for r in ROBOTS:
         for q in QUANTITIES:
-            gen, num, pin = ours.get(f"{r}/{q}/generated"), ours.get(f"{r}/{q}/numeric"), pinocchio.get((r, q))
+            gen, num = ours.get(f"{r}/{q}/generated"), ours.get(f"{r}/{q}/numeric")
+            pin = pinocchio.get((r, PINOCCHIO_NAME.get(q, q)))
             if gen is None and num is None and pin is None:
                 continue
-            print(f"{r:<10} {q:<10} {ns(gen):>10} {ns(num):>10} {ns(pin):>10} "
+            print(f"{r:<10} {q:<17} {ns(gen):>10} {ns(num):>10} {ns(pin):>10} "
                   f"{ratio(gen, num):>8} {ratio(gen, pin):>8} {ratio(num, pin):>8}")
-    missing = [f"{r}/{q}/{v}" for r in ROBOTS for q in QUANTITIES for v in VARIANTS if f"{r}/{q}/{v}" not in ours]
+    missing = [f"{r}/{q}/{v}" for r in ROBOTS for q in QUANTITIES for v in VARIANTS
+               if f"{r}/{q}/{v}" not in ours and (r, PINOCCHIO_NAME.get(q, q)) in pinocchio]
     if missing:
         print(f"\nno criterion result for: {', '.join(missing)}")
     return 0

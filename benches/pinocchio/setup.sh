@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Creates benches/pinocchio/.venv with Pinocchio's PyPI wheel (C++ headers and
-# shared libraries, Eigen and Boost as cmeel packages) and builds build/bench
-# from bench.cpp with -O3 -march=native. Optional harness, not run in CI.
+# shared libraries, Eigen and Boost as cmeel packages) and builds bench.cpp
+# twice with -O3: build/bench (-march=native) and build/bench-generic
+# (-march=x86-64). Optional harness, not run in CI.
 #
-#   bash benches/pinocchio/setup.sh        # ~4 min on 2 cores, most of it g++
+#   bash benches/pinocchio/setup.sh                  # ~4 min per build on 2 cores, most of it g++
+#   BUILDS=native bash benches/pinocchio/setup.sh    # one build
 #
-# Environment: PYTHON (default python3.11), CXX (default g++).
+# Environment: PYTHON (default python3.11), CXX (default g++), BUILDS (default "native generic").
 set -euo pipefail
 
 PIN_VERSION=4.1.0      # pin = Pinocchio 4.1.0 (libpinocchio, coal, eigenpy, cmeel-boost 1.90)
@@ -36,14 +38,26 @@ done
 # linked, and nothing else from the wheel is needed.
 defines="-DBOOST_MPL_LIMIT_LIST_SIZE=30 -DBOOST_MPL_LIMIT_VECTOR_SIZE=30 \
 -DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS -DBOOST_FUSION_INVOKE_MAX_ARITY=12"
-flags="-std=c++17 -O3 -march=native -DNDEBUG"
 mkdir -p build
-echo "$cxx $flags $defines" > build/flags.txt
-echo "compiling bench.cpp against Pinocchio $PIN_VERSION ($prefix)"
-# -Wno-stringop-overread -Wno-maybe-uninitialized -Wno-array-bounds: GCC 12 false positives in
-# Eigen's AVX-512 code (inlined from system headers, so -isystem does not hide them).
-# shellcheck disable=SC2086
-nice -n 10 "$cxx" $flags $defines -Wall -Wno-stringop-overread -Wno-maybe-uninitialized -Wno-array-bounds \
-    -isystem "$prefix/include" -isystem "$prefix/include/eigen3" \
-    bench.cpp -o build/bench
-echo "built $here/build/bench; run: .venv/bin/python harness.py"
+# Two builds of the same source: for this CPU (-march=native, as an
+# application tuned for its machine) and for generic x86-64 (the baseline
+# rustc targets without `-C target-cpu`), so that each of symdyn's two
+# builds is compared with its like. BUILDS="native" builds one.
+for build in ${BUILDS:-native generic}; do
+    case "$build" in
+        native) march="-march=native"; out=build/bench ;;
+        generic) march="-march=x86-64 -mtune=generic"; out=build/bench-generic ;;
+        *) echo "error: unknown build '$build' (native or generic)" >&2; exit 2 ;;
+    esac
+    flags="-std=c++17 -O3 $march -DNDEBUG"
+    echo "$cxx $flags $defines" > "build/flags-$build.txt"
+    echo "compiling bench.cpp against Pinocchio $PIN_VERSION ($prefix), $build: $flags"
+    # -Wno-stringop-overread -Wno-maybe-uninitialized -Wno-array-bounds: GCC 12 false positives in
+    # Eigen's AVX-512 code (inlined from system headers, so -isystem does not hide them).
+    # shellcheck disable=SC2086
+    nice -n 10 "$cxx" $flags $defines -Wall -Wno-stringop-overread -Wno-maybe-uninitialized -Wno-array-bounds \
+        -isystem "$prefix/include" -isystem "$prefix/include/eigen3" \
+        bench.cpp -o "$out"
+    echo "built $here/$out"
+done
+echo "run: .venv/bin/python harness.py"

@@ -32,19 +32,45 @@ pub fn featherstone_crba(n: u32) -> Reference {
 /// inertial parameters (the SerRobLib database): 388 mul + 304 add.
 pub const SERROBLIB_6R_NE: Reference = Reference { mul: 388, add: 304 };
 
-/// Pinocchio's figures the project was given for this machine, ns/call:
-/// `(robot, quantity, ns)` in the benchmark ids' names (`benches/pinocchio/`
-/// measures all four robots itself; these are the targets quoted to the
-/// benchmark work).
-pub const PINOCCHIO_TOLD: [(&str, &str, f64); 8] = [
-    ("puma560", "rnea", 582.0),
-    ("puma560", "crba", 261.0),
-    ("puma560", "gravity", 375.0),
-    ("puma560", "coriolis", 1366.0),
-    ("puma560", "fkine", 153.0),
-    ("puma560", "jacobian", 256.0),
-    ("rpr", "rnea", 276.0),
-    ("rpr", "crba", 106.0),
+/// The speed-ups over Pinocchio 4.1 (`-O3 -march=native`, same run) that
+/// issues 11 and 12 set for the generated code in the workspace's release
+/// build: `(robot, quantity, Pinocchio ns ÷ generated ns)`, in the
+/// benchmark ids' names. Rows not listed have no target.
+pub const PINOCCHIO_TARGETS: [(&str, &str, f64); 28] = [
+    // Issue 11: the study's arm, every ratio ≥ 8×.
+    ("rpr", "rnea", 8.0),
+    ("rpr", "crba", 8.0),
+    ("rpr", "gravity", 8.0),
+    ("rpr", "coriolis", 8.0),
+    ("rpr", "nle", 8.0),
+    ("rpr", "fkine", 8.0),
+    ("rpr", "jacobian", 8.0),
+    // Puma 560: τ ≥ 10×, B ≥ 5×, FK ≥ 6×, every other quantity ≥ 8×.
+    ("puma560", "rnea", 10.0),
+    ("puma560", "crba", 5.0),
+    ("puma560", "gravity", 8.0),
+    ("puma560", "coriolis", 8.0),
+    ("puma560", "nle", 8.0),
+    ("puma560", "fkine", 6.0),
+    ("puma560", "jacobian", 8.0),
+    // A general 6-DoF arm: τ ≥ 8×, B ≥ 4×, g ≥ 8×, C ≥ 8×, FK ≥ 5×, J ≥ 6×.
+    ("general6", "rnea", 8.0),
+    ("general6", "crba", 4.0),
+    ("general6", "gravity", 8.0),
+    ("general6", "coriolis", 8.0),
+    ("general6", "fkine", 5.0),
+    ("general6", "jacobian", 6.0),
+    // Issue 12, Puma 560 and a general 6-DoF arm: forward dynamics (our
+    // `forward_dynamics` row against `aba`) and M⁻¹ ≥ 5×, RNEA and ABA
+    // derivatives ≥ 4×.
+    ("puma560", "forward_dynamics", 5.0),
+    ("puma560", "minverse", 5.0),
+    ("puma560", "rnea_derivatives", 4.0),
+    ("puma560", "aba_derivatives", 4.0),
+    ("general6", "forward_dynamics", 5.0),
+    ("general6", "minverse", 5.0),
+    ("general6", "rnea_derivatives", 4.0),
+    ("general6", "aba_derivatives", 4.0),
 ];
 
 #[cfg(test)]

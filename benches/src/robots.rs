@@ -1,4 +1,4 @@
-//! The four benchmarked robots: their spec files and numeric models.
+//! The benchmarked robots: their spec files and numeric models.
 
 use std::path::PathBuf;
 
@@ -6,11 +6,13 @@ use symdyn_model::{NumericModel, Spec, toml_spec};
 
 /// Benchmark ids of the robots (`<robot>/<quantity>/<variant>`), with the
 /// spec file each numeric model is built from (`robots/<file>.toml`).
-pub const ROBOTS: [(&str, &str); 4] = [
+pub const ROBOTS: [(&str, &str); 6] = [
     ("rpr", "rpr"),
     ("puma560", "puma560"),
     ("stanford", "stanford"),
     ("panda", "panda"),
+    ("general6", "general6"),
+    ("general7", "general7"),
 ];
 
 /// `robots/<file>.toml` in the workspace.
@@ -41,7 +43,7 @@ mod tests {
 
     #[test]
     fn every_benchmarked_spec_loads_with_its_dof() {
-        for ((_, file), dof) in ROBOTS.iter().zip([3, 6, 6, 7]) {
+        for ((_, file), dof) in ROBOTS.iter().zip([3, 6, 6, 7, 6, 7]) {
             assert_eq!(load_spec(file).unwrap().dof(), dof, "{file}");
         }
         assert!(

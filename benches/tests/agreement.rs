@@ -7,7 +7,7 @@ use symdyn_benches::agreement::{self, differences, regressor_difference};
 use symdyn_benches::robots::numeric;
 use symdyn_benches::states::{SEED, states};
 use symdyn_model::{NumericModel, RegressorModel, RobotModel};
-use symdyn_robots::{Panda, Puma560, Rpr, Stanford};
+use symdyn_robots::{General6, General7, Panda, Puma560, Rpr, Stanford};
 
 fn agree<G, const N: usize, const P: usize>(file: &str, generated: &G)
 where
@@ -32,4 +32,6 @@ fn every_generated_robot_agrees_with_its_numeric_model_on_the_benchmark_states()
     agree::<_, 6, 60>("puma560", &Puma560);
     agree::<_, 6, 60>("stanford", &Stanford);
     agree::<_, 7, 70>("panda", &Panda);
+    agree::<_, 6, 60>("general6", &General6);
+    agree::<_, 7, 70>("general7", &General7);
 }

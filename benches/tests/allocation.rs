@@ -6,7 +6,7 @@ use symdyn_benches::robots::numeric;
 use symdyn_benches::rows;
 use symdyn_benches::states::{SEED, State, states};
 use symdyn_model::{NumericModel, RegressorModel, RobotModel};
-use symdyn_robots::{Panda, Puma560, Rpr, Stanford};
+use symdyn_robots::{General6, General7, Panda, Puma560, Rpr, Stanford};
 use symdyn_testkit::{CountingAllocator, allocations_in as allocations_of};
 
 #[global_allocator]
@@ -76,4 +76,6 @@ fn no_benchmarked_call_allocates() {
     check::<_, 6, 60>("puma560", &Puma560);
     check::<_, 6, 60>("stanford", &Stanford);
     check::<_, 7, 70>("panda", &Panda);
+    check::<_, 6, 60>("general6", &General6);
+    check::<_, 7, 70>("general7", &General7);
 }

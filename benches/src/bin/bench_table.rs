@@ -1,34 +1,154 @@
-//! Prints the Markdown tables of the criterion results: generated and
-//! numeric medians per quantity and robot with their ratio, then the rows
-//! Pinocchio's figures were given for (on this machine) with both ratios.
-//! `benches/pinocchio/compare.py` prints the table against Pinocchio
-//! measured in the same run.
+//! Prints the Markdown tables of the benchmark results: the generated code
+//! and the numeric model per quantity and robot in both builds (the release
+//! profile as it is, and `-C target-cpu=native`), each with its op-count
+//! limit; then every row Pinocchio was timed on by `benches/pinocchio/`
+//! (both of its builds), with the speed-up and the target of issues 11/12.
 //!
 //! ```sh
 //! cargo bench -p symdyn-benches -- --warm-up-time 1 --measurement-time 3
-//! cargo run -p symdyn-benches --bin bench_table [-- CRITERION_DIR]
+//! CARGO_TARGET_DIR=target/native RUSTFLAGS="-C target-cpu=native" \
+//!     cargo bench -p symdyn-benches -- --warm-up-time 1 --measurement-time 3
+//! cargo run --release -p symdyn-benches --bin core_throughput
+//! cargo run -p symdyn-benches --bin bench_table -- --ns-per-op 0.21 --ns-per-sincos 8.5
 //! ```
+//!
+//! Options: `--release DIR` (default `$CARGO_TARGET_DIR/criterion` or
+//! `target/criterion`), `--native DIR` (default `target/native/criterion`),
+//! `--pinocchio FILE` (default `benches/pinocchio/results.json`),
+//! `--ns-per-op X --ns-per-sincos Y` (this core's scalar throughput, from
+//! `core_throughput`: the limit column is `(mul + add + div) · X + trig · Y`,
+//! omitted without them).
 
-use std::path::PathBuf;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use serde_json::Value;
+use symdyn::OpCount;
 use symdyn_benches::criterion_results::{default_dir, medians};
-use symdyn_benches::references::PINOCCHIO_TOLD;
+use symdyn_benches::references::PINOCCHIO_TARGETS;
 use symdyn_benches::robots::ROBOTS;
+use symdyn_robots::{General6, General7, Panda, Puma560, Rpr, Stanford};
 
-const QUANTITIES: [(&str, &str); 11] = [
-    ("rnea", "τ(q, q̇, q̈)"),
-    ("crba", "B(q)"),
-    ("gravity", "g(q)"),
-    ("coriolis", "C(q, q̇)"),
-    ("coriolis_torque", "C(q, q̇) q̇"),
-    ("nle", "C q̇ + g (+ τ_f)"),
-    ("fkine", "fkine"),
-    ("jacobian", "J(q)"),
-    ("jacobian_dot", "J̇(q, q̇)"),
-    ("forward_dynamics", "q̈ (B, n, Cholesky)"),
-    ("regressor", "Y(q, q̇, q̈)"),
+/// Benchmark quantity ids, their labels, and Pinocchio's name for the same
+/// quantity where the harness times it.
+const QUANTITIES: [(&str, &str, Option<&str>); 11] = [
+    ("rnea", "τ(q, q̇, q̈)", Some("rnea")),
+    ("crba", "B(q)", Some("crba")),
+    ("gravity", "g(q)", Some("gravity")),
+    ("coriolis", "C(q, q̇)", Some("coriolis")),
+    ("coriolis_torque", "C(q, q̇) q̇", None),
+    ("nle", "C q̇ + g (+ τ_f)", Some("nle")),
+    ("fkine", "fkine", Some("fkine")),
+    ("jacobian", "J(q)", Some("jacobian")),
+    ("jacobian_dot", "J̇(q, q̇)", None),
+    ("forward_dynamics", "q̈ (B, n, Cholesky)", Some("aba")),
+    ("regressor", "Y(q, q̇, q̈)", None),
 ];
+
+/// Pinocchio rows symdyn has no benchmark of yet (issue 12's functions).
+const PINOCCHIO_ONLY: [(&str, &str); 3] = [
+    ("minverse", "M⁻¹(q)"),
+    ("rnea_derivatives", "∂τ/∂q, ∂τ/∂q̇"),
+    ("aba_derivatives", "∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ"),
+];
+
+/// The generated function each timed quantity calls, by its `*_OPS` count
+/// (`None`: the row is more than one generated function).
+macro_rules! op_counts {
+    ($($robot:ty => $id:literal),* $(,)?) => {
+        vec![$(($id, [
+            ("rnea", <$robot>::INVERSE_DYNAMICS_OPS),
+            ("crba", <$robot>::MASS_MATRIX_OPS),
+            ("gravity", <$robot>::GRAVITY_OPS),
+            ("coriolis", <$robot>::CORIOLIS_OPS),
+            // n = inverse_dynamics(q, q̇, 0): the same code as τ.
+            ("nle", <$robot>::INVERSE_DYNAMICS_OPS),
+            ("fkine", <$robot>::FKINE_OPS),
+            ("jacobian", <$robot>::JACOBIAN_OPS),
+            ("jacobian_dot", <$robot>::JACOBIAN_DOT_OPS),
+            ("regressor", <$robot>::REGRESSOR_OPS),
+        ])),*]
+    };
+}
+
+struct Options {
+    release: PathBuf,
+    native: PathBuf,
+    pinocchio: PathBuf,
+    ns_per_op: Option<f64>,
+    ns_per_sincos: Option<f64>,
+}
+
+fn options() -> Result<Options, String> {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut o = Options {
+        release: default_dir(),
+        native: root.join("target/native/criterion"),
+        pinocchio: root.join("benches/pinocchio/results.json"),
+        ns_per_op: None,
+        ns_per_sincos: None,
+    };
+    let mut args = std::env::args().skip(1);
+    while let Some(flag) = args.next() {
+        let value = args
+            .next()
+            .ok_or_else(|| format!("{flag} needs a value"))?;
+        let number = || {
+            value
+                .parse::<f64>()
+                .map_err(|_| format!("{flag}: not a number: {value}"))
+        };
+        match flag.as_str() {
+            "--release" => o.release = PathBuf::from(&value),
+            "--native" => o.native = PathBuf::from(&value),
+            "--pinocchio" => o.pinocchio = PathBuf::from(&value),
+            "--ns-per-op" => o.ns_per_op = Some(number()?),
+            "--ns-per-sincos" => o.ns_per_sincos = Some(number()?),
+            _ => return Err(format!("unknown option {flag}")),
+        }
+    }
+    Ok(o)
+}
+
+/// Criterion medians under `dir`, empty when it does not exist.
+fn results(dir: &Path) -> Result<BTreeMap<String, f64>, String> {
+    if dir.is_dir() {
+        medians(dir)
+    } else {
+        Ok(BTreeMap::new())
+    }
+}
+
+/// Pinocchio's thread-CPU medians from the harness's `results.json`:
+/// `(robot, quantity, build) → ns` (a record without `build` is `native`,
+/// the only build of older harness runs).
+fn pinocchio(path: &Path) -> Result<BTreeMap<(String, String, String), f64>, String> {
+    if !path.is_file() {
+        return Ok(BTreeMap::new());
+    }
+    let text =
+        std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let json: Value = serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let times = json
+        .get("times")
+        .and_then(Value::as_array)
+        .ok_or_else(|| format!("{}: no `times` list", path.display()))?;
+    let mut out = BTreeMap::new();
+    for t in times {
+        let field = |k: &str| t.get(k).and_then(Value::as_str).map(str::to_owned);
+        let (Some(robot), Some(quantity), Some(ns)) = (
+            field("robot"),
+            field("quantity"),
+            t.get("median_ns").and_then(Value::as_f64),
+        ) else {
+            return Err(format!("{}: malformed time record {t}", path.display()));
+        };
+        let build = field("build").unwrap_or_else(|| "native".into());
+        out.insert((robot, quantity, build), ns);
+    }
+    Ok(out)
+}
 
 fn ns(x: Option<f64>) -> String {
     x.map_or("–".into(), |v| {
@@ -40,73 +160,129 @@ fn ns(x: Option<f64>) -> String {
     })
 }
 
-fn ratio(a: Option<f64>, b: Option<f64>) -> String {
+fn times(a: Option<f64>, b: Option<f64>) -> String {
     match (a, b) {
-        (Some(a), Some(b)) if b > 0.0 => format!("{:.2}", a / b),
+        (Some(a), Some(b)) if b > 0.0 => format!("{:.1}×", a / b),
         _ => "–".into(),
     }
 }
 
+/// The op-count limit of one call: every counted operation at this core's
+/// scalar throughput, every `sin_cos` at its measured cost.
+fn limit(ops: &OpCount, o: &Options) -> Option<f64> {
+    let (per_op, per_trig) = (o.ns_per_op?, o.ns_per_sincos?);
+    Some(f64::from(ops.mul + ops.add + ops.div) * per_op + f64::from(ops.trig) * per_trig)
+}
+
 fn main() -> ExitCode {
-    let dir = std::env::args()
-        .nth(1)
-        .map_or_else(default_dir, PathBuf::from);
-    let results = match medians(&dir) {
-        Ok(r) => r,
+    match run() {
+        Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("bench_table: {e}");
-            return ExitCode::FAILURE;
+            ExitCode::FAILURE
         }
-    };
-    if results.is_empty() {
-        eprintln!("bench_table: no criterion results under {}", dir.display());
-        return ExitCode::FAILURE;
     }
-    let get = |robot: &str, quantity: &str, variant: &str| {
-        results
-            .get(&format!("{robot}/{quantity}/{variant}"))
-            .copied()
-    };
-    println!("generated / numeric [ns] (ratio)\n");
-    let header: Vec<&str> = ROBOTS.iter().map(|(robot, _)| *robot).collect();
-    println!("| quantity | {} |", header.join(" | "));
-    println!("|---|{}", "---:|".repeat(ROBOTS.len()));
-    for (quantity, label) in QUANTITIES {
-        let cells: Vec<String> = ROBOTS
-            .iter()
-            .map(|(robot, _)| {
-                let (g, n) = (
-                    get(robot, quantity, "generated"),
-                    get(robot, quantity, "numeric"),
-                );
-                format!("{} / {} ({})", ns(g), ns(n), ratio(g, n))
-            })
-            .collect();
-        println!("| {label} | {} |", cells.join(" | "));
+}
+
+fn run() -> Result<(), String> {
+    let o = options()?;
+    let (release, native) = (results(&o.release)?, results(&o.native)?);
+    if release.is_empty() && native.is_empty() {
+        return Err(format!(
+            "no criterion results under {} or {}",
+            o.release.display(),
+            o.native.display()
+        ));
     }
-    println!("\nagainst Pinocchio's figures given for this machine [ns]\n");
-    println!(
-        "| robot | quantity | generated | numeric | Pinocchio | generated/Pinocchio | numeric/Pinocchio |"
+    let pin = pinocchio(&o.pinocchio)?;
+    let counts = op_counts!(
+        Rpr => "rpr", Puma560 => "puma560", Stanford => "stanford", Panda => "panda",
+        General6 => "general6", General7 => "general7",
     );
-    println!("|---|---|---:|---:|---:|---:|---:|");
-    for (robot, quantity, pinocchio) in PINOCCHIO_TOLD {
-        let label = QUANTITIES
+    let ops = |robot: &str, quantity: &str| {
+        counts
             .iter()
-            .find(|(q, _)| *q == quantity)
-            .map_or(quantity, |(_, l)| l);
-        let (g, n, p) = (
-            get(robot, quantity, "generated"),
-            get(robot, quantity, "numeric"),
-            Some(pinocchio),
-        );
-        println!(
-            "| {robot} | {label} | {} | {} | {} | {} | {} |",
-            ns(g),
-            ns(n),
-            ns(p),
-            ratio(g, p),
-            ratio(n, p)
-        );
+            .find(|(r, _)| *r == robot)
+            .and_then(|(_, c)| c.iter().find(|(q, _)| *q == quantity))
+            .map(|(_, ops)| *ops)
+    };
+    let get = |set: &BTreeMap<String, f64>, robot: &str, quantity: &str, variant: &str| {
+        set.get(&format!("{robot}/{quantity}/{variant}")).copied()
+    };
+
+    println!(
+        "median thread CPU time per call [ns]: generated release / native · numeric release / native · op-count limit\n"
+    );
+    for (robot, _) in ROBOTS {
+        println!("**{robot}**\n");
+        println!("| quantity | generated | numeric | limit |");
+        println!("|---|---:|---:|---:|");
+        for (quantity, label, _) in QUANTITIES {
+            let cell = |variant| {
+                format!(
+                    "{} / {}",
+                    ns(get(&release, robot, quantity, variant)),
+                    ns(get(&native, robot, quantity, variant))
+                )
+            };
+            let lim = ops(robot, quantity).and_then(|c| limit(&c, &o));
+            println!(
+                "| {label} | {} | {} | {} |",
+                cell("generated"),
+                cell("numeric"),
+                ns(lim)
+            );
+        }
+        println!();
     }
-    ExitCode::SUCCESS
+
+    if pin.is_empty() {
+        println!("(no Pinocchio results at {})", o.pinocchio.display());
+        return Ok(());
+    }
+    println!(
+        "against Pinocchio (its `-march=native` and generic x86-64 builds, same machine) [ns]; \
+         speed-up = Pinocchio native ÷ generated\n"
+    );
+    println!(
+        "| robot | quantity | generated release | generated native | limit | Pinocchio native | Pinocchio generic | speed-up release | speed-up native | target |"
+    );
+    println!("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let rows = QUANTITIES
+        .iter()
+        .filter_map(|(q, label, p)| p.map(|p| (*q, *label, p)))
+        .chain(PINOCCHIO_ONLY.iter().map(|(q, label)| (*q, *label, *q)));
+    let rows: Vec<_> = rows.collect();
+    for (robot, _) in ROBOTS {
+        for (quantity, label, pin_name) in &rows {
+            let pin_of = |build: &str| {
+                pin.get(&(robot.to_string(), pin_name.to_string(), build.to_string()))
+                    .copied()
+            };
+            let (pn, pg) = (pin_of("native"), pin_of("generic"));
+            if pn.is_none() && pg.is_none() {
+                continue;
+            }
+            let (gr, gn) = (
+                get(&release, robot, quantity, "generated"),
+                get(&native, robot, quantity, "generated"),
+            );
+            let target = PINOCCHIO_TARGETS
+                .iter()
+                .find(|(r, q, _)| *r == robot && q == quantity)
+                .map_or("–".into(), |(_, _, t)| format!("≥ {t}×"));
+            let lim = ops(robot, quantity).and_then(|c| limit(&c, &o));
+            println!(
+                "| {robot} | {label} | {} | {} | {} | {} | {} | {} | {} | {target} |",
+                ns(gr),
+                ns(gn),
+                ns(lim),
+                ns(pn),
+                ns(pg),
+                times(pn, gr),
+                times(pn, gn),
+            );
+        }
+    }
+    Ok(())
 }

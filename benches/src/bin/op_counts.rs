@@ -1,5 +1,5 @@
 //! Prints the Markdown table of every generated function's operation count
-//! for the four benchmarked robots (the `*_OPS` constants the derive emits,
+//! for the benchmarked robots (the `*_OPS` constants the derive emits,
 //! counted on the emitted code), beside the published reference counts.
 //!
 //! ```sh
@@ -8,12 +8,19 @@
 
 use symdyn::OpCount;
 use symdyn_benches::references::{SERROBLIB_6R_NE, featherstone_crba, featherstone_rnea};
-use symdyn_robots::{Panda, Puma560, Rpr, Stanford};
+use symdyn_robots::{General6, General7, Panda, Puma560, Rpr, Stanford};
 
 /// The functions, in the order of the generated impl, with each robot's count.
 macro_rules! table {
     ($($name:literal => $konst:ident),* $(,)?) => {
-        vec![$(($name, [Rpr::$konst, Puma560::$konst, Stanford::$konst, Panda::$konst])),*]
+        vec![$(($name, [
+            Rpr::$konst,
+            Puma560::$konst,
+            Stanford::$konst,
+            Panda::$konst,
+            General6::$konst,
+            General7::$konst,
+        ])),*]
     };
 }
 
@@ -46,10 +53,19 @@ fn main() {
         "potential_energy" => POTENTIAL_ENERGY_OPS,
         "regressor (Y)" => REGRESSOR_OPS,
     );
-    let dof = [Rpr::DOF, Puma560::DOF, Stanford::DOF, Panda::DOF];
+    let dof = [
+        Rpr::DOF,
+        Puma560::DOF,
+        Stanford::DOF,
+        Panda::DOF,
+        General6::DOF,
+        General7::DOF,
+    ];
     println!("mul/add (÷ divisions, trig = sin/cos/sin_cos calls), counted on the emitted code\n");
-    println!("| function | rpr (3) | puma560 (6) | stanford (6) | panda (7) |");
-    println!("|---|---:|---:|---:|---:|");
+    println!(
+        "| function | rpr (3) | puma560 (6) | stanford (6) | panda (7) | general6 (6) | general7 (7) |"
+    );
+    println!("|---|---:|---:|---:|---:|---:|---:|");
     for (name, counts) in &rows {
         let cells: Vec<String> = counts.iter().map(cell).collect();
         println!("| {name} | {} |", cells.join(" | "));
@@ -71,7 +87,7 @@ fn main() {
         reference(featherstone_crba).join(" | ")
     );
     println!(
-        "| *SerRobLib symbolic NE, 6R arm, symbolic inertial parameters* | – | {0}/{1} | – | – |",
+        "| *SerRobLib symbolic NE, 6R arm, symbolic inertial parameters* | – | {0}/{1} | – | – | – | – |",
         SERROBLIB_6R_NE.mul, SERROBLIB_6R_NE.add
     );
 }
