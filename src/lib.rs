@@ -26,6 +26,15 @@ pub use nalgebra;
 pub use op_count::OpCount;
 pub use symdyn_macro::Robot;
 
+/// What the trait impls of generated robots use from `std`, reachable from a
+/// `#![no_std]` crate that depends on the facade with `std` on (features unify
+/// across a workspace).
+#[cfg(feature = "std")]
+#[doc(hidden)]
+pub mod __private {
+    pub use std::format;
+}
+
 #[cfg(feature = "std")]
 pub use symdyn_expr as expr;
 #[cfg(feature = "std")]

@@ -116,8 +116,9 @@ macro_rules! __impl_traits {
                 if qdd.iter().all(|x| x.is_finite()) {
                     Ok(qdd)
                 } else {
-                    Err($crate::model::ModelError::Singular(::std::format!(
-                        "the inertia matrix is not positive definite at q = {q}"
+                    Err($crate::model::ModelError::Singular($crate::__private::format!(
+                        "the inertia matrix is not positive definite at q = {:?}",
+                        q.as_slice()
                     )))
                 }
             }

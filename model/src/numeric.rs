@@ -220,6 +220,28 @@ impl<const N: usize> RobotModel<N> for NumericModel<N> {
     fn potential_energy(&self, q: &SVector<f64, N>) -> f64 {
         energy::potential_energy(&self.chain, q)
     }
+
+    fn mass_matrix_inverse(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
+        NumericModel::mass_matrix_inverse(self, q)
+    }
+
+    fn inverse_dynamics_derivatives(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        qdd: &SVector<f64, N>,
+    ) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
+        NumericModel::inverse_dynamics_derivatives(self, q, qd, qdd)
+    }
+
+    fn forward_dynamics_derivatives(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        tau: &SVector<f64, N>,
+    ) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
+        NumericModel::forward_dynamics_derivatives(self, q, qd, tau)
+    }
 }
 
 impl<const N: usize> NumericModel<N> {
