@@ -228,11 +228,11 @@ fn symbolic(spec: &Spec, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<Vec<Vec<f
     }
     // Row-major values of one function's matrix, from its emitted layout.
     let values = |name: &str| -> Result<Vec<f64>, CliError> {
-        let (_, shape, exprs) = compiled
+        let function = compiled
             .iter()
-            .find(|c| c.0 == name)
+            .find(|c| c.name == name)
             .ok_or_else(|| CliError::Model(format!("no generated `{name}`")))?;
-        let v = eval_many(exprs, &env)
+        let v = eval_many(&function.outputs, &env)
             .map_err(|e| CliError::Model(format!("evaluating the generated `{name}`: {e}")))?;
         let row_major = |rows: usize, cols: usize, at: &dyn Fn(usize, usize) -> f64| {
             (0..rows)
@@ -240,7 +240,7 @@ fn symbolic(spec: &Spec, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<Vec<Vec<f
                 .map(|(r, c)| at(r, c))
                 .collect::<Vec<f64>>()
         };
-        Ok(match shape {
+        Ok(match function.shape {
             Shape::Pose => row_major(4, 4, &|r, c| match r {
                 3 => f64::from(u8::from(c == 3)),
                 _ => v[3 * c + r],

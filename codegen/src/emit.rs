@@ -121,7 +121,9 @@ fn display(ops: Ops) -> String {
 }
 
 fn input_names(input: Input, n: usize) -> Vec<String> {
-    (0..n).map(|i| format!("{}{}", input.name(), i + 1)).collect()
+    (0..n)
+        .map(|i| format!("{}{}", input.name(), i + 1))
+        .collect()
 }
 
 fn fresh_names(d: &Descriptor, n: usize) -> Names {
@@ -190,15 +192,30 @@ fn choose(
     cheapest(d, &forms, &source.names, n)
 }
 
-/// The expressions each generated function computes (friction excluded),
-/// in emission order, as the emitted code computes them: what `symdyn eval`
-/// evaluates.
-pub fn compiled(out: &Outputs) -> Result<Vec<(&'static str, Shape, Vec<Expr>)>, Error> {
+/// The expressions one generated function computes (friction excluded),
+/// entry by entry as the emitted code computes them.
+#[derive(Clone, Debug)]
+pub struct Compiled {
+    /// The function.
+    pub name: &'static str,
+    /// How its entries make its return value.
+    pub shape: Shape,
+    /// Its entries, in the order of [`Shape`].
+    pub outputs: Vec<Expr>,
+}
+
+/// Every generated function's [`Compiled`] expressions, in emission order:
+/// what `symdyn eval` evaluates.
+pub fn compiled(out: &Outputs) -> Result<Vec<Compiled>, Error> {
     let mut all = Vec::new();
     for d in FUNCTIONS.iter().filter(|d| emitted(d, out)) {
         if let Content::Exprs(source) = d.content {
-            let (_, _, exprs) = choose(d, &source(out), out.dof)?;
-            all.push((d.name, d.shape, exprs));
+            let (_, _, outputs) = choose(d, &source(out), out.dof)?;
+            all.push(Compiled {
+                name: d.name,
+                shape: d.shape,
+                outputs,
+            });
         }
     }
     Ok(all)
@@ -248,7 +265,11 @@ fn cheapest(
             })
             .collect();
         if pick.iter().any(|&k| k != pick[0]) {
-            let mixed: Vec<Expr> = pick.iter().enumerate().map(|(e, &k)| forms[k].1[e]).collect();
+            let mixed: Vec<Expr> = pick
+                .iter()
+                .enumerate()
+                .map(|(e, &k)| forms[k].1[e])
+                .collect();
             let body = lower(&mixed, names, &mut fresh_names(d, n))?;
             let c = cost(body.op_count());
             if best.as_ref().is_none_or(|b| c < b.0) {
@@ -257,7 +278,11 @@ fn cheapest(
         }
     }
     let (_, body, pick) = best.ok_or(Error::Undefined)?;
-    let exprs: Vec<Expr> = pick.iter().enumerate().map(|(e, &k)| forms[k].1[e]).collect();
+    let exprs: Vec<Expr> = pick
+        .iter()
+        .enumerate()
+        .map(|(e, &k)| forms[k].1[e])
+        .collect();
     let named = forms.iter().filter(|f| f.0.is_some()).count();
     let simplified_won = pick.iter().any(|&k| forms[k].0.is_none() && k > 0);
     if named < 2 && !simplified_won {
@@ -269,7 +294,13 @@ fn cheapest(
     } else {
         let parts: Vec<String> = used
             .iter()
-            .map(|&k| format!("{} from {}", pick.iter().filter(|&&p| p == k).count(), label(k)))
+            .map(|&k| {
+                format!(
+                    "{} from {}",
+                    pick.iter().filter(|&&p| p == k).count(),
+                    label(k)
+                )
+            })
             .collect();
         format!(
             "Emitted entry by entry, each from its cheaper derivation: {} (of {}).",
@@ -295,9 +326,7 @@ fn finish(d: &Descriptor, doc: &str, body: &Body, out: &Outputs) -> (TokenStream
     let tau_less_friction = d.inputs.contains(&Input::Tau) && out.has_friction();
     let whole = |input: Input| match input {
         // `analytic_jacobian_dot` hands the whole `q̇` to the facade.
-        Input::Qd => {
-            matches!(d.shape, Shape::Analytic { dot: true }) || tau_less_friction
-        }
+        Input::Qd => matches!(d.shape, Shape::Analytic { dot: true }) || tau_less_friction,
         _ => false,
     };
     let uses = |input: Input| input_names(input, n).iter().any(|l| used.contains(l));

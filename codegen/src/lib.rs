@@ -23,7 +23,7 @@
 pub mod code;
 pub mod derive;
 mod emit;
-pub use emit::FunctionOps;
+pub use emit::{Compiled, FunctionOps};
 mod fallback;
 mod lower;
 pub mod names;
@@ -144,7 +144,13 @@ pub fn generate(spec: &Spec, options: &Options) -> Result<TokenStream, Error> {
 /// with `*/` broken, so that however the doc attribute is printed (`///`,
 /// `/** */` or `#[doc = "…"]`) it cannot end the comment or the string.
 pub fn doc_text(s: &str) -> String {
-    format!("`{}`", s.escape_debug().to_string().replace("*/", "*\\/").replace('`', "'"))
+    format!(
+        "`{}`",
+        s.escape_debug()
+            .to_string()
+            .replace("*/", "*\\/")
+            .replace('`', "'")
+    )
 }
 
 /// The operation count of every generated function, in emission order
@@ -160,7 +166,7 @@ pub fn op_counts(spec: &Spec, options: &Options) -> Result<Vec<emit::FunctionOps
 /// an expression: it is added by the emitted code, see
 /// [`Outputs::friction`]). Runs the derivation on this thread's graph,
 /// which it resets first; the expressions stay valid until the next reset.
-pub fn compiled(spec: &Spec) -> Result<Vec<(&'static str, table::Shape, Vec<symdyn_expr::Expr>)>, Error> {
+pub fn compiled(spec: &Spec) -> Result<Vec<Compiled>, Error> {
     spec.validate().map_err(|e| Error::Invalid(e.to_string()))?;
     let outputs = derive::outputs(spec, false, true)?;
     emit::compiled(&outputs)
@@ -238,11 +244,17 @@ mod tests {
                 _ => {}
             }
         }
-        assert!(!functions.iter().any(|f| f.starts_with("evil")), "{functions:?}");
+        assert!(
+            !functions.iter().any(|f| f.starts_with("evil")),
+            "{functions:?}"
+        );
         let expected: Vec<&str> = table::FUNCTIONS.iter().map(|d| d.name).collect();
         assert_eq!(functions, expected);
         // The names survive as data: the joint names are string constants.
-        assert!(source.contains(&format!("{:?}", format!("{evil}0"))), "{source}");
+        assert!(
+            source.contains(&format!("{:?}", format!("{evil}0"))),
+            "{source}"
+        );
     }
 
     /// A constant that overflows `f64` is an error naming where, not a
@@ -252,15 +264,16 @@ mod tests {
         symdyn_expr::reset();
         let spec = Spec::study_rpr();
         let mut out = derive::outputs(&spec, true, true).unwrap();
-        out.gravity[1] = out.gravity[1] + symdyn_expr::Expr::num(1e300) * 1e300;
+        out.gravity[1] += symdyn_expr::Expr::num(1e300) * 1e300;
         match emit::robot("Rpr", &out) {
             Err(Error::NonFinite { function, .. }) => assert_eq!(function, "gravity"),
             other => panic!("{:?}", other.map(|_| ())),
         }
         // Through the whole pipeline (validation may catch it first).
-        let toml = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/rpr.toml"))
-            .unwrap()
-            .replacen("a = 0.40", "a = 1e155", 1);
+        let toml =
+            std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/rpr.toml"))
+                .unwrap()
+                .replacen("a = 0.40", "a = 1e155", 1);
         let spec = symdyn_model::toml_spec::from_str(&toml).unwrap();
         let result = std::panic::catch_unwind(|| generate(&spec, &Options::new("Rpr")));
         assert!(matches!(result, Ok(Err(_))), "1e155 must be an error");

@@ -132,7 +132,9 @@ pub const FUNCTIONS: &[Descriptor] = &[
         content: Content::Exprs(|o| {
             single(
                 o.frames.iter().flat_map(pose).collect(),
-                (0..o.dof).flat_map(|i| pose_names(&format!("f{}_", i + 1))).collect(),
+                (0..o.dof)
+                    .flat_map(|i| pose_names(&format!("f{}_", i + 1)))
+                    .collect(),
             )
         }),
     },
@@ -151,7 +153,11 @@ pub const FUNCTIONS: &[Descriptor] = &[
         shape: Shape::Jacobian,
         group: Group::Always,
         content: Content::Exprs(|o| {
-            forms(&o.jacobian_dot, |m| m.data.clone(), mat_names("jd", &o.jacobian_dot[0].1))
+            forms(
+                &o.jacobian_dot,
+                |m| m.data.clone(),
+                mat_names("jd", &o.jacobian_dot[0].1),
+            )
         }),
     },
     Descriptor {
@@ -162,8 +168,14 @@ pub const FUNCTIONS: &[Descriptor] = &[
         group: Group::Always,
         content: Content::Exprs(|o| {
             single(
-                rotation(&o.fkine).into_iter().chain(o.jacobian.data.iter().copied()).collect(),
-                rotation_names().into_iter().chain(mat_names("j", &o.jacobian)).collect(),
+                rotation(&o.fkine)
+                    .into_iter()
+                    .chain(o.jacobian.data.iter().copied())
+                    .collect(),
+                rotation_names()
+                    .into_iter()
+                    .chain(mat_names("j", &o.jacobian))
+                    .collect(),
             )
         }),
     },
@@ -195,7 +207,9 @@ pub const FUNCTIONS: &[Descriptor] = &[
         inputs: &[Q],
         shape: Shape::Symmetric,
         group: Group::Always,
-        content: Content::Exprs(|o| forms(&o.mass_matrix, |m| upper(o.dof, m), upper_names("b", o.dof))),
+        content: Content::Exprs(|o| {
+            forms(&o.mass_matrix, |m| upper(o.dof, m), upper_names("b", o.dof))
+        }),
     },
     Descriptor {
         name: "mass_matrix_dot",
@@ -204,7 +218,11 @@ pub const FUNCTIONS: &[Descriptor] = &[
         shape: Shape::Symmetric,
         group: Group::Always,
         content: Content::Exprs(|o| {
-            forms(&o.mass_matrix_dot, |m| upper(o.dof, m), upper_names("bd", o.dof))
+            forms(
+                &o.mass_matrix_dot,
+                |m| upper(o.dof, m),
+                upper_names("bd", o.dof),
+            )
         }),
     },
     Descriptor {
@@ -213,7 +231,13 @@ pub const FUNCTIONS: &[Descriptor] = &[
         inputs: &[Q, Qd],
         shape: Shape::Square,
         group: Group::Always,
-        content: Content::Exprs(|o| forms(&o.coriolis, |m| m.data.clone(), mat_names("c", &o.coriolis[0].1))),
+        content: Content::Exprs(|o| {
+            forms(
+                &o.coriolis,
+                |m| m.data.clone(),
+                mat_names("c", &o.coriolis[0].1),
+            )
+        }),
     },
     Descriptor {
         name: "coriolis_torque",
@@ -257,7 +281,11 @@ pub const FUNCTIONS: &[Descriptor] = &[
         shape: Shape::Scalar,
         group: Group::Always,
         content: Content::Exprs(|o| Source {
-            forms: o.kinetic_energy.iter().map(|(a, t)| (Some(*a), vec![*t])).collect(),
+            forms: o
+                .kinetic_energy
+                .iter()
+                .map(|(a, t)| (Some(*a), vec![*t]))
+                .collect(),
             names: vec!["kinetic".into()],
             add_friction: false,
         }),
@@ -284,7 +312,12 @@ pub const FUNCTIONS: &[Descriptor] = &[
         inputs: &[Q],
         shape: Shape::Symmetric,
         group: Group::Always,
-        content: Content::Exprs(|o| single(upper(o.dof, &o.mass_matrix_inverse), upper_names("bi", o.dof))),
+        content: Content::Exprs(|o| {
+            single(
+                upper(o.dof, &o.mass_matrix_inverse),
+                upper_names("bi", o.dof),
+            )
+        }),
     },
     Descriptor {
         name: "inverse_dynamics_derivatives",
@@ -295,7 +328,10 @@ pub const FUNCTIONS: &[Descriptor] = &[
         content: Content::Exprs(|o| {
             let d = derivatives(o);
             single(
-                [&d.tau_dq, &d.tau_dqd].iter().flat_map(|m| m.data.iter().copied()).collect(),
+                [&d.tau_dq, &d.tau_dqd]
+                    .iter()
+                    .flat_map(|m| m.data.iter().copied())
+                    .collect(),
                 [mat_names("dq", &d.tau_dq), mat_names("dqd", &d.tau_dqd)].concat(),
             )
         }),
@@ -310,8 +346,16 @@ pub const FUNCTIONS: &[Descriptor] = &[
             let d = derivatives(o);
             let inverse = &o.mass_matrix_inverse;
             single(
-                [&d.qdd_dq, &d.qdd_dqd, inverse].iter().flat_map(|m| m.data.iter().copied()).collect(),
-                [mat_names("dq", &d.qdd_dq), mat_names("dqd", &d.qdd_dqd), mat_names("bi", inverse)].concat(),
+                [&d.qdd_dq, &d.qdd_dqd, inverse]
+                    .iter()
+                    .flat_map(|m| m.data.iter().copied())
+                    .collect(),
+                [
+                    mat_names("dq", &d.qdd_dq),
+                    mat_names("dqd", &d.qdd_dqd),
+                    mat_names("bi", inverse),
+                ]
+                .concat(),
             )
         }),
     },
@@ -322,14 +366,19 @@ pub const FUNCTIONS: &[Descriptor] = &[
         shape: Shape::Regressor,
         group: Group::Regressor,
         content: Content::Exprs(|o| {
-            let y = o.regressor.as_ref().expect("the regressor group is emitted with the regressor");
+            let y = o
+                .regressor
+                .as_ref()
+                .expect("the regressor group is emitted with the regressor");
             single(y.data.clone(), mat_names("y", y))
         }),
     },
 ];
 
 fn derivatives(o: &Outputs) -> &crate::outputs::Derivatives {
-    o.derivatives.as_ref().expect("the derivatives group is emitted with the derivatives")
+    o.derivatives
+        .as_ref()
+        .expect("the derivatives group is emitted with the derivatives")
 }
 
 fn single(outputs: Vec<Expr>, names: Vec<String>) -> Source {
@@ -340,7 +389,11 @@ fn single(outputs: Vec<Expr>, names: Vec<String>) -> Source {
     }
 }
 
-fn forms(all: &[(Algorithm, Mat)], entries: impl Fn(&Mat) -> Vec<Expr>, names: Vec<String>) -> Source {
+fn forms(
+    all: &[(Algorithm, Mat)],
+    entries: impl Fn(&Mat) -> Vec<Expr>,
+    names: Vec<String>,
+) -> Source {
     Source {
         forms: all.iter().map(|(a, m)| (Some(*a), entries(m))).collect(),
         names,
@@ -445,7 +498,8 @@ pub fn parameters(d: &Descriptor, n: usize, used: impl Fn(Input) -> bool) -> Tok
         };
         quote! { #name: &::symdyn::nalgebra::SVector<f64, #nn> }
     });
-    let euler = matches!(d.shape, Shape::Analytic { .. }).then(|| quote! { euler: ::symdyn::Euler });
+    let euler =
+        matches!(d.shape, Shape::Analytic { .. }).then(|| quote! { euler: ::symdyn::Euler });
     let all = params.chain(euler);
     quote! { #(#all),* }
 }

@@ -76,15 +76,17 @@ pub trait RobotModel<const N: usize> {
             let h = step(q[k]);
             plus[k] += h;
             minus[k] -= h;
-            let column =
-                (self.inverse_dynamics(&plus, qd, qdd) - self.inverse_dynamics(&minus, qd, qdd)) / (plus[k] - minus[k]);
+            let column = (self.inverse_dynamics(&plus, qd, qdd)
+                - self.inverse_dynamics(&minus, qd, qdd))
+                / (plus[k] - minus[k]);
             dq.set_column(k, &column);
             let (mut plus, mut minus) = (*qd, *qd);
             let h = step(qd[k]);
             plus[k] += h;
             minus[k] -= h;
-            let column =
-                (self.inverse_dynamics(q, &plus, qdd) - self.inverse_dynamics(q, &minus, qdd)) / (plus[k] - minus[k]);
+            let column = (self.inverse_dynamics(q, &plus, qdd)
+                - self.inverse_dynamics(q, &minus, qdd))
+                / (plus[k] - minus[k]);
             dqd.set_column(k, &column);
         }
         (dq, dqd)

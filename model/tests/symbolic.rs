@@ -138,11 +138,24 @@ where
         for i in 0..N {
             env.set(&d.tau_in[i].symbol_name().unwrap(), u[i]);
         }
-        assert_matches("FD(ID)", d.forward_dynamics.as_slice(), qdd.as_slice(), &env);
+        assert_matches(
+            "FD(ID)",
+            d.forward_dynamics.as_slice(),
+            qdd.as_slice(),
+            &env,
+        );
         let inverse = b.try_inverse().unwrap();
-        assert_matches("B⁻¹", &flat(&d.mass_matrix_inverse), inverse.as_slice(), &env);
+        assert_matches(
+            "B⁻¹",
+            &flat(&d.mass_matrix_inverse),
+            inverse.as_slice(),
+            &env,
+        );
         let (dq, dqd) = &d.tau_derivatives;
-        let (dq, dqd) = (eval_many(&flat(dq), &env).unwrap(), eval_many(&flat(dqd), &env).unwrap());
+        let (dq, dqd) = (
+            eval_many(&flat(dq), &env).unwrap(),
+            eval_many(&flat(dqd), &env).unwrap(),
+        );
         for k in 0..N {
             let step = SVector::<f64, N>::from_fn(|i, _| if i == k { h } else { 0.0 });
             let by_q = (model.inverse_dynamics(&(q + step), &qd, &qdd)
@@ -152,8 +165,14 @@ where
                 - model.inverse_dynamics(&q, &(qd - step), &qdd))
                 / (2.0 * h);
             for i in 0..N {
-                for (what, a, e) in [("∂τ/∂q", dq[k * N + i], by_q[i]), ("∂τ/∂q̇", dqd[k * N + i], by_qd[i])] {
-                    assert!((a - e).abs() < 1e-6 * (1.0 + e.abs()), "{what}[{i},{k}]: {a} vs {e}");
+                for (what, a, e) in [
+                    ("∂τ/∂q", dq[k * N + i], by_q[i]),
+                    ("∂τ/∂q̇", dqd[k * N + i], by_qd[i]),
+                ] {
+                    assert!(
+                        (a - e).abs() < 1e-6 * (1.0 + e.abs()),
+                        "{what}[{i},{k}]: {a} vs {e}"
+                    );
                 }
             }
         }

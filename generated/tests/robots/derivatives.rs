@@ -59,8 +59,13 @@ macro_rules! derivatives {
 
                 // ∂τ/∂q̇ = 2C + ∂τ_f/∂q̇ (the viscous coefficients): the
                 // Christoffel C is half the q̇-Jacobian of the velocity torque.
-                let viscous =
-                    SMatrix::<f64, $n, $n>::from_fn(|i, j| if i == j { spec.joints[i].drive.viscous } else { 0.0 });
+                let viscous = SMatrix::<f64, $n, $n>::from_fn(|i, j| {
+                    if i == j {
+                        spec.joints[i].drive.viscous
+                    } else {
+                        0.0
+                    }
+                });
                 assert_close(
                     &dqd,
                     &(<$robot>::coriolis(&q, &qd) * 2.0 + viscous),
@@ -107,6 +112,11 @@ macro_rules! derivatives {
 derivatives!(rpr_derivatives, Rpr, 3, Spec::study_rpr());
 derivatives!(pendulum_derivatives, Pendulum, 1, spec("pendulum"));
 derivatives!(puma560_derivatives, Puma560, 6, spec("puma560"));
-derivatives!(puma560_rigid_derivatives, Puma560Rigid, 6, spec("puma560_nodrive"));
+derivatives!(
+    puma560_rigid_derivatives,
+    Puma560Rigid,
+    6,
+    spec("puma560_nodrive")
+);
 derivatives!(stanford_derivatives, Stanford, 6, spec("stanford"));
 derivatives!(panda_derivatives, Panda, 7, spec("panda"));

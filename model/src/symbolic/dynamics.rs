@@ -103,9 +103,8 @@ mod tests {
     #[test]
     fn ldl_solves_and_inverts_like_cholesky() {
         symdyn_expr::reset();
-        let b = SMatrix::<Expr, 3, 3>::from_fn(|i, j| {
-            Expr::sym(&format!("b{}{}", i.min(j), i.max(j)))
-        });
+        let b =
+            SMatrix::<Expr, 3, 3>::from_fn(|i, j| Expr::sym(&format!("b{}{}", i.min(j), i.max(j))));
         let r = SVector::<Expr, 3>::from_fn(|i, _| Expr::sym(&format!("r{i}")));
         let values = nalgebra::Matrix3::new(4.0, 1.0, -0.5, 1.0, 3.0, 0.25, -0.5, 0.25, 2.0);
         let rhs = nalgebra::Vector3::new(1.0, -2.0, 0.5);
@@ -121,7 +120,11 @@ mod tests {
         let inverse = eval_many(ldl_inverse(&l, &d_inv).as_slice(), &env).unwrap();
         let chol = values.cholesky().unwrap();
         let (x_ref, inv_ref) = (chol.solve(&rhs), chol.inverse());
-        for (a, e) in x.iter().zip(x_ref.iter()).chain(inverse.iter().zip(inv_ref.iter())) {
+        for (a, e) in x
+            .iter()
+            .zip(x_ref.iter())
+            .chain(inverse.iter().zip(inv_ref.iter()))
+        {
             assert!((a - e).abs() < 1e-13, "{a} vs {e}");
         }
     }

@@ -176,7 +176,10 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
     let ee = kin.end_effector;
     let jac = jacobian::point_jacobian(&chain, &kin, N - 1, &ee.translation);
     let jacobian_dot = vec![
-        (GraphTimeDerivative, dynamic(&jac.map(|e| e.time_derivative(&pairs)))),
+        (
+            GraphTimeDerivative,
+            dynamic(&jac.map(|e| e.time_derivative(&pairs))),
+        ),
         (AxisRates, dynamic(&jacobian::jacobian_dot(&chain, &q, &qd))),
     ];
 
