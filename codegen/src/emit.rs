@@ -141,14 +141,15 @@ fn cost(ops: Ops) -> u32 {
 /// One function and its op count.
 fn function(d: &Descriptor, out: &Outputs) -> Result<(TokenStream, Ops), Error> {
     let n = out.dof;
-    let (mut body, note) = match d.content {
-        Content::Friction => (
-            Body {
+    let (body, note) = match d.content {
+        Content::Friction => {
+            let mut body = Body {
                 lets: Vec::new(),
                 outputs: vec![Code::Num(0.0); n],
-            },
-            None,
-        ),
+            };
+            add_friction(&mut body, &out.friction);
+            (body, None)
+        }
         Content::Exprs(source) => {
             let source = source(out);
             let (mut body, note, _) = choose(d, &source, n)?;
@@ -158,9 +159,6 @@ fn function(d: &Descriptor, out: &Outputs) -> Result<(TokenStream, Ops), Error> 
             (body, note)
         }
     };
-    if d.content.is_friction() {
-        add_friction(&mut body, &out.friction);
-    }
     if let Some(entry) = body.first_non_finite() {
         return Err(Error::NonFinite {
             function: d.name.into(),
@@ -309,12 +307,6 @@ fn cheapest(
         )
     };
     Ok((body, Some(note), exprs))
-}
-
-impl Content {
-    fn is_friction(&self) -> bool {
-        matches!(self, Content::Friction)
-    }
 }
 
 /// The function item of a body.
@@ -497,5 +489,48 @@ fn assemble(shape: Shape, outputs: &[Code], n: usize) -> TokenStream {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use symdyn_model::symbolic::Algorithm;
+
+    /// Two equal forms, each cheaper in a different entry: the emitted body
+    /// takes each entry from its cheaper form, costs less than either form
+    /// whole, and its note names both derivations.
+    #[test]
+    fn each_entry_comes_from_its_cheaper_form() {
+        symdyn_expr::reset();
+        let (q1, q2) = (Expr::sym("q1"), Expr::sym("q2"));
+        let (a, b) = (q1 * q2 + q1, q2.cos() * q1);
+        // The same values written the long way, one per form.
+        let (cheap_a, cheap_b) = (a, b);
+        let dear_a = q1 * (q2 * 3.0 + 1.0) - q1 * q2 * 2.0;
+        let dear_b = (q1 + 1.0) * q2.cos() - q2.cos();
+        assert!(dear_a != cheap_a && dear_b != cheap_b);
+        let forms = vec![
+            (Some(Algorithm::RneColumns), vec![cheap_a, dear_b]),
+            (Some(Algorithm::Crba), vec![dear_a, cheap_b]),
+        ];
+        let gravity = FUNCTIONS.iter().find(|d| d.name == "gravity").unwrap();
+        let names = vec!["g1".to_owned(), "g2".to_owned()];
+        let (body, note, exprs) = cheapest(gravity, &forms, &names, 2).unwrap();
+        assert_eq!(exprs, vec![cheap_a, cheap_b]);
+        let whole = |k: usize| {
+            cost(
+                lower(&forms[k].1, &names, &mut fresh_names(gravity, 2))
+                    .unwrap()
+                    .op_count(),
+            )
+        };
+        assert!(cost(body.op_count()) <= whole(0).min(whole(1)));
+        let note = note.unwrap();
+        assert!(
+            note.contains(Algorithm::RneColumns.describe())
+                && note.contains(Algorithm::Crba.describe()),
+            "{note}"
+        );
     }
 }
