@@ -26,22 +26,11 @@ pub use nalgebra;
 pub use op_count::OpCount;
 pub use symdyn_macro::Robot;
 
+pub use symdyn_core::JointKind;
 #[cfg(feature = "std")]
 pub use symdyn_expr as expr;
 #[cfg(feature = "std")]
 pub use symdyn_model as model;
-#[cfg(feature = "std")]
-pub use symdyn_model::JointKind;
-
-#[cfg(feature = "std")]
-impl From<symdyn_model::euler::EulerKind> for Euler {
-    fn from(kind: symdyn_model::euler::EulerKind) -> Euler {
-        match kind {
-            symdyn_model::euler::EulerKind::Zyz => Euler::Zyz,
-            symdyn_model::euler::EulerKind::Rpy => Euler::Rpy,
-        }
-    }
-}
 
 /// The matrix with these columns (`columns[j]` is column `j`); generated
 /// code builds its results with it.
@@ -58,14 +47,4 @@ pub const fn from_columns<const R: usize, const C: usize>(
 #[must_use]
 pub const fn vector<const N: usize>(entries: [f64; N]) -> nalgebra::SVector<f64, N> {
     from_columns([entries])
-}
-
-/// Revolute or prismatic (the model's type when `std` is on).
-#[cfg(not(feature = "std"))]
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum JointKind {
-    /// The joint variable is an angle.
-    Revolute,
-    /// The joint variable is a length.
-    Prismatic,
 }

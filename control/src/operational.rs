@@ -4,81 +4,45 @@
 //! wrapped angles, and the least-squares solve of J y = a that the
 //! inverse-dynamics schemes need when J is not square.
 //!
-//! The model crate's `euler` module has the angles and J_A too (a test
-//! checks the two agree); this module adds what the controllers need on top:
-//! angles that are defined at gimbal lock (for logging), Ṫ and J̇_A q̇, the
-//! wrapped error and the rank-checked solve. Formulas: Siciliano et al.
-//! eqs. (2.18)–(2.19), (3.64) and (3.66).
+//! The Euler maps and J_A are `symdyn_core`'s (the ones the generated code
+//! and the model use, with its one singularity tolerance); this module adds
+//! what the controllers need on top: the state bundle, the wrapped error and
+//! the rank-checked solve. Formulas: Siciliano et al. eqs. (2.18)–(2.19),
+//! (3.64) and (3.66).
 
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3, Vector6};
 use std::f64::consts::PI;
+use symdyn_core::Euler;
+use symdyn_core::analytic::analytic_jacobian;
+use symdyn_core::euler::{self, euler_accelerations};
 use symdyn_model::RobotModel;
 
 use crate::controllers::ControlError;
 
 /// |sin ϑ| below which the ZYZ representation is treated as singular
-/// (T(φ)⁻¹ has entries 1/sin ϑ).
-pub const ZYZ_SINGULARITY: f64 = 1e-6;
+/// (T(φ)⁻¹ has entries 1/sin ϑ): `symdyn-core`'s one tolerance.
+pub const ZYZ_SINGULARITY: f64 = symdyn_core::SINGULARITY_TOLERANCE;
 
 /// ZYZ Euler angles (φ, ϑ, ψ) of a rotation matrix, ϑ in [0, π]
 /// (Siciliano eq. (2.19)). At ϑ = 0 or π only φ ± ψ is defined; ψ = 0 is
 /// returned then.
 pub fn zyz_angles(r: &Matrix3<f64>) -> Vector3<f64> {
-    let s_theta = (r[(0, 2)].powi(2) + r[(1, 2)].powi(2)).sqrt();
-    let theta = s_theta.atan2(r[(2, 2)]);
-    if s_theta < 1e-12 {
-        // Gimbal lock: R = Rz(φ ± ψ) (times diag(1,-1,-1) at ϑ = π).
-        let phi = r[(1, 0)].atan2(r[(0, 0)]);
-        return Vector3::new(phi, theta, 0.0);
-    }
-    Vector3::new(
-        r[(1, 2)].atan2(r[(0, 2)]),
-        theta,
-        r[(2, 1)].atan2(-r[(2, 0)]),
-    )
+    euler::euler_angles(r, Euler::Zyz)
 }
 
 /// The rotation Rz(φ) Ry(ϑ) Rz(ψ) of ZYZ angles.
 pub fn zyz_rotation(angles: &Vector3<f64>) -> Matrix3<f64> {
-    let (sp, cp) = angles[0].sin_cos();
-    let (st, ct) = angles[1].sin_cos();
-    let (ss, cs) = angles[2].sin_cos();
-    Matrix3::new(
-        cp * ct * cs - sp * ss,
-        -cp * ct * ss - sp * cs,
-        cp * st,
-        sp * ct * cs + cp * ss,
-        -sp * ct * ss + cp * cs,
-        sp * st,
-        -st * cs,
-        st * ss,
-        ct,
-    )
+    euler::rotation(angles, Euler::Zyz)
 }
 
 /// T(φ) with ω = T(φ) φ̇ for ZYZ angles (Siciliano eq. (3.64)).
 pub fn zyz_rate_matrix(angles: &Vector3<f64>) -> Matrix3<f64> {
-    let (sp, cp) = angles[0].sin_cos();
-    let (st, ct) = angles[1].sin_cos();
-    Matrix3::new(0.0, -sp, cp * st, 0.0, cp, sp * st, 1.0, 0.0, ct)
+    euler::t_matrix(angles, Euler::Zyz)
 }
 
 /// Ṫ(φ, φ̇), the time derivative of [`zyz_rate_matrix`].
 pub fn zyz_rate_matrix_dot(angles: &Vector3<f64>, rates: &Vector3<f64>) -> Matrix3<f64> {
-    let (sp, cp) = angles[0].sin_cos();
-    let (st, ct) = angles[1].sin_cos();
-    let (dp, dt) = (rates[0], rates[1]);
-    Matrix3::new(
-        0.0,
-        -cp * dp,
-        -sp * st * dp + cp * ct * dt,
-        0.0,
-        -sp * dp,
-        cp * st * dp + sp * ct * dt,
-        0.0,
-        0.0,
-        -st * dt,
-    )
+    euler::t_matrix_dot(angles, rates, Euler::Zyz)
 }
 
 /// `atan2`-style wrap of an angle into (−π, π].
@@ -126,29 +90,22 @@ impl<const N: usize> OperationalState<N> {
         let rotation: Matrix3<f64> = t.fixed_view::<3, 3>(0, 0).into_owned();
         let p = Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]);
         let phi = zyz_angles(&rotation);
-        if phi[1].sin().abs() < ZYZ_SINGULARITY {
-            return Err(ControlError::RepresentationSingularity(format!(
+        let singular = |e: symdyn_core::Singularity| {
+            ControlError::RepresentationSingularity(format!(
                 "ZYZ angle theta = {:.3e} rad (sin theta = 0: T(phi) is not invertible)",
-                phi[1]
-            )));
-        }
+                e.theta
+            ))
+        };
         let j = model.jacobian(q);
-        let t_phi = zyz_rate_matrix(&phi);
-        let t_inv = t_phi.try_inverse().ok_or_else(|| {
-            ControlError::RepresentationSingularity(format!("T(phi) singular at phi = {phi:?}"))
-        })?;
-        let j_p = j.fixed_rows::<3>(0).into_owned();
-        let j_o = j.fixed_rows::<3>(3).into_owned();
-        let j_phi = t_inv * j_o;
-        let mut j_a = SMatrix::<f64, 6, N>::zeros();
-        j_a.fixed_rows_mut::<3>(0).copy_from(&j_p);
-        j_a.fixed_rows_mut::<3>(3).copy_from(&j_phi);
+        let j_a = analytic_jacobian(&rotation, &j, Euler::Zyz).map_err(singular)?;
         let xd = j_a * qd;
-        // ẍ_P = J_P q̈ + J̇_P q̇;  φ̈ = T⁻¹(ω̇ − Ṫ φ̇) with ω̇ = J_O q̈ + J̇_O q̇.
+        // ẍ_P = J_P q̈ + J̇_P q̇;  φ̈ = (d/dt T⁻¹) ω + T⁻¹ ω̇ with ω̇ = J_O q̈ + J̇_O q̇,
+        // so the bias is φ̈ at q̈ = 0.
         let jd_qd = model.jacobian_dot(q, qd) * qd;
-        let phi_dot = xd.fixed_rows::<3>(3).into_owned();
-        let t_dot = zyz_rate_matrix_dot(&phi, &phi_dot);
-        let bias_o = t_inv * (jd_qd.fixed_rows::<3>(3) - t_dot * phi_dot);
+        let omega = j.fixed_rows::<3>(3) * qd;
+        let omega_dot = jd_qd.fixed_rows::<3>(3).into_owned();
+        let bias_o =
+            euler_accelerations(&rotation, &omega, &omega_dot, Euler::Zyz).map_err(singular)?;
         let bias = Vector6::new(
             jd_qd[0], jd_qd[1], jd_qd[2], bias_o[0], bias_o[1], bias_o[2],
         );
@@ -262,21 +219,6 @@ mod tests {
         assert!((omega - zyz_rate_matrix(&a) * rate).norm() < 1e-8);
         let td = (zyz_rate_matrix(&(a + rate * h)) - zyz_rate_matrix(&(a - rate * h))) / (2.0 * h);
         assert!((td - zyz_rate_matrix_dot(&a, &rate)).norm() < 1e-8);
-    }
-
-    #[test]
-    fn agrees_with_the_model_crates_euler_module() {
-        // Two independent implementations of the same textbook formulas.
-        use symdyn_model::euler::{EulerKind, analytic_jacobian, angles, t_matrix};
-        let m = rpr();
-        let q = SVector::<f64, 3>::new(-0.8, 0.2, 0.9);
-        let s = OperationalState::new(&m, &q, &SVector::zeros()).unwrap();
-        let theirs = angles(EulerKind::Zyz, &s.rotation).unwrap();
-        let ours = s.x.fixed_rows::<3>(3).into_owned();
-        assert!((theirs - ours).norm() < 1e-12);
-        assert!((t_matrix(EulerKind::Zyz, &ours) - zyz_rate_matrix(&ours)).norm() < 1e-12);
-        let j_a = analytic_jacobian(EulerKind::Zyz, &s.rotation, &s.jacobian).unwrap();
-        assert!((j_a - s.analytic_jacobian).norm() < 1e-10);
     }
 
     #[test]

@@ -13,6 +13,10 @@
 //! sum is never negated, and a negative value that is not absorbed by a
 //! parent sum is an explicit [`Op::Neg`].
 
+/// Operation counts of a schedule, as an emitter writing it naively
+/// executes them: `symdyn-core`'s one type (its docs state the rules).
+pub use symdyn_core::OpCount;
+
 use crate::error::EvalError;
 use crate::eval::{Env, sqrt_checked};
 use crate::handle::Expr;
@@ -84,68 +88,6 @@ pub enum Step {
         /// The common argument.
         arg: Operand,
     },
-}
-
-/// Operation counts of a schedule, as an emitter writing it naively
-/// executes them.
-///
-/// Counting rules: a sum of `n` terms is `n − 1` additions (a subtraction
-/// is an addition); a product of `k` factors is `k − 1` multiplications
-/// (a constant factor other than 1 is a factor, `x²` is `x·x`: one
-/// multiplication, `x³` two); a division is one division; `sin_cos` is one
-/// trigonometric call, as is a lone `sin` or `cos`; negations are counted
-/// separately (`neg`) because they fold into neighbouring additions in
-/// practice and cost no multiplication.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct OpCount {
-    /// Additions and subtractions.
-    pub add: usize,
-    /// Multiplications.
-    pub mul: usize,
-    /// Divisions.
-    pub div: usize,
-    /// Negations.
-    pub neg: usize,
-    /// `sin`, `cos` and `sin_cos` calls.
-    pub trig: usize,
-    /// Square roots.
-    pub sqrt: usize,
-    /// `atan2` calls.
-    pub atan2: usize,
-    /// Absolute values.
-    pub abs: usize,
-}
-
-impl std::ops::Add for OpCount {
-    type Output = OpCount;
-    fn add(self, o: OpCount) -> OpCount {
-        OpCount {
-            add: self.add + o.add,
-            mul: self.mul + o.mul,
-            div: self.div + o.div,
-            neg: self.neg + o.neg,
-            trig: self.trig + o.trig,
-            sqrt: self.sqrt + o.sqrt,
-            atan2: self.atan2 + o.atan2,
-            abs: self.abs + o.abs,
-        }
-    }
-}
-
-impl std::ops::AddAssign for OpCount {
-    fn add_assign(&mut self, o: OpCount) {
-        *self = *self + o;
-    }
-}
-
-impl std::fmt::Display for OpCount {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "{} add, {} mul, {} div, {} trig, {} sqrt, {} atan2",
-            self.add, self.mul, self.div, self.trig, self.sqrt, self.atan2
-        )
-    }
 }
 
 /// A straight-line program computing a set of outputs.
@@ -235,6 +177,12 @@ impl Operand {
     }
 }
 
+/// A count of operations as `OpCount` stores it (saturating; a schedule is
+/// far below `u32::MAX` operations).
+fn count(n: usize) -> u32 {
+    u32::try_from(n).unwrap_or(u32::MAX)
+}
+
 impl Op {
     /// Operations performed by this operation and its inlined operands.
     pub fn op_count(&self) -> OpCount {
@@ -246,24 +194,25 @@ impl Op {
         match self {
             Op::Sum(ts) => ts.iter().fold(
                 OpCount {
-                    add: ts.len().saturating_sub(1),
+                    add: count(ts.len().saturating_sub(1)),
                     ..OpCount::default()
                 },
                 |n, t| n + t.value.op_count(),
             ),
             Op::Product(fs) => fs.iter().fold(
                 OpCount {
-                    mul: fs.len().saturating_sub(1),
+                    mul: count(fs.len().saturating_sub(1)),
                     ..OpCount::default()
                 },
                 |n, f| n + f.op_count(),
             ),
             Op::Div(a, b) => a.op_count() + b.op_count() + one(|n| n.div = 1),
-            Op::Neg(a) => a.op_count() + one(|n| n.neg = 1),
+            // Not counted: they fold into a neighbouring addition or are a
+            // sign-bit operation (see `OpCount`).
+            Op::Neg(a) | Op::Abs(a) => a.op_count(),
             Op::Sin(a) | Op::Cos(a) => a.op_count() + one(|n| n.trig = 1),
             Op::Sqrt(a) => a.op_count() + one(|n| n.sqrt = 1),
             Op::Atan2(y, x) => y.op_count() + x.op_count() + one(|n| n.atan2 = 1),
-            Op::Abs(a) => a.op_count() + one(|n| n.abs = 1),
         }
     }
 

@@ -124,11 +124,33 @@ fn a_scaled_sum_read_once_merges_into_its_parent() {
 fn negation_is_free() {
     let (a, b, c, _) = syms();
     let outs = [c - a * b, -(a * b) - c * 3.0];
-    let n = counts(&outs);
+    let sched = Schedule::new(&outs).unwrap();
+    let n = sched.op_count();
     assert_eq!((n.mul, n.add), (2, 2));
     // a·b is shared; the second output is all negative: one explicit
-    // negation at the top.
-    assert_eq!(n.neg, 1);
+    // negation at the top (not an operation `OpCount` counts).
+    fn negations(o: &Operand) -> usize {
+        let Operand::Op(op) = o else { return 0 };
+        match &**op {
+            Op::Neg(a) => 1 + negations(a),
+            Op::Sum(ts) => ts.iter().map(|t| negations(&t.value)).sum(),
+            Op::Product(fs) => fs.iter().map(negations).sum(),
+            Op::Div(a, b) | Op::Atan2(a, b) => negations(a) + negations(b),
+            Op::Sin(a) | Op::Cos(a) | Op::Sqrt(a) | Op::Abs(a) => negations(a),
+        }
+    }
+    let in_steps: usize = sched
+        .steps
+        .iter()
+        .map(|s| match s {
+            Step::Let { op, .. } => negations(&Operand::Op(Box::new(op.clone()))),
+            Step::SinCos { arg, .. } => negations(arg),
+        })
+        .sum();
+    assert_eq!(
+        in_steps + sched.outputs.iter().map(negations).sum::<usize>(),
+        1
+    );
     assert_same_values(&outs);
 }
 

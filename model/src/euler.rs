@@ -1,47 +1,34 @@
 //! Euler angles of a rotation (ZYZ and roll–pitch–yaw), the matrix `T(φ)`
 //! with `ω = T(φ) φ̇`, and the analytical Jacobian `J_A = diag(I, T⁻¹) J`
-//! (Siciliano §2.4, §3.6).
+//! (Siciliano §2.4, §3.6): the model's face of `symdyn_core::euler`, with
+//! [`ModelError`]s and a scalar-generic `T⁻¹` for the symbolic derivation.
 //!
 //! ZYZ: `R = Rz(φ) Ry(θ) Rz(ψ)`, `θ ∈ (0, π)`, singular at `sin θ = 0`.
 //! RPY: `R = Rz(φ) Ry(θ) Rx(ψ)` (yaw φ, pitch θ, roll ψ), `θ ∈ (−π/2, π/2)`,
 //! singular at `cos θ = 0`. Angles are ordered `(φ, θ, ψ)`.
 
 use nalgebra::{Matrix3, SMatrix, Vector3};
+use symdyn_core::euler;
 
 use crate::error::ModelError;
 use crate::scalar::Scalar;
 
-/// Which Euler-angle representation.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum EulerKind {
-    /// `Rz(φ) Ry(θ) Rz(ψ)`.
-    Zyz,
-    /// `Rz(φ) Ry(θ) Rx(ψ)` (roll–pitch–yaw).
-    Rpy,
-}
-
+/// Which Euler-angle representation (`symdyn_core::Euler`).
+pub use symdyn_core::Euler as EulerKind;
 /// Below this `|sin θ|` (ZYZ) or `|cos θ|` (RPY) the representation is
-/// treated as singular.
-pub const SINGULARITY_TOLERANCE: f64 = 1e-9;
-
-/// The singular factor: `sin θ` (ZYZ, from `√(r13² + r23²)`) or `cos θ`
-/// (RPY, from `√(r11² + r21²)`).
-fn singular_factor(kind: EulerKind, r: &Matrix3<f64>) -> f64 {
-    match kind {
-        EulerKind::Zyz => r[(0, 2)].hypot(r[(1, 2)]),
-        EulerKind::Rpy => r[(0, 0)].hypot(r[(1, 0)]),
-    }
-}
+/// treated as singular (`symdyn-core`'s one tolerance).
+pub use symdyn_core::SINGULARITY_TOLERANCE;
 
 fn check(kind: EulerKind, r: &Matrix3<f64>) -> Result<(), ModelError> {
-    let factor = singular_factor(kind, r);
+    let factor = euler::singular_factor(r, kind);
     if factor < SINGULARITY_TOLERANCE {
-        let (which, angle) = match kind {
-            EulerKind::Zyz => ("ZYZ", "sin θ"),
-            EulerKind::Rpy => ("roll-pitch-yaw", "cos θ"),
+        let angle = match kind {
+            EulerKind::Zyz => "sin θ",
+            EulerKind::Rpy => "cos θ",
         };
         return Err(ModelError::RepresentationSingularity(format!(
-            "{which} angles are singular here ({angle} = {factor:.3e}): φ and ψ are not unique and T(φ) is not invertible"
+            "{} angles are singular here ({angle} = {factor:.3e}): φ and ψ are not unique and T(φ) is not invertible",
+            kind.name()
         )));
     }
     Ok(())
@@ -50,41 +37,19 @@ fn check(kind: EulerKind, r: &Matrix3<f64>) -> Result<(), ModelError> {
 /// Euler angles `(φ, θ, ψ)` of a rotation; `Err` at a representation singularity.
 pub fn angles(kind: EulerKind, r: &Matrix3<f64>) -> Result<Vector3<f64>, ModelError> {
     check(kind, r)?;
-    Ok(match kind {
-        EulerKind::Zyz => Vector3::new(
-            r[(1, 2)].atan2(r[(0, 2)]),
-            singular_factor(kind, r).atan2(r[(2, 2)]),
-            r[(2, 1)].atan2(-r[(2, 0)]),
-        ),
-        EulerKind::Rpy => Vector3::new(
-            r[(1, 0)].atan2(r[(0, 0)]),
-            (-r[(2, 0)]).atan2(singular_factor(kind, r)),
-            r[(2, 1)].atan2(r[(2, 2)]),
-        ),
-    })
+    Ok(euler::euler_angles(r, kind))
 }
 
 /// The rotation of Euler angles `(φ, θ, ψ)`.
 pub fn rotation(kind: EulerKind, phi: &Vector3<f64>) -> Matrix3<f64> {
-    let rz = |a: f64| Matrix3::new(a.cos(), -a.sin(), 0.0, a.sin(), a.cos(), 0.0, 0.0, 0.0, 1.0);
-    let ry = |a: f64| Matrix3::new(a.cos(), 0.0, a.sin(), 0.0, 1.0, 0.0, -a.sin(), 0.0, a.cos());
-    let rx = |a: f64| Matrix3::new(1.0, 0.0, 0.0, 0.0, a.cos(), -a.sin(), 0.0, a.sin(), a.cos());
-    match kind {
-        EulerKind::Zyz => rz(phi[0]) * ry(phi[1]) * rz(phi[2]),
-        EulerKind::Rpy => rz(phi[0]) * ry(phi[1]) * rx(phi[2]),
-    }
+    euler::rotation(phi, kind)
 }
 
 /// `T(φ)` with `ω = T(φ) φ̇`:
 /// ZYZ `[[0, −sφ, cφ sθ], [0, cφ, sφ sθ], [1, 0, cθ]]`,
 /// RPY `[[0, −sφ, cφ cθ], [0, cφ, sφ cθ], [1, 0, −sθ]]`.
 pub fn t_matrix(kind: EulerKind, phi: &Vector3<f64>) -> Matrix3<f64> {
-    let (sp, cp) = phi[0].sin_cos();
-    let (st, ct) = phi[1].sin_cos();
-    match kind {
-        EulerKind::Zyz => Matrix3::new(0.0, -sp, cp * st, 0.0, cp, sp * st, 1.0, 0.0, ct),
-        EulerKind::Rpy => Matrix3::new(0.0, -sp, cp * ct, 0.0, cp, sp * ct, 1.0, 0.0, -st),
-    }
+    euler::t_matrix(phi, kind)
 }
 
 /// `φ̇ = T(φ)⁻¹ ω`, written with the rotation's entries so it is a rational
@@ -97,10 +62,8 @@ pub fn t_inverse_apply<S: Scalar>(
     r: &Matrix3<S>,
     omega: &Vector3<S>,
 ) -> Vector3<S> {
-    let (a, b, c) = match kind {
-        EulerKind::Zyz => (r[(0, 2)], r[(1, 2)], r[(2, 2)]),
-        EulerKind::Rpy => (r[(0, 0)], r[(1, 0)], r[(2, 0)]),
-    };
+    let k = kind.singular_column();
+    let (a, b, c) = (r[(0, k)], r[(1, k)], r[(2, k)]);
     let s = a * a + b * b;
     let psi_dot = (a * omega.x + b * omega.y) / s;
     let theta_dot = (a * omega.y - b * omega.x) / s.sqrt();
@@ -131,7 +94,8 @@ pub fn analytic_jacobian<const N: usize>(
     jacobian: &SMatrix<f64, 6, N>,
 ) -> Result<SMatrix<f64, 6, N>, ModelError> {
     check(kind, r)?;
-    Ok(analytic_jacobian_unchecked(kind, r, jacobian))
+    symdyn_core::analytic::analytic_jacobian(r, jacobian, kind)
+        .map_err(|e| ModelError::RepresentationSingularity(e.to_string()))
 }
 
 #[cfg(test)]

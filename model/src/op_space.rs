@@ -4,6 +4,7 @@
 //! `g_A = B_A J_A B⁻¹ g`.
 
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+use symdyn_core::euler;
 
 use crate::error::ModelError;
 use crate::euler::{EulerKind, analytic_jacobian, t_inverse_apply};
@@ -49,31 +50,19 @@ pub fn operational_space<const M: usize, const N: usize>(
 }
 
 /// `J̇_A q̇` of the orientation rows: the time derivative of
-/// `φ̇ = T⁻¹(R) ω` along the motion with `Ṙ = [ω]× R` and `ω̇ = J̇_O q̇`
-/// (the formulas of [`t_inverse_apply`] differentiated).
+/// `φ̇ = T⁻¹(R) ω` along the motion with `Ṙ = [ω]× R` and `ω̇ = J̇_O q̇`,
+/// `(d/dt T⁻¹) ω + T⁻¹ ω̇` with `T⁻¹` written with the column of `R` that
+/// moves as `ω × (R e_k)` (`symdyn_core::euler`). Unchecked: call it where
+/// `J_A` exists.
 pub fn euler_rate_dot(
     kind: EulerKind,
     r: &Matrix3<f64>,
     omega: &Vector3<f64>,
     omega_dot: &Vector3<f64>,
 ) -> Vector3<f64> {
-    let r_dot = omega.cross_matrix() * r;
-    let pick = |m: &Matrix3<f64>| match kind {
-        EulerKind::Zyz => (m[(0, 2)], m[(1, 2)], m[(2, 2)]),
-        EulerKind::Rpy => (m[(0, 0)], m[(1, 0)], m[(2, 0)]),
-    };
-    let ((a, b, c), (a_dot, b_dot, c_dot)) = (pick(r), pick(&r_dot));
-    let s = a * a + b * b;
-    let s_dot = 2.0 * (a * a_dot + b * b_dot);
-    let p = a * omega.x + b * omega.y;
-    let p_dot = a_dot * omega.x + a * omega_dot.x + b_dot * omega.y + b * omega_dot.y;
-    let q = a * omega.y - b * omega.x;
-    let q_dot = a_dot * omega.y + a * omega_dot.y - b_dot * omega.x - b * omega_dot.x;
-    let psi_dot = p / s;
-    let psi_ddot = (p_dot * s - p * s_dot) / (s * s);
-    let theta_ddot = q_dot / s.sqrt() - q * s_dot / (2.0 * s * s.sqrt());
-    let phi_ddot = omega_dot.z - c_dot * psi_dot - c * psi_ddot;
-    Vector3::new(phi_ddot, theta_ddot, psi_ddot)
+    let abc = r.column(kind.singular_column()).into_owned();
+    euler::t_inverse_rate_of_column(&abc, &omega.cross(&abc)) * omega
+        + euler::t_inverse_of_column(&abc) * omega_dot
 }
 
 /// The full-pose (position + Euler angles) operational-space model of a

@@ -8,8 +8,9 @@
 
 use std::f64::consts::PI;
 
-/// Maximum number of joints of a chain.
-pub const MAX_DOF: usize = 12;
+/// Maximum number of joints of a chain (`symdyn-core`'s, which its DOF
+/// dispatch covers).
+pub use symdyn_core::MAX_DOF;
 
 /// Which Denavit–Hartenberg convention the [`Geometry::Dh`] rows use.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -21,14 +22,9 @@ pub enum Convention {
     Modified,
 }
 
-/// A revolute joint rotates about its axis, a prismatic one slides along it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum JointKind {
-    /// The joint variable is an angle (DH: added to `theta`).
-    Revolute,
-    /// The joint variable is a length (DH: added to `d`).
-    Prismatic,
-}
+/// A revolute joint rotates about its axis, a prismatic one slides along it
+/// (`symdyn-core`'s type, shared with the generated code).
+pub use symdyn_core::JointKind;
 
 /// A constant angle; when it was written as a rational multiple of pi
 /// (`"pi/2"`) the fraction is kept so the symbolic run stays exact.
