@@ -32,8 +32,9 @@
 //! `num` (exact rationals), `node` and `graph` (the DAG and its interning),
 //! `build` and `trig` (canonical constructors), `handle` (`Expr` and its
 //! operators), `eval`, `diff`, `subs`, [`simplify`] (rules by domain),
-//! `schedule` (the plain-data straight-line program and its op counts),
-//! `cse` (lowering a set of outputs to a schedule), `print` and `latex`.
+//! `schedule` (the plain-data straight-line program and its op counts, and
+//! the passes that lower a set of outputs to it: `fold`, `extract`,
+//! `reuse`, `factor`, `merge`, `emit`), `print` and `latex`.
 //!
 //! # Determinism
 //!
@@ -45,7 +46,6 @@
 #![warn(missing_docs)]
 
 mod build;
-mod cse;
 mod diff;
 mod error;
 mod eval;

@@ -282,3 +282,90 @@ fn the_same_construction_gives_the_same_schedule() {
         assert!((x - y).abs() < 1e-14);
     }
 }
+
+/// Every place an emitter would write something it must not: a temporary
+/// that only renames an operand (`let t1 = c1;`), an empty sum, a product
+/// with a factor 1 or with two constants (`2.0 * 0.5 * x`).
+fn unclean(sched: &Schedule) -> Vec<String> {
+    fn walk(o: &Operand, bad: &mut Vec<String>) {
+        let Operand::Op(op) = o else { return };
+        check(op, bad);
+    }
+    fn check(op: &Op, bad: &mut Vec<String>) {
+        match op {
+            Op::Sum(ts) => {
+                if ts.is_empty() {
+                    bad.push("empty sum".into());
+                }
+                ts.iter().for_each(|t| walk(&t.value, bad));
+            }
+            Op::Product(fs) => {
+                let constants = fs.iter().filter(|f| matches!(f, Operand::Const(_))).count();
+                if constants > 1 || fs.contains(&Operand::Const(1.0)) || fs.len() < 2 {
+                    bad.push(format!("product {fs:?}"));
+                }
+                fs.iter().for_each(|f| walk(f, bad));
+            }
+            Op::Div(a, b) | Op::Atan2(a, b) => {
+                walk(a, bad);
+                walk(b, bad);
+            }
+            Op::Neg(a) | Op::Sin(a) | Op::Cos(a) | Op::Sqrt(a) | Op::Abs(a) => walk(a, bad),
+        }
+    }
+    let mut bad = Vec::new();
+    for s in &sched.steps {
+        match s {
+            Step::Let { temp, op } => {
+                if let Op::Sum(ts) = op
+                    && ts.len() == 1
+                    && !ts[0].negated
+                {
+                    bad.push(format!("t{temp} renames {:?}", ts[0].value));
+                }
+                check(op, &mut bad);
+            }
+            Step::SinCos { arg, .. } => walk(arg, &mut bad),
+        }
+    }
+    sched.outputs.iter().for_each(|o| walk(o, &mut bad));
+    bad
+}
+
+#[test]
+fn schedules_have_no_renaming_temporaries_empty_sums_or_unfolded_constants() {
+    let (a, b, c, d) = syms();
+    let cases: Vec<Vec<Expr>> = vec![
+        // A shared one-term sum `1·(a·b)` read twice, and cancellation.
+        vec![a * b + c - c, (a * b + c - c) * d, a - a],
+        // `−a + b` is computed as −(a − b): read twice, it is a negated
+        // read of the temporary `a − b`, not a temporary of its own.
+        vec![(b - a) * c, (b - a) * d, a - b],
+        // Float coefficients that meet in a reused, factored sum.
+        vec![
+            a * 0.45 + b * 0.45,
+            (a * 0.45 + b * 0.45) * 2.0 + c * 0.9,
+            (a * 0.45 + b * 0.45) * 0.5 * d,
+        ],
+    ];
+    for outs in cases {
+        let sched = Schedule::new(&outs).unwrap();
+        assert_eq!(unclean(&sched), Vec::<String>::new(), "{sched:#?}");
+        assert_same_values(&outs);
+    }
+    let sched = Schedule::new(&chain_outputs()).unwrap();
+    assert_eq!(unclean(&sched), Vec::<String>::new(), "{sched:#?}");
+    // A DH chain with twists that are not rational multiples of π: float
+    // coefficients everywhere.
+    symdyn_expr::reset();
+    let q: Vec<Expr> = (1..=3).map(|i| Expr::sym(&format!("q{i}"))).collect();
+    let mut x = Expr::int(1);
+    let mut y = Expr::int(0);
+    for (i, qi) in q.iter().enumerate() {
+        let (s, c) = qi.sin_cos();
+        let (sa, ca) = (0.3 * (i + 1) as f64).sin_cos();
+        (x, y) = (x * c * ca - y * s * sa + 0.45, x * s * 0.25 + y * c * ca);
+    }
+    let sched = Schedule::new(&[x, y, x * y]).unwrap();
+    assert_eq!(unclean(&sched), Vec::<String>::new(), "{sched:#?}");
+}

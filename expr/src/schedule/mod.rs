@@ -13,6 +13,14 @@
 //! sum is never negated, and a negative value that is not absorbed by a
 //! parent sum is an explicit [`Op::Neg`].
 
+mod emit;
+mod extract;
+mod factor;
+mod fold;
+mod lower;
+mod merge;
+mod reuse;
+
 /// Operation counts of a schedule, as an emitter writing it naively
 /// executes them: `symdyn-core`'s one type (its docs state the rules).
 pub use symdyn_core::OpCount;
@@ -107,7 +115,7 @@ impl Schedule {
     /// coefficients factored out of sums). Fails when an output divides by
     /// an exact zero.
     pub fn new(outputs: &[Expr]) -> Result<Schedule, EvalError> {
-        crate::cse::schedule(outputs)
+        lower::schedule(outputs)
     }
 
     /// Operation counts (see [`OpCount`] for the rules).
