@@ -37,7 +37,7 @@ pub use numeric::NumericModel;
 pub use robot_model::{RegressorModel, RobotModel, solve_spd};
 pub use scalar::Scalar;
 pub use spec::{
-    Angle, BodyAxis, Convention, Drive, Geometry, Joint, JointKind, Limits, Link, MAX_DOF, Spec,
-    Transform,
+    Angle, BodyAxis, Convention, Drive, Geometry, Joint, JointKind, Limits, Link, LockSource, MAX_DOF,
+    Reduction, Shape, Spec, Transform,
 };
 pub use validate::{Field, Location, ValidationError};

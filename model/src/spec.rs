@@ -307,6 +307,73 @@ impl Link {
     }
 }
 
+/// A solid of uniform density a link's inertia is computed from. Every front
+/// end (derive, TOML) builds links from shapes through [`Shape::link`], so a
+/// size is checked once, by [`Shape::check`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Shape {
+    /// A box of edge lengths `[x, y, z]` (m).
+    Box([f64; 3]),
+    /// A cylinder of `radius` and `length` (m) along `axis`.
+    Cylinder {
+        /// Radius (m).
+        radius: f64,
+        /// Length (m).
+        length: f64,
+        /// The body axis it lies along.
+        axis: BodyAxis,
+    },
+    /// A sphere of the given radius (m).
+    Sphere(f64),
+    /// A thin rod of `length` (m) along `axis`.
+    Rod {
+        /// Length (m).
+        length: f64,
+        /// The body axis it lies along.
+        axis: BodyAxis,
+    },
+}
+
+impl Shape {
+    /// `Err` naming the first size that is not a positive finite number, or
+    /// whose square overflows (the inertia squares every size).
+    pub fn check(&self) -> Result<(), String> {
+        let sizes: Vec<(&str, f64)> = match *self {
+            Shape::Box([x, y, z]) => vec![("box x", x), ("box y", y), ("box z", z)],
+            Shape::Cylinder { radius, length, .. } => {
+                vec![("cylinder radius", radius), ("cylinder length", length)]
+            }
+            Shape::Sphere(r) => vec![("sphere radius", r)],
+            Shape::Rod { length, .. } => vec![("rod length", length)],
+        };
+        for (what, v) in sizes {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(format!(
+                    "the {what} must be a positive finite length (m), found {v}"
+                ));
+            }
+            if !(v * v).is_finite() {
+                return Err(format!("the {what} {v} squared overflows f64"));
+            }
+        }
+        Ok(())
+    }
+
+    /// The link of this shape with `mass` and its centre at `com`.
+    pub fn link(&self, mass: f64, com: [f64; 3]) -> Link {
+        match *self {
+            Shape::Box(size) => Link::solid_box(mass, com, size),
+            Shape::Cylinder {
+                radius,
+                length,
+                axis,
+            } => Link::cylinder(mass, com, radius, length, axis),
+            Shape::Sphere(r) => Link::sphere(mass, com, r),
+            Shape::Rod { length, axis } => Link::rod(mass, com, length, axis),
+        }
+    }
+}
+
 /// One joint and the link it moves.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Joint {
@@ -359,9 +426,90 @@ pub struct Spec {
     /// accepts zero masses, singular or triangle-violating inertias and
     /// implausibly distant centres of mass. TOML: `allow_nonphysical = true`.
     pub allow_nonphysical: bool,
+    /// What a front end removed to reach this serial chain (URDF: locked
+    /// joints and merged links), in the order it did so; empty for DH specs.
+    /// Plain data for the generated doc comment and `symdyn generate`'s
+    /// header: see [`Spec::reduction_lines`].
+    pub reductions: Vec<Reduction>,
+}
+
+/// Why a joint off the chain sits where it was locked.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LockSource {
+    /// Its zero, clamped into its position limits.
+    Default,
+    /// A value the user gave (`lock(name = value)`, `--lock name=value`).
+    User,
+    /// A `<mimic>` joint: `multiplier · master + offset`.
+    Mimic,
+}
+
+/// One step of reducing a robot description to the serial chain.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Reduction {
+    /// A movable joint off the base→tip path, locked at `value` (rad or m).
+    Locked {
+        /// The joint's name.
+        joint: String,
+        /// Where it is locked.
+        value: f64,
+        /// Why there.
+        source: LockSource,
+    },
+    /// A link whose inertia was merged into the chain link `into` (its
+    /// nearest moving ancestor on the path) at the locked pose.
+    Merged {
+        /// The merged link.
+        link: String,
+        /// The chain link (the child link of a movable path joint) it joined.
+        into: String,
+        /// Its mass (kg).
+        mass: f64,
+    },
+    /// A link rigid with the fixed base (before the first movable joint, or
+    /// outside the base link's subtree): no dynamic effect, listed only.
+    OnBase {
+        /// The link.
+        link: String,
+        /// Its mass (kg).
+        mass: f64,
+    },
+}
+
+impl std::fmt::Display for Reduction {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Reduction::Locked {
+                joint,
+                value,
+                source,
+            } => {
+                let why = match source {
+                    LockSource::Default => "its zero clamped into its limits",
+                    LockSource::User => "given",
+                    LockSource::Mimic => "mimic of its master",
+                };
+                write!(f, "locked joint `{joint}` at {value} ({why})")
+            }
+            Reduction::Merged { link, into, mass } => {
+                write!(f, "merged link `{link}` ({mass} kg) into `{into}`")
+            }
+            Reduction::OnBase { link, mass } => write!(
+                f,
+                "link `{link}` ({mass} kg) is rigid with the fixed base: no dynamic effect"
+            ),
+        }
+    }
 }
 
 impl Spec {
+    /// One line per entry of [`Spec::reductions`] (locked joints with their
+    /// values, merged links, links on the fixed base), for doc comments and
+    /// file headers.
+    pub fn reduction_lines(&self) -> Vec<String> {
+        self.reductions.iter().map(ToString::to_string).collect()
+    }
+
     /// An empty standard-DH robot with gravity `(0, 0, -9.81)`.
     pub fn new(name: impl Into<String>) -> Self {
         Spec {
@@ -372,6 +520,7 @@ impl Spec {
             tool: Transform::IDENTITY,
             joints: Vec::new(),
             allow_nonphysical: false,
+            reductions: Vec::new(),
         }
     }
 
