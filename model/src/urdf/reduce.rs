@@ -280,10 +280,10 @@ fn lock_values<'a>(
                 format!("`lock` names the joint `{name}`, which the URDF does not define"),
             ));
         };
-        let why = if on_path.contains(name.as_str()) {
-            Some("it is on the chain and keeps its coordinate")
-        } else if !is_movable(joint) {
+        let why = if !is_movable(joint) {
             Some("it is a fixed joint")
+        } else if on_path.contains(name.as_str()) {
+            Some("it is on the chain and keeps its coordinate")
         } else if !lockable.contains(name.as_str()) {
             Some("it is not below the base link")
         } else if joint.mimic.is_some() {

@@ -1,0 +1,245 @@
+//! URDF trees reduced to a chain: a side branch on a movable joint is locked
+//! and merged (checked against the same body hung on a fixed joint at the
+//! locked pose, which goes through the fixed-joint merge instead), default
+//! locks clamp into the limits, mimic joints follow their master, links on
+//! the fixed base are listed; every structural fault and every lock that
+//! cannot be honoured is an error naming its element.
+
+mod common;
+
+use common::{max_abs, random_vector, rng};
+use symdyn_model::{LockSource, NumericModel, Reduction, RobotModel, urdf};
+
+const INERTIA: &str = r#"<inertia ixx="0.02" ixy="0.001" ixz="0" iyy="0.03" iyz="0" izz="0.025"/>"#;
+
+fn link(name: &str, mass: f64) -> String {
+    format!(
+        r#"<link name="{name}"><inertial><origin xyz="0.05 0.01 0.02" rpy="0.1 0.2 0.3"/><mass value="{mass}"/>{INERTIA}</inertial></link>"#
+    )
+}
+
+fn joint(name: &str, kind: &str, parent: &str, child: &str, extra: &str) -> String {
+    format!(
+        r#"<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/><origin xyz="0.1 0.2 0.3" rpy="0.3 -0.2 0.1"/><axis xyz="0 0 1"/>{extra}</joint>"#
+    )
+}
+
+const LIMIT: &str = r#"<limit lower="-2" upper="2" effort="10" velocity="2"/>"#;
+
+/// base → j1 → l1 → j2 → l2 → (fixed) tip, with `side` XML added.
+fn arm(side: &str) -> String {
+    format!(
+        "<robot name=\"arm\"><link name=\"base\"/>{}{}{}{}{}{}<link name=\"tip\"/>{side}</robot>",
+        joint("j1", "revolute", "base", "l1", LIMIT),
+        link("l1", 2.0),
+        joint("j2", "revolute", "l1", "l2", LIMIT),
+        link("l2", 1.5),
+        joint("tool", "fixed", "l2", "tip", ""),
+        "",
+    )
+}
+
+/// A side link `heavy` (50 kg) on l1 through a joint of `kind`.
+fn side(kind: &str, extra: &str, rpy: &str) -> String {
+    format!(
+        r#"<joint name="side" type="{kind}"><parent link="l1"/><child link="heavy"/><origin xyz="0.2 0 0.1" rpy="{rpy}"/><axis xyz="0 0 1"/>{extra}</joint>{}"#,
+        link("heavy", 50.0)
+    )
+}
+
+fn same_dynamics(a: &symdyn_model::Spec, b: &symdyn_model::Spec) {
+    let (a, b) = (
+        NumericModel::<2>::new(a).unwrap(),
+        NumericModel::<2>::new(b).unwrap(),
+    );
+    let mut rng = rng(3);
+    for _ in 0..5 {
+        let q = random_vector::<2>(&mut rng, 1.5);
+        let qd = random_vector::<2>(&mut rng, 2.0);
+        let qdd = random_vector::<2>(&mut rng, 2.0);
+        assert!(max_abs(&(a.fkine(&q) - b.fkine(&q))) < 1e-12);
+        assert!(max_abs(&(a.mass_matrix(&q) - b.mass_matrix(&q))) < 1e-11);
+        assert!(
+            max_abs(&(a.inverse_dynamics(&q, &qd, &qdd) - b.inverse_dynamics(&q, &qd, &qdd)))
+                < 1e-9
+        );
+    }
+}
+
+fn read(xml: &str, locks: &[(&str, f64)]) -> Result<symdyn_model::Spec, urdf::UrdfError> {
+    let mut options = urdf::Options::new("base", "tip");
+    options.locks = locks.iter().map(|(n, v)| (n.to_string(), *v)).collect();
+    urdf::read(xml, &options)
+}
+
+#[test]
+fn a_side_link_on_a_movable_joint_is_merged_at_the_locked_pose() {
+    let plain = read(&arm(""), &[]).unwrap();
+    let locked = read(
+        &arm(&side("revolute", r#"<limit lower="-1" upper="1" effort="1" velocity="1"/>"#, "0 0 0")),
+        &[("side", 0.7)],
+    )
+    .unwrap();
+    let fixed = read(&arm(&side("fixed", "", "0 0 0.7")), &[]).unwrap();
+    same_dynamics(&locked, &fixed);
+    let b = |s: &symdyn_model::Spec| {
+        NumericModel::<2>::new(s)
+            .unwrap()
+            .mass_matrix(&nalgebra::Vector2::new(0.3, 0.4))
+    };
+    assert!(max_abs(&(b(&locked) - b(&plain))) > 1.0, "50 kg must count");
+    assert_eq!(
+        locked.reduction_lines(),
+        [
+            "locked joint `side` at 0.7 (given)",
+            "merged link `heavy` (50 kg) into `l1`"
+        ]
+    );
+}
+
+#[test]
+fn default_locks_are_zero_clamped_into_the_limits() {
+    let limited = r#"<limit lower="0.2" upper="1" effort="1" velocity="1"/>"#;
+    let locked = read(&arm(&side("revolute", limited, "0 0 0")), &[]).unwrap();
+    let fixed = read(&arm(&side("fixed", "", "0 0 0.2")), &[]).unwrap();
+    same_dynamics(&locked, &fixed);
+    assert_eq!(
+        locked.reductions[0],
+        Reduction::Locked {
+            joint: "side".into(),
+            value: 0.2,
+            source: LockSource::Default
+        }
+    );
+    // A continuous joint has no limits: zero.
+    let continuous = read(&arm(&side("continuous", "", "0 0 0")), &[]).unwrap();
+    same_dynamics(&continuous, &read(&arm(&side("fixed", "", "0 0 0")), &[]).unwrap());
+}
+
+#[test]
+fn an_off_chain_mimic_joint_follows_its_master() {
+    let mimic = format!(
+        r#"{}<joint name="copy" type="prismatic"><parent link="l1"/><child link="twin"/><origin xyz="0 0.1 0"/><axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/><mimic joint="side" multiplier="0.5" offset="0.1"/></joint>{}"#,
+        side("revolute", LIMIT, "0 0 0"),
+        link("twin", 3.0)
+    );
+    let spec = read(&arm(&mimic), &[("side", 0.6)]).unwrap();
+    assert!(spec.reductions.contains(&Reduction::Locked {
+        joint: "copy".into(),
+        value: 0.5 * 0.6 + 0.1,
+        source: LockSource::Mimic
+    }));
+    let fixed_twin = format!(
+        r#"{}<joint name="copy" type="fixed"><parent link="l1"/><child link="twin"/><origin xyz="0.4 0.1 0"/></joint>{}"#,
+        side("fixed", "", "0 0 0.6"),
+        link("twin", 3.0)
+    );
+    same_dynamics(&spec, &read(&arm(&fixed_twin), &[]).unwrap());
+    let err = read(&arm(&mimic), &[("copy", 0.2)]).unwrap_err();
+    assert!(err.to_string().contains("lock its master instead"), "{err}");
+}
+
+#[test]
+fn a_mimic_joint_on_the_chain_is_an_error_with_the_fix() {
+    let xml = arm("").replacen(
+        &format!("{LIMIT}</joint>{}", link("l2", 1.5)),
+        &format!("{LIMIT}<mimic joint=\"j1\"/></joint>{}", link("l2", 1.5)),
+        1,
+    );
+    let err = read(&xml, &[]).unwrap_err();
+    assert_eq!(err.joint(), Some("j2"));
+    assert!(
+        err.to_string()
+            .contains("joint `j2` on the chain mimics `j1`")
+            && err.to_string().contains("delete its <mimic>"),
+        "{err}"
+    );
+    let master_on_chain = arm(&format!(
+        r#"<joint name="m" type="revolute"><parent link="l1"/><child link="x"/><axis xyz="0 0 1"/>{LIMIT}<mimic joint="j2"/></joint><link name="x"/>"#
+    ));
+    let err = read(&master_on_chain, &[]).unwrap_err();
+    assert!(err.to_string().contains("mimics `j2` on the chain"), "{err}");
+}
+
+#[test]
+fn links_rigid_with_the_base_are_listed_without_effect() {
+    let pedestal = format!(
+        r#"<joint name="mount" type="fixed"><parent link="base"/><child link="pedestal"/></joint>{}"#,
+        link("pedestal", 20.0)
+    );
+    let spec = read(&arm(&pedestal), &[]).unwrap();
+    same_dynamics(&spec, &read(&arm(""), &[]).unwrap());
+    assert_eq!(
+        spec.reduction_lines(),
+        ["link `pedestal` (20 kg) is rigid with the fixed base: no dynamic effect"]
+    );
+}
+
+#[test]
+fn structural_faults_name_their_element() {
+    let base = arm("");
+    let cases: Vec<(String, &str)> = vec![
+        (arm(&link("l1", 1.0)), "link `l1` is defined twice"),
+        (
+            arm(&format!("{}{}", joint("j1", "fixed", "l2", "x", ""), "<link name=\"x\"/>")),
+            "joint `j1` is defined twice",
+        ),
+        (
+            arm(&joint("again", "fixed", "base", "l2", "")),
+            "link `l2` is the child of two joints, `j2` and `again`",
+        ),
+        (
+            arm(&joint("dangling", "fixed", "l2", "nowhere", "")),
+            "joint `dangling` names the child link `nowhere`",
+        ),
+        (
+            arm(&joint("orphan", "fixed", "ghost", "tip2", "")) + "",
+            "joint `orphan` names the parent link `ghost`",
+        ),
+        (
+            base.replacen(r#"lower="-2" upper="2""#, r#"lower="2" upper="-2""#, 1),
+            "joint `j1`: the lower limit 2 is above the upper limit -2",
+        ),
+        (
+            arm(&format!(
+                "<link name=\"a\"/><link name=\"b\"/>{}{}",
+                joint("ab", "fixed", "a", "b", ""),
+                joint("ba", "fixed", "b", "a", "")
+            )),
+            "form a cycle",
+        ),
+        (
+            arm(&format!(
+                "{}<link name=\"x\"/>",
+                joint("m", "revolute", "l2", "x", &format!("{LIMIT}<mimic joint=\"nobody\"/>"))
+            )),
+            "joint `m` mimics `nobody`, which the URDF does not define",
+        ),
+        ("<robot name=\"x\"><link></robot>".to_string(), "cannot parse the URDF"),
+    ];
+    for (xml, needle) in cases {
+        let err = read(&xml, &[]).unwrap_err().to_string();
+        assert!(err.contains(needle), "`{err}` lacks `{needle}`");
+    }
+}
+
+#[test]
+fn locks_that_cannot_be_honoured_are_errors() {
+    let xml = arm(&side("revolute", r#"<limit lower="-1" upper="1" effort="1" velocity="1"/>"#, "0 0 0"));
+    for (lock, needle) in [
+        (("nope", 0.0), "`lock` names the joint `nope`, which the URDF does not define"),
+        (("j1", 0.0), "cannot lock joint `j1`: it is on the chain"),
+        (("tool", 0.0), "cannot lock joint `tool`: it is a fixed joint"),
+        (("side", 1.5), "outside its limits [-1, 1]"),
+        (("side", f64::NAN), "not a finite number"),
+    ] {
+        let err = read(&xml, &[lock]).unwrap_err();
+        assert!(err.to_string().contains(needle), "`{err}` lacks `{needle}`");
+        assert_eq!(err.joint(), Some(lock.0));
+    }
+    let err = read(&xml, &[("side", 0.1), ("side", 0.2)]).unwrap_err();
+    assert!(err.to_string().contains("locked twice"), "{err}");
+    let floating = arm(&side("floating", "", "0 0 0"));
+    let err = read(&floating, &[]).unwrap_err();
+    assert!(err.to_string().contains("joint `side` off the chain is Floating"), "{err}");
+}
