@@ -25,6 +25,7 @@ pub mod op_space;
 pub mod rne;
 pub mod robot_model;
 pub mod scalar;
+pub mod schema;
 pub mod spec;
 pub mod symbolic;
 pub mod toml_spec;

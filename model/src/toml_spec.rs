@@ -33,8 +33,9 @@ use serde::de::{self, Deserializer, Visitor};
 use toml::Spanned;
 
 use crate::error::ModelError;
+use crate::schema;
 use crate::spec::{
-    Angle, Convention, Drive, Geometry, Joint, JointKind, Limits, Link, Spec, Transform,
+    Angle, Convention, Drive, Geometry, Joint, JointKind, Limits, Link, Shape, Spec, Transform,
 };
 use crate::validate::Location;
 
@@ -246,18 +247,13 @@ fn transform(text: &str, t: &Spanned<TransformText>, what: &str) -> Result<Trans
 
 fn joint(text: &str, index: usize, spanned: &Spanned<JointText>) -> Result<Joint, ModelError> {
     let j = spanned.get_ref();
-    let at = |message: String| {
-        error_at(
-            text,
-            Some(spanned.span()),
-            format!("joint {}: {message}", index + 1),
-        )
-    };
+    let at = |message: String| error_at(text, Some(spanned.span()), message);
     let kind = match &j.kind {
         None => {
-            return Err(at(
-                "the joint variable is missing: add `type = \"revolute\"` (q in theta) or `type = \"prismatic\"` (q in d)".into(),
-            ));
+            return Err(at(format!(
+                "joint {}: the joint variable is missing: add `type = \"revolute\"` (q in theta) or `type = \"prismatic\"` (q in d)",
+                index + 1
+            )));
         }
         Some(kind) => match kind.get_ref().as_str() {
             "revolute" => JointKind::Revolute,
@@ -274,24 +270,27 @@ fn joint(text: &str, index: usize, spanned: &Spanned<JointText>) -> Result<Joint
             }
         },
     };
-    let mass = j.mass.ok_or_else(|| at("`mass` is missing".into()))?.0;
-    let com = j.com.map(nums).unwrap_or([0.0; 3]);
+    let n = index + 1;
+    let mass = j.mass.ok_or_else(|| at(schema::missing_link(n, "mass")))?.0;
+    let com = nums(j.com.ok_or_else(|| at(schema::missing_link(n, "com")))?);
     let link = match (&j.inertia, &j.box_size) {
         (Some(_), Some(_)) => {
-            return Err(at("gives both `inertia` and `box`; give one".into()));
+            return Err(at(format!(
+                "link {n} gives both `inertia` and `box`; give one"
+            )));
         }
-        (None, None) => {
-            return Err(at(
-                "the link inertia is missing: add `inertia = [ixx, iyy, izz, ixy, ixz, iyz]` or `box = [x, y, z]`".into(),
-            ));
-        }
+        (None, None) => return Err(at(schema::missing_link(n, "inertia"))),
         (Some(InertiaText::Entries(e)), None) => Link::new(mass, com, nums(*e)),
         (Some(InertiaText::Matrix(rows)), None) => Link {
             mass,
             com,
             inertia: rows.map(nums),
         },
-        (None, Some(size)) => Link::solid_box(mass, com, nums(*size)),
+        (None, Some(size)) => {
+            let shape = Shape::Box(nums(*size));
+            shape.check().map_err(|e| at(format!("`box`: {e}")))?;
+            shape.link(mass, com)
+        }
     };
     let limits = j.limits.as_ref().map_or(Limits::default(), |l| Limits {
         position: l.position.map(nums),
@@ -307,10 +306,10 @@ fn joint(text: &str, index: usize, spanned: &Spanned<JointText>) -> Result<Joint
         name: j.name.clone(),
         kind,
         geometry: Geometry::Dh {
-            theta: j.theta.map_or(Angle::ZERO, |a| a.0),
-            d: j.d.map_or(0.0, |n| n.0),
-            a: j.a.map_or(0.0, |n| n.0),
-            alpha: j.alpha.map_or(Angle::ZERO, |a| a.0),
+            theta: j.theta.ok_or_else(|| at(schema::missing_dh(n, "theta")))?.0,
+            d: j.d.ok_or_else(|| at(schema::missing_dh(n, "d")))?.0,
+            a: j.a.ok_or_else(|| at(schema::missing_dh(n, "a")))?.0,
+            alpha: j.alpha.ok_or_else(|| at(schema::missing_dh(n, "alpha")))?.0,
         },
         limits,
         drive,
@@ -376,17 +375,7 @@ fn parse(text: &str) -> Result<(Spec, Spans), ModelError> {
         .map_err(|e| error_at(text, e.span(), e.message().trim().to_string()))?;
     let convention = match &file.convention {
         None => Convention::Standard,
-        Some(c) => match c.get_ref().as_str() {
-            "standard" => Convention::Standard,
-            "modified" | "craig" => Convention::Modified,
-            other => {
-                return Err(error_at(
-                    text,
-                    Some(c.span()),
-                    format!("`convention` is \"{other}\", expected \"standard\" or \"modified\""),
-                ));
-            }
-        },
+        Some(c) => schema::convention(c.get_ref()).map_err(|e| error_at(text, Some(c.span()), e))?,
     };
     let mut spec = Spec::new(file.name.clone());
     spec.convention = convention;
@@ -505,12 +494,15 @@ mod tests {
 
         let text = RPR.replacen("mass = 2.16", "", 1);
         let (_, _, message) = toml_error(&text);
-        assert!(message.contains("joint 2: `mass` is missing"), "{message}");
+        assert!(
+            message.contains("link 2 has no `mass`: every link gives mass, com and inertia"),
+            "{message}"
+        );
 
         let text = RPR.replacen("box = [0.05, 0.30, 0.05]", "", 1);
         let (_, _, message) = toml_error(&text);
         assert!(
-            message.contains("joint 2: the link inertia is missing"),
+            message.contains("link 2 has no `inertia`"),
             "{message}"
         );
 
@@ -528,13 +520,54 @@ mod tests {
                 .unwrap()
         );
         assert!(
-            message.contains("expected \"standard\" or \"modified\""),
+            message.contains("unknown convention `craig-ish`: write `standard`"),
             "{message}"
         );
+        // The derive refuses `craig`; so does the file.
+        let text = RPR.replacen("convention = \"standard\"", "convention = \"craig\"", 1);
+        let (_, _, message) = toml_error(&text);
+        assert!(message.contains("unknown convention `craig`"), "{message}");
 
         let text = RPR.replacen("translation = [0.0, 0.0, 0.15]", "translation = [0.0, 0.0, 0.15]\nrpy = [0, 0, 0]\nrotation = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]", 1);
         let (_, _, message) = toml_error(&text);
         assert!(message.contains("both `rotation` and `rpy`"), "{message}");
+    }
+
+    #[test]
+    fn every_dh_parameter_and_the_com_are_required() {
+        let without = |key: &str| -> String {
+            let lines: Vec<&str> = RPR.lines().collect();
+            let first_joint = lines.iter().position(|l| *l == "[[joint]]").unwrap();
+            let drop = first_joint
+                + lines[first_joint..]
+                    .iter()
+                    .position(|l| l.starts_with(&format!("{key} =")))
+                    .unwrap();
+            lines
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| *i != drop)
+                .map(|(_, l)| format!("{l}\n"))
+                .collect()
+        };
+        for key in ["theta", "d", "a", "alpha"] {
+            let (_, _, message) = toml_error(&without(key));
+            assert!(
+                message.contains(&format!("joint 1 has no `{key}`: every joint gives theta, d, a and alpha")),
+                "{key}: {message}"
+            );
+        }
+        let (_, _, message) = toml_error(&without("com"));
+        assert!(message.contains("link 1 has no `com`"), "{message}");
+    }
+
+    #[test]
+    fn box_sizes_are_positive() {
+        for bad in ["[-0.05, 0.30, 0.05]", "[0.05, 0.0, 0.05]", "[0.05, 1e200, 0.05]"] {
+            let text = RPR.replacen("box = [0.05, 0.30, 0.05]", &format!("box = {bad}"), 1);
+            let (_, _, message) = toml_error(&text);
+            assert!(message.contains("`box`: the box"), "{bad}: {message}");
+        }
     }
 
     #[test]

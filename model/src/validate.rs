@@ -71,6 +71,8 @@ pub enum Field {
     Com,
     /// Link inertia.
     Inertia,
+    /// The chain as a whole: products of its masses, lengths and gravity.
+    Scale,
 }
 
 impl Field {
@@ -97,6 +99,7 @@ impl Field {
             Field::Mass => "mass",
             Field::Com => "com",
             Field::Inertia => "inertia",
+            Field::Scale => "scale",
         }
     }
 }
@@ -217,6 +220,9 @@ impl Spec {
             check_drive(joint, at, &mut errors);
             check_link(joint, at, reach, self.allow_nonphysical, &mut errors);
         }
+        if errors.is_empty() {
+            check_scale(self, &mut errors);
+        }
         errors
     }
 }
@@ -238,6 +244,77 @@ fn reach(spec: &Spec) -> f64 {
         }
     }
     (2.0 * length).max(1.0)
+}
+
+/// Headroom for the small integer factors and sums the derivation applies to
+/// the products [`check_scale`] bounds (`2 m a d`, sums over links).
+const HEADROOM: f64 = 1024.0;
+
+/// Every constant the symbolic derivation folds is a product of at most one
+/// mass or inertia, two lengths and gravity (`m a²`, `m g a`, `I + m d²`):
+/// each such product, per link and for the whole chain, must stay finite
+/// with [`HEADROOM`] to spare. Runs on a spec whose numbers are all finite.
+fn check_scale(spec: &Spec, errors: &mut Vec<ValidationError>) {
+    let finite = |x: f64| (x * HEADROOM).is_finite();
+    let g = spec.gravity.iter().map(|x| x.abs()).fold(0.0, f64::max);
+    let norm = |v: &[f64; 3]| v.iter().map(|x| x.abs()).fold(0.0, f64::max);
+    let mut length = norm(&spec.base.translation) + norm(&spec.tool.translation);
+    let mut mass = 0.0;
+    let mut inertia: f64 = 0.0;
+    for (i, joint) in spec.joints.iter().enumerate() {
+        let m = joint.link.mass;
+        let mut lengths: Vec<(Field, &str, f64)> = match &joint.geometry {
+            Geometry::Dh { d, a, .. } => vec![(Field::A, "a", *a), (Field::D, "d", *d)],
+            Geometry::Axis { origin, .. } => {
+                vec![(Field::Origin, "origin", norm(&origin.translation))]
+            }
+        };
+        lengths.push((Field::Com, "com", norm(&joint.link.com)));
+        if let (crate::spec::JointKind::Prismatic, Some([lo, hi])) =
+            (joint.kind, joint.limits.position)
+        {
+            lengths.push((Field::PositionLimit, "travel", lo.abs().max(hi.abs())));
+        }
+        for (field, name, x) in lengths {
+            let x = x.abs();
+            let products = [
+                (format!("{name}²"), x * x),
+                (format!("{name}·m"), x * m),
+                (format!("{name}²·m"), x * x * m),
+                (format!("{name}·m·g"), x * m * g),
+            ];
+            if let Some((what, _)) = products.iter().find(|(_, v)| !finite(*v)) {
+                errors.push(ValidationError::new(
+                    Location::Joint(i),
+                    field,
+                    format!(
+                        "{what} of link {} overflows f64 ({name} = {x:e}, m = {m:e}, |g| = {g:e})",
+                        i + 1
+                    ),
+                ));
+                return;
+            }
+            length += x;
+        }
+        mass += m;
+        inertia = inertia.max(joint.link.inertia.iter().flatten().map(|v| v.abs()).fold(0.0, f64::max));
+        inertia += joint.drive.armature;
+    }
+    let products = [
+        ("(Σ lengths)²", length * length),
+        ("Σ masses·(Σ lengths)²", mass * length * length),
+        ("Σ masses·|g|·Σ lengths", mass * g * length),
+        ("inertia + Σ masses·(Σ lengths)²", inertia + mass * length * length),
+    ];
+    if let Some((what, _)) = products.iter().find(|(_, v)| !finite(*v)) {
+        errors.push(ValidationError::new(
+            Location::Robot,
+            Field::Scale,
+            format!(
+                "{what} overflows f64 (Σ lengths = {length:e} m, Σ masses = {mass:e} kg, |g| = {g:e}): rescale the units"
+            ),
+        ));
+    }
 }
 
 fn non_finite(values: &[f64]) -> Option<String> {
@@ -712,6 +789,40 @@ mod tests {
             Field::Inertia,
             "triangle inequality",
         );
+        spec.allow_nonphysical = true;
+        assert_eq!(spec.validate(), Ok(()));
+    }
+
+    #[test]
+    fn folded_products_that_overflow_are_errors() {
+        let mut spec = rpr();
+        spec.joints[0].geometry = Geometry::Dh {
+            theta: Angle::ZERO,
+            d: 0.0,
+            a: 1e155,
+            alpha: Angle::ZERO,
+        };
+        spec.allow_nonphysical = true;
+        expect(&spec, Location::Joint(0), Field::A, "a² of link 1 overflows f64");
+        let mut spec = rpr();
+        spec.joints[2].link.mass = 1e305;
+        spec.joints[2].link.inertia = [[1e300, 0.0, 0.0], [0.0, 1e300, 0.0], [0.0, 0.0, 1e300]];
+        expect(&spec, Location::Joint(2), Field::A, "a·m·g of link 3 overflows f64");
+        // Each link is fine on its own; the chain's length squared is not.
+        let mut spec = rpr();
+        for joint in &mut spec.joints {
+            joint.link.com = [0.0; 3];
+            joint.link.mass = 1e-200;
+            if let Geometry::Dh { a, .. } = &mut joint.geometry {
+                *a = 4e152;
+            }
+        }
+        spec.allow_nonphysical = true;
+        expect(&spec, Location::Robot, Field::Scale, "(Σ lengths)² overflows f64");
+        assert_eq!(spec.validation_errors().len(), 1);
+        // Tiny values underflow to exact zeros, which is not an overflow.
+        let mut spec = rpr();
+        spec.joints[0].link = Link::solid_box(1e-300, [1e-300, 0.0, 0.0], [1e-100, 1e-100, 1e-100]);
         spec.allow_nonphysical = true;
         assert_eq!(spec.validate(), Ok(()));
     }
