@@ -1,17 +1,18 @@
 //! Stage 2: the meaning of the attributes. Turns the syntax of `parse.rs`
 //! into a [`Spec`] plus codegen options, every error at the span of the
-//! attribute or value it is about, all errors collected.
+//! attribute or value it is about, all errors collected. The `#[dh]` and
+//! `#[inertial]` rows are read in `rows.rs`.
 
-use crate::constant::{self, Affine, Const, ValueError};
+use crate::constant::{self, ValueError};
 use crate::errors::Errors;
-use crate::parse::{Attr, Entry, EntryValue, Input, Value, ValueKind};
-use crate::spans::{Spans, field_of_key};
+use crate::parse::{self, Attr, Entry, EntryValue, Input, Value, ValueKind};
+use crate::spans::Spans;
+use crate::symbol::{REGRESSOR, ROBOT_KEYS, RobotKey, Symbol, names};
 use crate::transform;
 use proc_macro2::Span;
-use std::collections::BTreeMap;
 use std::path::PathBuf;
 use symdyn_codegen::Options;
-use symdyn_model::{Angle, BodyAxis, Convention, Geometry, Joint, JointKind, Link, Spec};
+use symdyn_model::{Convention, Spec, schema};
 
 /// The checked derive: a spec (not yet validated), options and the spans
 /// validation errors map back to.
@@ -26,99 +27,127 @@ pub struct Checked {
     pub files: Vec<PathBuf>,
 }
 
+/// A failed check: the errors, and the robot's joint count when it is known
+/// (for the stub that keeps the errors from cascading).
+pub struct Failed {
+    /// Every error found.
+    pub error: syn::Error,
+    /// The number of joints, when the rows or the file gave it.
+    pub dof: Option<usize>,
+}
+
 /// Where a spec comes from.
 enum Source {
     /// `#[dh]` and `#[inertial]` rows.
     Rows,
     /// `spec = "…"` (TOML).
     Toml(PathBuf, Span),
-    /// `urdf = "…"` with its chain ends.
-    Urdf {
-        path: PathBuf,
-        span: Span,
-        base_link: Option<(String, Span)>,
-        tip_link: Option<(String, Span)>,
-    },
+    /// `urdf = "…"`.
+    Urdf(PathBuf, Span),
+}
+
+/// The `urdf` robot's chain ends and locks as written.
+#[derive(Default)]
+pub struct UrdfKeys {
+    /// `base_link = "…"`.
+    pub base_link: Option<(String, Span)>,
+    /// `tip_link = "…"`.
+    pub tip_link: Option<(String, Span)>,
+    /// `lock(joint = value, …)`, each with its name's span.
+    pub locks: Vec<(String, f64, Span)>,
+    /// The span of the `lock(…)` list.
+    pub lock_span: Option<Span>,
 }
 
 /// Interprets the attributes.
-pub fn check(input: &Input) -> Result<Checked, syn::Error> {
+pub fn check(input: &Input) -> Result<Checked, Failed> {
     let mut errors = Errors::default();
     let mut spec = Spec::new(input.ident.to_string().to_lowercase());
     let mut options = Options::new(input.ident.to_string());
     let mut spans = Spans::new(input.ident.span());
     let mut source = Source::Rows;
     let mut files = Vec::new();
-
-    let mut base_link = None;
-    let mut tip_link = None;
-    let mut explicit: BTreeMap<&'static str, Span> = BTreeMap::new();
+    let mut urdf_keys = UrdfKeys::default();
+    let mut explicit: Vec<RobotKey> = Vec::new();
     for attr in &input.robot {
-        for entry in keys(attr, ROBOT_KEYS, "robot", &mut errors) {
+        for (key, symbol, entry) in keys(attr, ROBOT_KEYS, "robot", &mut errors) {
             let span = entry.value_span();
-            let key = entry.key.to_string();
-            spans.robot.insert(key_name(&key, ROBOT_KEYS), span);
-            let result = match key.as_str() {
-                "name" => string(entry).map(|s| spec.name = s),
-                "convention" => convention(entry).map(|c| spec.convention = c),
-                "gravity" => value(entry)
+            spans.robot.insert(symbol.as_str(), span);
+            let result = match key {
+                RobotKey::Name => string(entry).map(|s| spec.name = s),
+                RobotKey::Convention => convention(entry).map(|c| spec.convention = c),
+                RobotKey::Gravity => value(entry)
                     .and_then(|v| constant::numbers::<3>(v, "a gravity vector"))
                     .map(|g| spec.gravity = g),
-                "base" => value(entry)
+                RobotKey::Base => value(entry)
                     .and_then(transform::transform)
                     .map(|t| spec.base = t),
-                "tool" => value(entry)
+                RobotKey::Tool => value(entry)
                     .and_then(transform::transform)
                     .map(|t| spec.tool = t),
-                "allow_nonphysical" => flag(entry).map(|()| spec.allow_nonphysical = true),
-                "skip" => skip(entry, &mut options),
-                "spec" => string(entry).map(|s| source = Source::Toml(s.into(), span)),
-                "urdf" => string(entry).map(|s| {
-                    source = Source::Urdf {
-                        path: s.into(),
-                        span,
-                        base_link: None,
-                        tip_link: None,
+                RobotKey::AllowNonphysical => flag(entry).map(|()| spec.allow_nonphysical = true),
+                RobotKey::Skip => skip(entry, &mut options),
+                RobotKey::Spec | RobotKey::Urdf => string(entry).and_then(|s| {
+                    let new = if key == RobotKey::Spec {
+                        Source::Toml(s.into(), span)
+                    } else {
+                        Source::Urdf(s.into(), span)
+                    };
+                    match source {
+                        Source::Rows => {
+                            source = new;
+                            Ok(())
+                        }
+                        _ => Err(ValueError {
+                            span: entry.key.span(),
+                            message: "a robot comes from one file: give `spec = \"….toml\"` or `urdf = \"….urdf\"`, not both".into(),
+                        }),
                     }
                 }),
-                "base_link" => string(entry).map(|s| base_link = Some((s, span))),
-                "tip_link" => string(entry).map(|s| tip_link = Some((s, span))),
-                _ => unreachable!("keys() only yields known keys"),
+                RobotKey::BaseLink => {
+                    string(entry).map(|s| urdf_keys.base_link = Some((s, span)))
+                }
+                RobotKey::TipLink => string(entry).map(|s| urdf_keys.tip_link = Some((s, span))),
+                RobotKey::Lock => locks(entry, &mut urdf_keys),
             };
             if let Err(e) = result {
                 errors.push(e.span, e.message);
             }
             if matches!(
-                key.as_str(),
-                "name" | "convention" | "gravity" | "base" | "tool" | "allow_nonphysical"
+                key,
+                RobotKey::Name
+                    | RobotKey::Convention
+                    | RobotKey::Gravity
+                    | RobotKey::Base
+                    | RobotKey::Tool
+                    | RobotKey::AllowNonphysical
             ) {
-                explicit.insert(key_name(&key, ROBOT_KEYS), span);
+                explicit.push(key);
             }
         }
     }
-    if let Source::Urdf {
-        base_link: b,
-        tip_link: t,
-        ..
-    } = &mut source
-    {
-        *b = base_link.take();
-        *t = tip_link.take();
-    }
-    for (name, span) in [("base_link", base_link), ("tip_link", tip_link)] {
-        if let Some((_, span)) = span {
-            errors.push(span, format!("`{name}` only applies with `urdf = \"…\"`"));
+    if !matches!(source, Source::Urdf(..)) {
+        let ends = [
+            ("base_link", urdf_keys.base_link.as_ref().map(|b| b.1)),
+            ("tip_link", urdf_keys.tip_link.as_ref().map(|t| t.1)),
+            ("lock", urdf_keys.lock_span),
+        ];
+        for (name, span) in ends {
+            if let Some(span) = span {
+                errors.push(span, format!("`{name}` only applies with `urdf = \"…\"`"));
+            }
         }
     }
 
+    let mut dof = None;
     match source {
         Source::Rows => {
-            rows(input, &mut spec, &mut spans, &mut errors);
+            crate::rows::rows(input, &mut spec, &mut spans, &mut errors);
+            dof = Some(input.dh.len()).filter(|n| *n > 0);
         }
-        Source::Toml(path, span) | Source::Urdf { path, span, .. }
+        Source::Toml(_, span) | Source::Urdf(_, span)
             if !input.dh.is_empty() || !input.link.is_empty() =>
         {
-            let _ = path;
             let row = input
                 .dh
                 .first()
@@ -129,114 +158,94 @@ pub fn check(input: &Input) -> Result<Checked, syn::Error> {
         Source::Toml(path, span) => match crate::file::load_toml(&path, span) {
             Ok((loaded, file)) => {
                 files.push(file);
+                dof = Some(loaded.dof());
                 overlay(&mut spec, loaded, &explicit);
                 spans.set_file(span);
             }
             Err(e) => errors.push_error(e),
         },
-        Source::Urdf {
-            path,
-            span,
-            base_link,
-            tip_link,
-        } => match crate::file::load_urdf(&path, span, base_link, tip_link) {
+        Source::Urdf(path, span) => match crate::file::load_urdf(&path, span, &urdf_keys) {
             Ok((loaded, file)) => {
                 files.push(file);
+                dof = Some(loaded.dof());
                 overlay(&mut spec, loaded, &explicit);
                 spans.set_file(span);
             }
             Err(e) => errors.push_error(e),
         },
     }
-    errors.finish(Checked {
-        spec,
-        options,
-        spans,
-        files,
-    })
+    errors
+        .finish(Checked {
+            spec,
+            options,
+            spans,
+            files,
+        })
+        .map_err(|error| Failed { error, dof })
 }
 
 /// A file's spec with the robot-level keys the attribute gave explicitly.
-fn overlay(spec: &mut Spec, loaded: Spec, explicit: &BTreeMap<&'static str, Span>) {
+fn overlay(spec: &mut Spec, loaded: Spec, explicit: &[RobotKey]) {
     let attrs = std::mem::replace(spec, loaded);
-    if explicit.contains_key("name") {
-        spec.name = attrs.name;
+    for key in explicit {
+        match key {
+            RobotKey::Name => spec.name = attrs.name.clone(),
+            RobotKey::Convention => spec.convention = attrs.convention,
+            RobotKey::Gravity => spec.gravity = attrs.gravity,
+            RobotKey::Base => spec.base = attrs.base,
+            RobotKey::Tool => spec.tool = attrs.tool,
+            RobotKey::AllowNonphysical => spec.allow_nonphysical = true,
+            _ => {}
+        }
     }
-    if explicit.contains_key("convention") {
-        spec.convention = attrs.convention;
-    }
-    if explicit.contains_key("gravity") {
-        spec.gravity = attrs.gravity;
-    }
-    if explicit.contains_key("base") {
-        spec.base = attrs.base;
-    }
-    if explicit.contains_key("tool") {
-        spec.tool = attrs.tool;
-    }
-    spec.allow_nonphysical |= attrs.allow_nonphysical;
 }
 
-const ROBOT_KEYS: &[&str] = &[
-    "name",
-    "convention",
-    "gravity",
-    "base",
-    "tool",
-    "allow_nonphysical",
-    "skip",
-    "spec",
-    "urdf",
-    "base_link",
-    "tip_link",
-];
-const DH_KEYS: &[&str] = &[
-    "theta", "d", "a", "alpha", "name", "limits", "velocity", "effort", "armature", "viscous",
-    "coulomb",
-];
-const LINK_KEYS: &[&str] = &["mass", "com", "inertia"];
-
-fn key_name(key: &str, known: &[&'static str]) -> &'static str {
-    known.iter().find(|k| **k == key).copied().unwrap_or("")
-}
-
-/// The entries of an attribute with a known key, each key once; unknown and
-/// duplicate keys are reported.
-fn keys<'a>(attr: &'a Attr, known: &[&str], what: &str, errors: &mut Errors) -> Vec<&'a Entry> {
-    keys_checked(attr, known, what, errors).0
+/// The entries of an attribute with a known key, each key once, with what
+/// the key sets; unknown and duplicate keys are reported.
+pub fn keys<'a, K: Copy>(
+    attr: &'a Attr,
+    table: &[(Symbol, K)],
+    what: &str,
+    errors: &mut Errors,
+) -> Vec<(K, Symbol, &'a Entry)> {
+    keys_checked(attr, table, what, errors).0
 }
 
 /// [`keys`], and whether every key was known (a row with a misspelt key is
 /// not also told that the key it meant is missing).
-fn keys_checked<'a>(
+pub fn keys_checked<'a, K: Copy>(
     attr: &'a Attr,
-    known: &[&str],
+    table: &[(Symbol, K)],
     what: &str,
     errors: &mut Errors,
-) -> (Vec<&'a Entry>, bool) {
+) -> (Vec<(K, Symbol, &'a Entry)>, bool) {
     let mut all_known = true;
-    let mut seen: std::collections::BTreeSet<String> = std::collections::BTreeSet::new();
+    let mut seen: Vec<Symbol> = Vec::new();
     let mut out = Vec::new();
+    let known = names(table);
     for entry in &attr.entries {
-        let key = entry.key.to_string();
-        if !known.contains(&key.as_str()) {
-            all_known = false;
-            let hint =
-                closest(&key, known).map_or(String::new(), |k| format!("; did you mean `{k}`?"));
-            errors.push(
+        match table.iter().find(|(symbol, _)| entry.key == *symbol) {
+            None => {
+                all_known = false;
+                let key = entry.key.to_string();
+                let hint = closest(&key, &known)
+                    .map_or(String::new(), |k| format!("; did you mean `{k}`?"));
+                errors.push(
+                    entry.key.span(),
+                    format!(
+                        "unknown key `{key}` in #[{what}(…)]: expected one of {}{hint}",
+                        list(&known)
+                    ),
+                );
+            }
+            Some((symbol, _)) if seen.contains(symbol) => errors.push(
                 entry.key.span(),
-                format!(
-                    "unknown key `{key}` in #[{what}(…)]: expected one of {}{hint}",
-                    list(known)
-                ),
-            );
-        } else if seen.insert(key.clone()) {
-            out.push(entry);
-        } else {
-            errors.push(
-                entry.key.span(),
-                format!("duplicate key `{key}` in #[{what}(…)]: give each key once"),
-            );
+                format!("duplicate key `{symbol}` in #[{what}(…)]: give each key once"),
+            ),
+            Some((symbol, key)) => {
+                seen.push(*symbol);
+                out.push((*key, *symbol, entry));
+            }
         }
     }
     (out, all_known)
@@ -273,7 +282,8 @@ fn closest<'k>(key: &str, known: &[&'k str]) -> Option<&'k str> {
         .map(|(_, k)| k)
 }
 
-fn value(entry: &Entry) -> Result<&Value, ValueError> {
+/// The value of `key = value`.
+pub fn value(entry: &Entry) -> Result<&Value, ValueError> {
     match &entry.value {
         EntryValue::Value(v) => Ok(v),
         _ => Err(ValueError {
@@ -283,7 +293,8 @@ fn value(entry: &Entry) -> Result<&Value, ValueError> {
     }
 }
 
-fn string(entry: &Entry) -> Result<String, ValueError> {
+/// The string of `key = "…"`.
+pub fn string(entry: &Entry) -> Result<String, ValueError> {
     let v = value(entry)?;
     match &v.kind {
         ValueKind::Str(s) => Ok(s.clone()),
@@ -309,24 +320,32 @@ fn flag(entry: &Entry) -> Result<(), ValueError> {
 
 fn convention(entry: &Entry) -> Result<Convention, ValueError> {
     let v = value(entry)?;
-    match &v.kind {
-        ValueKind::Ident(i) if i == "standard" => Ok(Convention::Standard),
-        ValueKind::Ident(i) if i == "modified" => Ok(Convention::Modified),
-        _ => Err(ValueError {
-            span: v.span,
-            message: "unknown convention: write `convention = standard` (DH) or `convention = modified` (Craig)"
-                .into(),
-        }),
+    let name = match &v.kind {
+        ValueKind::Ident(i) => i.to_string(),
+        ValueKind::Str(s) => s.clone(),
+        _ => String::from("(not a name)"),
+    };
+    schema::convention(&name).map_err(|message| ValueError {
+        span: v.span,
+        message,
+    })
+}
+
+fn syntax(e: syn::Error) -> ValueError {
+    ValueError {
+        span: e.span(),
+        message: e.to_string(),
     }
 }
 
 fn skip(entry: &Entry, options: &mut Options) -> Result<(), ValueError> {
-    let EntryValue::List(items, span) = &entry.value else {
+    let EntryValue::List(tokens, span) = &entry.value else {
         return Err(ValueError {
             span: entry.value_span(),
             message: "write `skip(regressor)`".into(),
         });
     };
+    let items = parse::list_values(tokens).map_err(syntax)?;
     if items.is_empty() {
         return Err(ValueError {
             span: *span,
@@ -335,7 +354,7 @@ fn skip(entry: &Entry, options: &mut Options) -> Result<(), ValueError> {
     }
     for item in items {
         match &item.kind {
-            ValueKind::Ident(i) if i == "regressor" => options.regressor = false,
+            ValueKind::Ident(i) if *i == REGRESSOR => options.regressor = false,
             _ => {
                 return Err(ValueError {
                     span: item.span,
@@ -349,341 +368,35 @@ fn skip(entry: &Entry, options: &mut Options) -> Result<(), ValueError> {
     Ok(())
 }
 
-/// The `#[dh]` and `#[inertial]` rows into joints.
-fn rows(input: &Input, spec: &mut Spec, spans: &mut Spans, errors: &mut Errors) {
-    if input.dh.is_empty() {
-        errors.push(
-            input.ident.span(),
-            "a robot needs its DH table: one `#[dh(theta = …, d = …, a = …, alpha = …)]` per joint (or `#[robot(spec = \"file.toml\")]`)",
-        );
-        return;
-    }
-    let mut variables: BTreeMap<String, Span> = BTreeMap::new();
-    for (i, row) in input.dh.iter().enumerate() {
-        spans.joint_rows.push(row.span);
-        let joint = dh_row(i, row, spans, &mut variables, errors);
-        let link = match input.link.get(i) {
-            Some(link_row) => {
-                spans.link_rows.push(link_row.span);
-                link_attr(i, link_row, spans, errors)
-            }
-            None => {
-                errors.push_tokens(
-                    &row.tokens,
-                    format!(
-                        "joint {} has no `#[inertial]` row: give one `#[inertial(mass = …, com = […], inertia = …)]` per `#[dh]` row, in the same order",
-                        i + 1
-                    ),
-                );
-                None
-            }
-        };
-        if let (Some(mut joint), Some(link)) = (joint, link) {
-            joint.link = link;
-            spec.joints.push(joint);
-        }
-    }
-    for (i, extra) in input.link.iter().enumerate().skip(input.dh.len()) {
-        errors.push_tokens(
-            &extra.tokens,
-            format!(
-                "link {} has no joint: there are {} `#[dh]` rows and {} `#[inertial]` rows; remove this row or add its `#[dh]` row",
-                i + 1,
-                input.dh.len(),
-                input.link.len()
-            ),
-        );
-    }
-}
-
-fn dh_row(
-    i: usize,
-    row: &Attr,
-    spans: &mut Spans,
-    variables: &mut BTreeMap<String, Span>,
-    errors: &mut Errors,
-) -> Option<Joint> {
-    let mut values: BTreeMap<&str, (Affine, Span)> = BTreeMap::new();
-    let mut joint = Joint::dh(
-        JointKind::Revolute,
-        Angle::ZERO,
-        0.0,
-        0.0,
-        Angle::ZERO,
-        Link::point_mass(1.0, [0.0; 3]),
-    );
-    let mut ok = true;
-    let report = |errors: &mut Errors, e: ValueError| {
-        errors.push(e.span, e.message);
+fn locks(entry: &Entry, keys: &mut UrdfKeys) -> Result<(), ValueError> {
+    let EntryValue::List(tokens, span) = &entry.value else {
+        return Err(ValueError {
+            span: entry.value_span(),
+            message: "write `lock(joint_name = value, …)`: the positions (rad or m) of joints off the chain".into(),
+        });
     };
-    let (entries, all_known) = keys_checked(row, DH_KEYS, "dh", errors);
-    for entry in entries {
-        let key = key_name(&entry.key.to_string(), DH_KEYS);
-        spans.insert(i, field_of_key(key), entry.value_span());
-        let result = match key {
-            "theta" | "d" | "a" | "alpha" => value(entry).and_then(constant::affine).map(|a| {
-                values.insert(key, (a, entry.value_span()));
-            }),
-            "name" => string(entry).map(|s| joint.name = Some(s)),
-            "limits" => value(entry)
-                .and_then(|v| constant::numbers::<2>(v, "position limits `[lower, upper]`"))
-                .map(|l| joint.limits.position = Some(l)),
-            "velocity" => value(entry)
-                .and_then(constant::number)
-                .map(|v| joint.limits.velocity = Some(v)),
-            "effort" => value(entry)
-                .and_then(constant::number)
-                .map(|v| joint.limits.effort = Some(v)),
-            "armature" => value(entry)
-                .and_then(constant::number)
-                .map(|v| joint.drive.armature = v),
-            "viscous" => value(entry)
-                .and_then(constant::number)
-                .map(|v| joint.drive.viscous = v),
-            "coulomb" => value(entry)
-                .and_then(|v| constant::numbers::<2>(v, "Coulomb friction `[positive, negative]`"))
-                .map(|c| joint.drive.coulomb = c),
-            _ => unreachable!("keys() only yields known keys"),
-        };
-        if let Err(e) = result {
-            report(errors, e);
-            ok = false;
+    keys.lock_span = Some(*span);
+    for item in parse::assignments(tokens).map_err(syntax)? {
+        let value = constant::number(&item.value)?;
+        if let Some((_, _, first)) = keys.locks.iter().find(|(n, _, _)| *n == item.name) {
+            let _ = first;
+            return Err(ValueError {
+                span: item.name_span,
+                message: format!("joint `{}` is locked twice: give one value", item.name),
+            });
         }
+        keys.locks.push((item.name, value, item.name_span));
     }
-    if !ok || !all_known {
-        return None;
-    }
-    for key in ["theta", "d", "a", "alpha"] {
-        if !values.contains_key(key) {
-            errors.push_tokens(
-                &row.tokens,
-                format!("DH row {} has no `{key}`: every row gives theta, d, a and alpha (write `{key} = 0` if it is zero)", i + 1),
-            );
-            ok = false;
-        }
-    }
-    if !ok {
-        return None;
-    }
-    let mut carriers = Vec::new();
-    for key in ["theta", "d", "a", "alpha"] {
-        let (a, _) = &values[key];
-        for var in &a.vars {
-            carriers.push((key, var.clone()));
-        }
-    }
-    let mut reused = false;
-    for (_, var) in &carriers {
-        let name = var.ident.to_string();
-        if let std::collections::btree_map::Entry::Vacant(slot) = variables.entry(name.clone()) {
-            slot.insert(var.ident.span());
-        } else {
-            errors.push(
-                var.ident.span(),
-                format!("joint variable `{name}` is already used by an earlier row: give each joint its own variable (`q{}`)", i + 1),
-            );
-            reused = true;
-        }
-    }
-    let (key, var) = match carriers.as_slice() {
-        [] => {
-            errors.push_tokens(
-                &row.tokens,
-                format!(
-                    "DH row {} has no joint variable: write it where it acts, `theta = q{n}` (revolute) or `d = 0.3 + q{n}` (prismatic)",
-                    i + 1,
-                    n = i + 1
-                ),
-            );
-            return None;
-        }
-        [one] => one.clone(),
-        [_, (_, second), ..] => {
-            errors.push(
-                second.ident.span(),
-                format!(
-                    "DH row {} has more than one joint variable: each row moves one joint, in `theta` or in `d`; make `{}` a constant",
-                    i + 1,
-                    second.ident
-                ),
-            );
-            return None;
-        }
-    };
-    if reused {
-        return None;
-    }
-    let name = var.ident.to_string();
-    joint.kind = match key {
-        "theta" => JointKind::Revolute,
-        "d" => JointKind::Prismatic,
-        _ => {
-            errors.push(
-                var.ident.span(),
-                format!("`{name}` is in `{key}`: a joint variable acts in `theta` (revolute) or `d` (prismatic)"),
-            );
-            return None;
-        }
-    };
-    if joint.name.is_none() {
-        joint.name = Some(name);
-    }
-    let angle = |c: &Const| match c.pi_fraction() {
-        Some((p, q)) => Angle::pi_times(p, q),
-        None => Angle::radians(c.value()),
-    };
-    joint.geometry = Geometry::Dh {
-        theta: angle(&values["theta"].0.offset),
-        d: values["d"].0.offset.value(),
-        a: values["a"].0.offset.value(),
-        alpha: angle(&values["alpha"].0.offset),
-    };
-    Some(joint)
-}
-
-fn link_attr(i: usize, row: &Attr, spans: &mut Spans, errors: &mut Errors) -> Option<Link> {
-    let mut mass = None;
-    let mut com = None;
-    let mut inertia: Option<Inertia> = None;
-    let mut ok = true;
-    let (entries, all_known) = keys_checked(row, LINK_KEYS, "inertial", errors);
-    ok &= all_known;
-    for entry in entries {
-        let key = key_name(&entry.key.to_string(), LINK_KEYS);
-        spans.insert(i, field_of_key(key), entry.value_span());
-        let result = match key {
-            "mass" => value(entry)
-                .and_then(constant::number)
-                .map(|m| mass = Some(m)),
-            "com" => value(entry)
-                .and_then(|v| constant::numbers::<3>(v, "a centre of mass"))
-                .map(|c| com = Some(c)),
-            "inertia" => value(entry)
-                .and_then(inertia_value)
-                .map(|v| inertia = Some(v)),
-            _ => unreachable!("keys() only yields known keys"),
-        };
-        if let Err(e) = result {
-            errors.push(e.span, e.message);
-            ok = false;
-        }
-    }
-    for (key, present) in [
-        ("mass", mass.is_some()),
-        ("com", com.is_some()),
-        ("inertia", inertia.is_some()),
-    ] {
-        if ok && !present {
-            errors.push(
-                row.span,
-                format!(
-                    "link {} has no `{key}`: every `#[inertial]` gives mass, com and inertia",
-                    i + 1
-                ),
-            );
-            ok = false;
-        }
-    }
-    if !ok {
-        return None;
-    }
-    let (mass, com) = (mass?, com?);
-    Some(match inertia? {
-        Inertia::Entries(e) => Link::new(mass, com, e),
-        Inertia::Box(size) => Link::solid_box(mass, com, size),
-        Inertia::Cylinder(radius, length, axis) => Link::cylinder(mass, com, radius, length, axis),
-        Inertia::Sphere(radius) => Link::sphere(mass, com, radius),
-        Inertia::Rod(length, axis) => Link::rod(mass, com, length, axis),
-    })
-}
-
-/// An inertia as written: entries or a solid shape.
-enum Inertia {
-    Entries([f64; 6]),
-    Box([f64; 3]),
-    Cylinder(f64, f64, BodyAxis),
-    Sphere(f64),
-    Rod(f64, BodyAxis),
-}
-
-const INERTIA_HELP: &str = "write `inertia = [ixx, iyy, izz, ixy, ixz, iyz]` (about the centre of mass), `box(x, y, z)`, `cylinder(radius, length, x|y|z)`, `sphere(radius)` or `rod(length, x|y|z)`";
-
-fn inertia_value(v: &Value) -> Result<Inertia, ValueError> {
-    let wrong = |span: Span| ValueError {
-        span,
-        message: format!("not an inertia: {INERTIA_HELP}"),
-    };
-    match &v.kind {
-        ValueKind::List(_) => {
-            constant::numbers::<6>(v, "six inertia entries `[ixx, iyy, izz, ixy, ixz, iyz]`")
-                .map(Inertia::Entries)
-        }
-        ValueKind::Call(f, args) => {
-            let numbers = |n: usize| -> Result<Vec<f64>, ValueError> {
-                if args.len() < n {
-                    return Err(ValueError {
-                        span: v.span,
-                        message: format!("`{f}` takes {n} numbers: {INERTIA_HELP}"),
-                    });
-                }
-                args[..n].iter().map(constant::number).collect()
-            };
-            let axis = |a: Option<&Value>| -> Result<BodyAxis, ValueError> {
-                match a.map(|a| &a.kind) {
-                    Some(ValueKind::Ident(i)) if i == "x" => Ok(BodyAxis::X),
-                    Some(ValueKind::Ident(i)) if i == "y" => Ok(BodyAxis::Y),
-                    Some(ValueKind::Ident(i)) if i == "z" => Ok(BodyAxis::Z),
-                    _ => Err(ValueError {
-                        span: a.map_or(v.span, |a| a.span),
-                        message: format!("`{f}` needs its axis last: `x`, `y` or `z`"),
-                    }),
-                }
-            };
-            let arity = |n: usize| -> Result<(), ValueError> {
-                if args.len() == n {
-                    Ok(())
-                } else {
-                    Err(ValueError {
-                        span: v.span,
-                        message: format!(
-                            "`{f}` takes {n} arguments, found {}: {INERTIA_HELP}",
-                            args.len()
-                        ),
-                    })
-                }
-            };
-            match f.to_string().as_str() {
-                "box" => {
-                    arity(3)?;
-                    let n = numbers(3)?;
-                    Ok(Inertia::Box([n[0], n[1], n[2]]))
-                }
-                "cylinder" => {
-                    arity(3)?;
-                    let n = numbers(2)?;
-                    Ok(Inertia::Cylinder(n[0], n[1], axis(args.get(2))?))
-                }
-                "sphere" => {
-                    arity(1)?;
-                    Ok(Inertia::Sphere(numbers(1)?[0]))
-                }
-                "rod" => {
-                    arity(2)?;
-                    Ok(Inertia::Rod(numbers(1)?[0], axis(args.get(1))?))
-                }
-                _ => Err(wrong(f.span())),
-            }
-        }
-        _ => Err(wrong(v.span)),
-    }
+    Ok(())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use symdyn_model::{BodyAxis, Geometry, JointKind, Link};
 
     fn checked(input: syn::DeriveInput) -> Result<Checked, syn::Error> {
-        check(&crate::parse::parse(&input)?)
+        check(&crate::parse::parse(&input)?).map_err(|f| f.error)
     }
 
     fn messages(e: syn::Error) -> Vec<String> {
@@ -726,7 +439,7 @@ mod tests {
         .unwrap();
         let m = messages(e);
         let has = |s: &str| m.iter().any(|x| x.contains(s));
-        assert!(has("unknown convention"), "{m:?}");
+        assert!(has("unknown convention `craig`"), "{m:?}");
         assert!(has("only `regressor` can be skipped"), "{m:?}");
         assert!(
             has("unknown key `alfa`") && has("did you mean `alpha`"),
@@ -742,9 +455,13 @@ mod tests {
     fn joint_variables_are_one_per_row_and_unique() {
         let e = checked(syn::parse_quote! {
             #[dh(theta = q1, d = q2, a = 0, alpha = 0)]
-            #[dh(theta = q3, d = 0, a = q4, alpha = 0)]
-            #[dh(theta = q1, d = 0, a = 0, alpha = 0)]
+            #[dh(theta = q3, d = 0, a = q3, alpha = 0)]
+            #[dh(theta = q4 + q4, d = 0, a = 0, alpha = 0)]
             #[dh(theta = 0, d = 0, a = 0, alpha = 0)]
+            #[dh(theta = q5, d = 0, a = 0, alpha = 0)]
+            #[dh(theta = q5, d = 0, a = 0, alpha = 0)]
+            #[inertial(mass = 1, com = [0, 0, 0], inertia = sphere(0.1))]
+            #[inertial(mass = 1, com = [0, 0, 0], inertia = sphere(0.1))]
             #[inertial(mass = 1, com = [0, 0, 0], inertia = sphere(0.1))]
             #[inertial(mass = 1, com = [0, 0, 0], inertia = sphere(0.1))]
             #[inertial(mass = 1, com = [0, 0, 0], inertia = sphere(0.1))]
@@ -754,11 +471,12 @@ mod tests {
         .err()
         .unwrap();
         let m = messages(e);
-        assert_eq!(m.len(), 4, "{m:?}");
-        assert!(m[0].contains("more than one joint variable"), "{m:?}");
-        assert!(m[1].contains("more than one joint variable"), "{m:?}");
-        assert!(m[2].contains("already used"), "{m:?}");
-        assert!(m[3].contains("no joint variable"), "{m:?}");
+        assert_eq!(m.len(), 5, "{m:?}");
+        assert!(m[0].contains("DH row 1 has more than one joint variable"), "{m:?}");
+        assert!(m[1].contains("`q3` appears more than once in DH row 2"), "{m:?}");
+        assert!(m[2].contains("`q4` appears more than once in DH row 3"), "{m:?}");
+        assert!(m[3].contains("DH row 4 has no joint variable"), "{m:?}");
+        assert!(m[4].contains("`q5` is already used by DH row 5"), "{m:?}");
     }
 
     #[test]

@@ -157,6 +157,29 @@ pub fn affine(value: &Value) -> Result<Affine, ValueError> {
         ValueKind::Ident(ident) if ident == "pi" => {
             err(ident.span(), "write `PI` (upper case) for pi")
         }
+        ValueKind::Ident(ident) if ident == "true" || ident == "false" => err(
+            ident.span(),
+            format!("expected a number, found the boolean `{ident}`: write a number such as `0.5` or `PI/2`"),
+        ),
+        ValueKind::Path(path) => match path.as_str() {
+            "PI" | "f64::consts::PI" | "std::f64::consts::PI" | "core::f64::consts::PI" => {
+                Ok(Affine {
+                    offset: Const {
+                        pi: (1, 1),
+                        rest: 0.0,
+                    },
+                    vars: Vec::new(),
+                })
+            }
+            p if p.ends_with("NAN") || p.ends_with("INFINITY") => err(
+                value.span,
+                format!("`{p}` is not a finite number: every value of a robot is a finite number"),
+            ),
+            p => err(
+                value.span,
+                format!("expected a number, found the path `{p}`: write a number such as `0.5`, `PI/2` or `0.3 + q2`"),
+            ),
+        },
         ValueKind::Ident(ident) => Ok(Affine {
             offset: Const::number(0.0),
             vars: vec![Var {

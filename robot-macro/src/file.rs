@@ -4,9 +4,38 @@
 use proc_macro2::Span;
 use std::path::{Path, PathBuf};
 use symdyn_model::Spec;
+use symdyn_model::urdf::Options;
 
-/// The absolute path of `path` (relative to `CARGO_MANIFEST_DIR`) and its text.
-fn read(path: &Path, span: Span, what: &str) -> Result<(String, PathBuf), syn::Error> {
+use crate::check::UrdfKeys;
+
+/// The absolute path of `path` (relative to `CARGO_MANIFEST_DIR`) and its
+/// text; the extension must be one of `extensions`.
+fn read(
+    path: &Path,
+    span: Span,
+    what: &str,
+    extensions: &[&str],
+) -> Result<(String, PathBuf), syn::Error> {
+    let extension = path.extension().and_then(|e| e.to_str()).unwrap_or("");
+    if !extensions.contains(&extension) {
+        let other = if what == "spec" {
+            "for a URDF write `urdf = \"….urdf\"`"
+        } else {
+            "for a TOML spec write `spec = \"….toml\"`"
+        };
+        return Err(syn::Error::new(
+            span,
+            format!(
+                "`{}`: a {what} file ends in {}; {other}",
+                path.display(),
+                extensions
+                    .iter()
+                    .map(|e| format!("`.{e}`"))
+                    .collect::<Vec<_>>()
+                    .join(" or ")
+            ),
+        ));
+    }
     let base = std::env::var_os("CARGO_MANIFEST_DIR")
         .map(PathBuf::from)
         .unwrap_or_default();
@@ -23,21 +52,18 @@ fn read(path: &Path, span: Span, what: &str) -> Result<(String, PathBuf), syn::E
     }
 }
 
-/// Loads a TOML spec.
+/// Loads a TOML spec (validated later, by the derive).
 pub fn load_toml(path: &Path, span: Span) -> Result<(Spec, PathBuf), syn::Error> {
-    let (text, full) = read(path, span, "spec")?;
+    let (text, full) = read(path, span, "spec", &["toml"])?;
     let spec = symdyn_model::toml_spec::parse_unvalidated(&text)
         .map_err(|e| syn::Error::new(span, format!("in `{}`: {e}", path.display())))?;
     Ok((spec, full))
 }
 
-/// Loads the chain `base_link → tip_link` of a URDF.
-pub fn load_urdf(
-    path: &Path,
-    span: Span,
-    base_link: Option<(String, Span)>,
-    tip_link: Option<(String, Span)>,
-) -> Result<(Spec, PathBuf), syn::Error> {
+/// Loads the chain `base_link → tip_link` of a URDF with its locks
+/// (validated later, by the derive); an error about a chain end or a lock
+/// points at that key.
+pub fn load_urdf(path: &Path, span: Span, keys: &UrdfKeys) -> Result<(Spec, PathBuf), syn::Error> {
     let missing = |key: &str| {
         syn::Error::new(
             span,
@@ -46,13 +72,22 @@ pub fn load_urdf(
             ),
         )
     };
-    let (base, base_span) = base_link.ok_or_else(|| missing("base_link"))?;
-    let (tip, tip_span) = tip_link.ok_or_else(|| missing("tip_link"))?;
-    let (text, full) = read(path, span, "URDF")?;
-    let spec = symdyn_model::urdf::from_str(&text, &base, &tip).map_err(|e| {
-        let at = match e.link() {
-            Some(l) if l == base => base_span,
-            Some(l) if l == tip => tip_span,
+    let (base, base_span) = keys.base_link.clone().ok_or_else(|| missing("base_link"))?;
+    let (tip, tip_span) = keys.tip_link.clone().ok_or_else(|| missing("tip_link"))?;
+    let (text, full) = read(path, span, "URDF", &["urdf", "xml"])?;
+    let options = Options {
+        base_link: base.clone(),
+        tip_link: tip.clone(),
+        locks: keys.locks.iter().map(|(n, v, _)| (n.clone(), *v)).collect(),
+    };
+    let spec = symdyn_model::urdf::read_unvalidated(&text, &options).map_err(|e| {
+        let lock = e
+            .joint()
+            .and_then(|j| keys.locks.iter().find(|(n, _, _)| n == j));
+        let at = match (e.link(), lock) {
+            (_, Some((_, _, lock_span))) => *lock_span,
+            (Some(l), _) if l == base => base_span,
+            (Some(l), _) if l == tip => tip_span,
             _ => span,
         };
         syn::Error::new(at, format!("in `{}`: {e}", path.display()))

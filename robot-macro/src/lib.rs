@@ -17,7 +17,9 @@ mod expand;
 mod fallback;
 mod file;
 mod parse;
+mod rows;
 mod spans;
+mod symbol;
 mod transform;
 
 use proc_macro::TokenStream;

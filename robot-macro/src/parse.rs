@@ -13,6 +13,7 @@
 //! atom      := number | string | ident [ '(' value, … ')' ] | '[' value, … ']' | '(' value ')'
 //! ```
 
+use crate::symbol::{DH, INERTIAL, ROBOT};
 use proc_macro2::Span;
 use syn::ext::IdentExt;
 use syn::parse::{Parse, ParseStream};
@@ -60,8 +61,56 @@ pub enum EntryValue {
     Flag,
     /// `key = value`.
     Value(Value),
-    /// `key(value, …)`.
-    List(Vec<Value>, Span),
+    /// `key(…)`: its tokens, read by the key's meaning ([`list_values`] for
+    /// `skip(regressor)`, [`assignments`] for `lock(joint = 0.04)`).
+    List(proc_macro2::TokenStream, Span),
+}
+
+/// `name = value` inside a list, the name an identifier or a string (URDF
+/// joint names need not be Rust identifiers).
+pub struct Assignment {
+    /// The name as written.
+    pub name: String,
+    /// Where the name is.
+    pub name_span: Span,
+    /// The value.
+    pub value: Value,
+}
+
+impl Parse for Assignment {
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        let (name, name_span) = if input.peek(LitStr) {
+            let lit: LitStr = input.parse()?;
+            (lit.value(), lit.span())
+        } else {
+            let ident = Ident::parse_any(input)?;
+            (ident.to_string(), ident.span())
+        };
+        input.parse::<Token![=]>()?;
+        Ok(Assignment {
+            name,
+            name_span,
+            value: input.parse()?,
+        })
+    }
+}
+
+/// The comma-separated values of a list entry.
+pub fn list_values(tokens: &proc_macro2::TokenStream) -> syn::Result<Vec<Value>> {
+    let items = syn::parse::Parser::parse2(
+        Punctuated::<Value, Token![,]>::parse_terminated,
+        tokens.clone(),
+    )?;
+    Ok(items.into_iter().collect())
+}
+
+/// The comma-separated `name = value` items of a list entry.
+pub fn assignments(tokens: &proc_macro2::TokenStream) -> syn::Result<Vec<Assignment>> {
+    let items = syn::parse::Parser::parse2(
+        Punctuated::<Assignment, Token![,]>::parse_terminated,
+        tokens.clone(),
+    )?;
+    Ok(items.into_iter().collect())
 }
 
 impl Entry {
@@ -93,6 +142,8 @@ pub enum ValueKind {
     Str(String),
     /// A bare identifier: `PI`, `q1`, `modified`.
     Ident(Ident),
+    /// A path: `f64::NAN`, `std::f64::consts::PI`.
+    Path(String),
     /// `name(args)`: `translate(0, 0, 0.15)`, `box(…)`.
     Call(Ident, Vec<Value>),
     /// `[a, b, c]`.
@@ -130,6 +181,17 @@ pub fn parse(input: &DeriveInput) -> Result<Input, syn::Error> {
         dh: Vec::new(),
         link: Vec::new(),
     };
+    match &input.data {
+        syn::Data::Struct(_) => {}
+        syn::Data::Enum(e) => push(syn::Error::new(
+            e.enum_token.span,
+            "#[derive(Robot)] needs a struct, not an enum: declare `pub struct Name;`",
+        )),
+        syn::Data::Union(u) => push(syn::Error::new(
+            u.union_token.span,
+            "#[derive(Robot)] needs a struct, not a union: declare `pub struct Name;`",
+        )),
+    }
     if !input.generics.params.is_empty() {
         push(syn::Error::new_spanned(
             &input.generics,
@@ -137,11 +199,11 @@ pub fn parse(input: &DeriveInput) -> Result<Input, syn::Error> {
         ));
     }
     for attr in &input.attrs {
-        let list = if attr.path().is_ident("robot") {
+        let list = if attr.path().is_ident(ROBOT.as_str()) {
             &mut out.robot
-        } else if attr.path().is_ident("dh") {
+        } else if attr.path().is_ident(DH.as_str()) {
             &mut out.dh
-        } else if attr.path().is_ident("inertial") {
+        } else if attr.path().is_ident(INERTIAL.as_str()) {
             &mut out.link
         } else {
             continue;
@@ -175,8 +237,7 @@ impl Parse for Entry {
         } else if input.peek(syn::token::Paren) {
             let content;
             let paren = parenthesized!(content in input);
-            let items = Punctuated::<Value, Token![,]>::parse_terminated(&content)?;
-            EntryValue::List(items.into_iter().collect(), paren.span.join())
+            EntryValue::List(content.parse()?, paren.span.join())
         } else {
             EntryValue::Flag
         };
@@ -277,6 +338,20 @@ fn parse_atom(input: ParseStream) -> syn::Result<Value> {
         content.parse()
     } else if lookahead.peek(Ident::peek_any) {
         let ident = Ident::parse_any(input)?;
+        if input.peek(Token![::]) {
+            let mut path = ident.to_string();
+            let mut span = ident.span();
+            while input.peek(Token![::]) {
+                input.parse::<Token![::]>()?;
+                let segment = Ident::parse_any(input)?;
+                span = span.join(segment.span()).unwrap_or(span);
+                path = format!("{path}::{segment}");
+            }
+            return Ok(Value {
+                kind: ValueKind::Path(path),
+                span,
+            });
+        }
         if input.peek(syn::token::Paren) {
             let content;
             let paren = parenthesized!(content in input);
@@ -313,6 +388,7 @@ mod tests {
             ValueKind::Number(x) => format!("{x}"),
             ValueKind::Str(s) => format!("{s:?}"),
             ValueKind::Ident(i) => i.to_string(),
+            ValueKind::Path(p) => p.clone(),
             ValueKind::Call(f, args) => {
                 let args: Vec<_> = args.iter().map(show).collect();
                 format!("{f}({})", args.join(", "))
@@ -362,8 +438,18 @@ mod tests {
         let parsed = parse_attr(&attr).unwrap();
         let keys: Vec<_> = parsed.entries.iter().map(|e| e.key.to_string()).collect();
         assert_eq!(keys, ["skip", "unchecked", "gravity"]);
-        assert!(matches!(&parsed.entries[0].value, EntryValue::List(items, _) if items.len() == 2));
+        assert!(matches!(&parsed.entries[0].value, EntryValue::List(items, _) if list_values(items).unwrap().len() == 2));
         assert!(matches!(parsed.entries[1].value, EntryValue::Flag));
+        let attr: syn::Attribute = syn::parse_quote!(#[robot(lock(finger = 0.04, "odd-name" = -PI/2))]);
+        let parsed = parse_attr(&attr).unwrap();
+        let EntryValue::List(items, _) = &parsed.entries[0].value else {
+            panic!()
+        };
+        let locks = assignments(items).unwrap();
+        assert_eq!(locks[0].name, "finger");
+        assert_eq!(locks[1].name, "odd-name");
+        assert_eq!(show(&locks[1].value), "((-PI) / 2)");
+        assert_eq!(show(&value("f64::NAN")), "f64::NAN");
     }
 
     #[test]

@@ -3,25 +3,32 @@
 
 use proc_macro2::Span;
 use std::collections::BTreeMap;
+use crate::symbol::{BASE, DhKey, GRAVITY, LinkKey, NAME, TOOL};
 use symdyn_model::{Field, Location, ValidationError};
 
-/// The validation field a row key sets.
-pub fn field_of_key(key: &str) -> Field {
+/// The validation field a `#[dh]` key sets.
+pub fn field_of_dh(key: DhKey) -> Field {
     match key {
-        "theta" => Field::Theta,
-        "d" => Field::D,
-        "a" => Field::A,
-        "alpha" => Field::Alpha,
-        "name" => Field::Name,
-        "limits" => Field::PositionLimit,
-        "velocity" => Field::VelocityLimit,
-        "effort" => Field::EffortLimit,
-        "armature" => Field::Armature,
-        "viscous" => Field::Viscous,
-        "coulomb" => Field::Coulomb,
-        "mass" => Field::Mass,
-        "com" => Field::Com,
-        _ => Field::Inertia,
+        DhKey::Theta => Field::Theta,
+        DhKey::D => Field::D,
+        DhKey::A => Field::A,
+        DhKey::Alpha => Field::Alpha,
+        DhKey::Name => Field::Name,
+        DhKey::Limits => Field::PositionLimit,
+        DhKey::Velocity => Field::VelocityLimit,
+        DhKey::Effort => Field::EffortLimit,
+        DhKey::Armature => Field::Armature,
+        DhKey::Viscous => Field::Viscous,
+        DhKey::Coulomb => Field::Coulomb,
+    }
+}
+
+/// The validation field an `#[inertial]` key sets.
+pub fn field_of_link(key: LinkKey) -> Field {
+    match key {
+        LinkKey::Mass => Field::Mass,
+        LinkKey::Com => Field::Com,
+        LinkKey::Inertia => Field::Inertia,
     }
 }
 
@@ -92,11 +99,11 @@ impl Spans {
     pub fn of_error(&self, error: &ValidationError) -> Span {
         match error.location() {
             Location::Joint(i) => self.field(i, error.field()),
-            Location::Base => self.robot("base"),
-            Location::Tool => self.robot("tool"),
+            Location::Base => self.robot(BASE.as_str()),
+            Location::Tool => self.robot(TOOL.as_str()),
             Location::Robot => match error.field() {
-                Field::Name => self.robot("name"),
-                Field::Gravity => self.robot("gravity"),
+                Field::Name => self.robot(NAME.as_str()),
+                Field::Gravity => self.robot(GRAVITY.as_str()),
                 _ => self.file.unwrap_or(self.ident),
             },
         }

@@ -122,11 +122,17 @@ fn parse(text: &str) -> Result<urdf_rs::Robot, UrdfError> {
         .map_err(|e| UrdfError::new(format!("cannot parse the URDF: {e}")))
 }
 
-/// Reads the chain [`Options`] choose, reduces the rest, and validates.
-pub fn read(text: &str, options: &Options) -> Result<Spec, UrdfError> {
+/// Reads the chain [`Options`] choose and reduces the rest, without
+/// validating the result (the derive validates it to place each error).
+pub fn read_unvalidated(text: &str, options: &Options) -> Result<Spec, UrdfError> {
     let robot = parse(text)?;
     let tree = tree::Tree::new(&robot)?;
-    let spec = reduce::chain(&tree, &options.base_link, &options.tip_link, &options.locks)?;
+    reduce::chain(&tree, &options.base_link, &options.tip_link, &options.locks)
+}
+
+/// Reads the chain [`Options`] choose, reduces the rest, and validates.
+pub fn read(text: &str, options: &Options) -> Result<Spec, UrdfError> {
+    let spec = read_unvalidated(text, options)?;
     spec.validate().map_err(|e| {
         let name = e.joint().map(|i| spec.joint_name(i)).unwrap_or_default();
         let which = if name.is_empty() {
