@@ -54,6 +54,38 @@ pub struct ReportArgs {
     /// Leave out the control scenarios (for a quick look at the model).
     #[arg(long)]
     pub no_scenarios: bool,
+    /// URDF only: which chain, and where the joints off it are locked.
+    #[command(flatten)]
+    pub chain: ChainArgs,
+}
+
+/// The chain of a URDF and the locks of the joints off it (every
+/// URDF-reading subcommand takes these).
+#[derive(Args, Debug, Default, Clone)]
+pub struct ChainArgs {
+    /// URDF only: the chain's base link (default: the root link).
+    #[arg(long)]
+    pub base_link: Option<String>,
+    /// URDF only: the chain's tip link (default: the only leaf link).
+    #[arg(long)]
+    pub tip_link: Option<String>,
+    /// URDF only: lock a joint off the chain at VALUE (rad or m; `pi`
+    /// fractions accepted) instead of its zero clamped into its limits;
+    /// repeat for several joints.
+    #[arg(long = "lock", value_parser = parse_lock, allow_hyphen_values = true, value_name = "NAME=VALUE")]
+    pub locks: Vec<(String, f64)>,
+}
+
+/// Parses `NAME=VALUE` (the last `=` splits; see [`parse_number`]).
+pub fn parse_lock(text: &str) -> Result<(String, f64), String> {
+    let (name, value) = text
+        .rsplit_once('=')
+        .ok_or_else(|| format!("'{text}' is not NAME=VALUE, e.g. panda_finger_joint1=0.04"))?;
+    let name = name.trim();
+    if name.is_empty() {
+        return Err(format!("'{text}' names no joint: write NAME=VALUE"));
+    }
+    Ok((name.to_string(), parse_number(value)?))
 }
 
 /// Options of `symdyn simulate`.
@@ -98,12 +130,9 @@ pub struct GenerateArgs {
     /// Name of the emitted struct (default: from the robot's name).
     #[arg(long)]
     pub name: Option<String>,
-    /// URDF only: the chain's base link (default: the root link).
-    #[arg(long)]
-    pub base_link: Option<String>,
-    /// URDF only: the chain's tip link (default: the only leaf link).
-    #[arg(long)]
-    pub tip_link: Option<String>,
+    /// URDF only: which chain, and where the joints off it are locked.
+    #[command(flatten)]
+    pub chain: ChainArgs,
 }
 
 /// Options of `symdyn eval`.
@@ -124,6 +153,9 @@ pub struct EvalArgs {
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// URDF only: which chain, and where the joints off it are locked.
+    #[command(flatten)]
+    pub chain: ChainArgs,
 }
 
 /// Parses one finite number: a decimal, `pi`, or a multiple or fraction of

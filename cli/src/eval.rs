@@ -51,7 +51,7 @@ pub struct Evaluation {
 
 /// Runs `symdyn eval`.
 pub fn run(args: &EvalArgs) -> Result<(), CliError> {
-    let robot = robots::load(&args.spec)?;
+    let robot = robots::load_with(&args.spec, &args.chain)?;
     let n = robot.spec.dof();
     let q = state_vector("--q", Some(&args.q.0), n)?;
     let qd = state_vector("--qd", args.qd.as_ref().map(|v| v.0.as_slice()), n)?;

@@ -28,7 +28,7 @@ use crate::scenario;
 /// Runs `symdyn report`.
 pub fn run(args: &ReportArgs) -> Result<(), CliError> {
     let started = Instant::now();
-    let robot = robots::load(&args.robot)?;
+    let robot = robots::load_with(&args.robot, &args.chain)?;
     let ik_target = match args.ik_target.as_ref().map(|t| &t.0) {
         Some(t) if t.len() != 3 => {
             return Err(CliError::invalid(

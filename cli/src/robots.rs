@@ -7,8 +7,9 @@
 
 use std::path::{Path, PathBuf};
 
-use symdyn_model::Spec;
+use symdyn_model::{Spec, urdf};
 
+use crate::cli::ChainArgs;
 use crate::error::CliError;
 use crate::fixture::Fixture;
 
@@ -70,16 +71,22 @@ pub struct Robot {
     pub fixture: Option<Fixture>,
 }
 
-/// Loads `arg`: an existing file or a name ending in `.toml`/`.urdf` is read
-/// as a file; anything else must be a known robot's name.
+/// Loads `arg`: an existing file or a name ending in `.toml`/`.urdf`/`.xml`
+/// is read as a file; anything else must be a known robot's name.
 pub fn load(arg: &str) -> Result<Robot, CliError> {
+    load_with(arg, &ChainArgs::default())
+}
+
+/// [`load`], with the URDF chain and locks the command line gives (an error
+/// for anything but a URDF file).
+pub fn load_with(arg: &str, chain: &ChainArgs) -> Result<Robot, CliError> {
     let path = Path::new(arg);
     let is_file_name = matches!(
         path.extension().and_then(|e| e.to_str()),
-        Some("toml" | "urdf")
+        Some("toml" | "urdf" | "xml")
     );
     if is_file_name || path.is_file() {
-        return load_file(path, None, None);
+        return load_file(path, chain);
     }
     let known = KNOWN
         .iter()
@@ -89,6 +96,7 @@ pub fn load(arg: &str) -> Result<Robot, CliError> {
             name: arg.to_string(),
             valid: known_names(),
         })?;
+    no_chain_options(chain, "a known robot is a TOML spec")?;
     let origin = PathBuf::from(format!("robots/{}.toml", known.name));
     let spec = parse_toml(known.toml, &origin)?;
     let fixture = Fixture::parse(known.fixture, known.name).map_err(CliError::Model)?;
@@ -99,28 +107,43 @@ pub fn load(arg: &str) -> Result<Robot, CliError> {
     })
 }
 
-/// Reads a spec (`.toml`) or URDF (`.urdf`) file; for a URDF, `base_link`
-/// and `tip_link` pick the chain.
-pub fn load_file(
-    path: &Path,
-    base_link: Option<&str>,
-    tip_link: Option<&str>,
-) -> Result<Robot, CliError> {
-    let text = std::fs::read_to_string(path).map_err(|e| CliError::Spec {
+/// The chain options apply to URDF files only.
+fn no_chain_options(chain: &ChainArgs, what: &str) -> Result<(), CliError> {
+    let given = [
+        ("--base-link", chain.base_link.is_some()),
+        ("--tip-link", chain.tip_link.is_some()),
+        ("--lock", !chain.locks.is_empty()),
+    ];
+    match given.iter().find(|(_, g)| *g) {
+        Some((option, _)) => Err(CliError::invalid(
+            option,
+            format!("only a URDF file has links to choose and joints to lock; {what}"),
+        )),
+        None => Ok(()),
+    }
+}
+
+/// Reads a spec (`.toml`) or URDF (`.urdf`, `.xml`) file; for a URDF,
+/// `chain` picks the chain and the locks.
+pub fn load_file(path: &Path, chain: &ChainArgs) -> Result<Robot, CliError> {
+    let spec_error = |message: String| CliError::Spec {
         path: path.to_path_buf(),
-        message: format!("cannot read the file: {e}"),
-    })?;
-    let is_urdf = path.extension().and_then(|e| e.to_str()) == Some("urdf");
-    let spec = if is_urdf {
-        parse_urdf(&text, path, base_link, tip_link)?
-    } else {
-        if base_link.is_some() || tip_link.is_some() {
-            return Err(CliError::invalid(
-                "--base-link/--tip-link",
-                "only a URDF file has links to choose; this is a TOML spec",
-            ));
-        }
+        message,
+    };
+    let extension = path.extension().and_then(|e| e.to_str());
+    if !matches!(extension, Some("toml" | "urdf" | "xml")) {
+        return Err(spec_error(format!(
+            "unknown file extension {}: symdyn reads `.toml` spec files and `.urdf` (or `.xml`) URDF files",
+            extension.map_or("(none)".to_string(), |e| format!("`.{e}`"))
+        )));
+    }
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| spec_error(format!("cannot read the file: {e}")))?;
+    let spec = if extension == Some("toml") {
+        no_chain_options(chain, "this is a TOML spec")?;
         parse_toml(&text, path)?
+    } else {
+        parse_urdf(&text, path, chain)?
     };
     Ok(Robot {
         spec,
@@ -138,49 +161,37 @@ fn parse_toml(text: &str, path: &Path) -> Result<Spec, CliError> {
     })
 }
 
-/// Parses a URDF and reads the chain from `base_link` (default: the root
-/// link) to `tip_link` (default: the only leaf link).
-fn parse_urdf(
-    text: &str,
-    path: &Path,
-    base_link: Option<&str>,
-    tip_link: Option<&str>,
-) -> Result<Spec, CliError> {
+/// Parses a URDF and reads the chain from `--base-link` (default: the root
+/// link) to `--tip-link` (default: the only leaf link), locking the joints
+/// off it.
+fn parse_urdf(text: &str, path: &Path, chain: &ChainArgs) -> Result<Spec, CliError> {
     let spec_error = |message: String| CliError::Spec {
         path: path.to_path_buf(),
         message,
     };
-    let (base, tip) = match (base_link, tip_link) {
-        (Some(b), Some(t)) => (b.to_string(), t.to_string()),
-        _ => {
-            let robot = urdf_rs::read_from_string(text)
-                .map_err(|e| spec_error(format!("cannot parse the URDF: {e}")))?;
-            let is_child = |l: &str| robot.joints.iter().any(|j| j.child.link == l);
-            let is_parent = |l: &str| robot.joints.iter().any(|j| j.parent.link == l);
-            let names = |pick: &dyn Fn(&str) -> bool| -> Vec<String> {
-                robot
-                    .links
-                    .iter()
-                    .map(|l| l.name.clone())
-                    .filter(|l| pick(l))
-                    .collect()
-            };
-            let base = match base_link {
-                Some(b) => b.to_string(),
-                None => {
-                    only(names(&|l| !is_child(l)), "root", "--base-link").map_err(spec_error)?
-                }
-            };
-            let tip = match tip_link {
-                Some(t) => t.to_string(),
-                None => {
-                    only(names(&|l| !is_parent(l)), "leaf", "--tip-link").map_err(spec_error)?
-                }
-            };
-            (base, tip)
-        }
+    let (roots, leaves) = match (&chain.base_link, &chain.tip_link) {
+        (Some(_), Some(_)) => (Vec::new(), Vec::new()),
+        _ => urdf::ends(text).map_err(|e| spec_error(e.to_string()))?,
     };
-    symdyn_model::urdf::from_str(text, &base, &tip).map_err(|e| spec_error(e.to_string()))
+    let base = match &chain.base_link {
+        Some(b) => b.clone(),
+        None => only(roots, "root", "--base-link").map_err(spec_error)?,
+    };
+    let tip = match &chain.tip_link {
+        Some(t) => t.clone(),
+        None => only(leaves, "leaf", "--tip-link").map_err(spec_error)?,
+    };
+    let options = urdf::Options {
+        base_link: base,
+        tip_link: tip,
+        locks: chain.locks.clone(),
+    };
+    urdf::read(text, &options).map_err(|e| match e.joint() {
+        Some(j) if chain.locks.iter().any(|(n, _)| n == j) => {
+            CliError::invalid("--lock", format!("{}: {e}", path.display()))
+        }
+        _ => spec_error(e.to_string()),
+    })
 }
 
 /// The one element of `links`, or an error that lists them and names the

@@ -1,9 +1,12 @@
 //! The TOML and URDF readers never panic: arbitrary bytes and mutations of
-//! valid files (truncated, lines deleted, numbers replaced by strings, NaN,
-//! huge values) give `Ok` or an `Err` with a non-empty message.
+//! valid files (truncated, lines deleted or duplicated, numbers replaced by
+//! strings, NaN, huge values, names swapped) give `Ok` or an `Err` with a
+//! one-paragraph message, each within a time bound. 10 500 cases run in CI;
+//! the `#[ignore]`d `long_*` tests run 1 000 000 (README, "Fuzzing").
 
 use proptest::prelude::*;
 use std::path::PathBuf;
+use std::time::{Duration, Instant};
 use symdyn_model::{toml_spec, urdf};
 
 fn robot_files() -> Vec<String> {
@@ -27,6 +30,8 @@ const URDF: &str = r#"<robot name="two"><link name="base"/>
 enum Mutation {
     Truncate(usize),
     DeleteLine(usize),
+    DuplicateLine(usize),
+    Rename(usize, &'static str),
     ReplaceNumber(usize, &'static str),
     Byte(usize, u8),
 }
@@ -35,6 +40,12 @@ fn mutation() -> impl Strategy<Value = Mutation> {
     prop_oneof![
         any::<usize>().prop_map(Mutation::Truncate),
         any::<usize>().prop_map(Mutation::DeleteLine),
+        any::<usize>().prop_map(Mutation::DuplicateLine),
+        (
+            any::<usize>(),
+            prop::sample::select(vec!["base", "tip", "l1", "l2", "j1", "", "fn", "a b"])
+        )
+            .prop_map(|(i, s)| Mutation::Rename(i, s)),
         (
             any::<usize>(),
             prop::sample::select(vec![
@@ -67,6 +78,25 @@ fn apply(text: &str, m: &Mutation) -> String {
                 .collect::<Vec<_>>()
                 .join("\n")
         }
+        Mutation::DuplicateLine(i) => {
+            let lines: Vec<&str> = text.lines().collect();
+            let k = i % lines.len().max(1);
+            let mut out: Vec<&str> = lines.clone();
+            if let Some(line) = lines.get(k) {
+                out.insert(k, line);
+            }
+            out.join("\n")
+        }
+        Mutation::Rename(i, to) => {
+            // Replace the i-th quoted string: a name, a type, a link reference.
+            let quotes: Vec<usize> = text.match_indices('"').map(|(k, _)| k).collect();
+            if quotes.len() < 2 {
+                return text.to_string();
+            }
+            let pair = (i % (quotes.len() / 2)) * 2;
+            let (start, end) = (quotes[pair] + 1, quotes[pair + 1]);
+            format!("{}{}{}", &text[..start], to, &text[end..])
+        }
         Mutation::ReplaceNumber(i, with) => {
             let starts: Vec<usize> = text
                 .char_indices()
@@ -98,43 +128,116 @@ fn apply(text: &str, m: &Mutation) -> String {
     }
 }
 
+/// Per-case bound on a debug build; a case takes well under a millisecond.
+const TIME_BOUND: Duration = Duration::from_secs(2);
+
+/// A clear rejection: one non-empty paragraph.
+fn clear(message: &str) {
+    assert!(!message.trim().is_empty(), "empty error message");
+    assert!(!message.contains("\n\n"), "not one paragraph: {message}");
+}
+
+fn timed(what: &str, f: impl FnOnce()) {
+    let start = Instant::now();
+    f();
+    let took = start.elapsed();
+    assert!(took < TIME_BOUND, "{what} took {took:?}");
+}
+
 fn toml_outcome(text: &str) {
-    if let Err(e) = toml_spec::from_str(text) {
-        assert!(!e.to_string().is_empty());
-    }
+    timed("TOML", || {
+        if let Err(e) = toml_spec::from_str(text) {
+            clear(&e.to_string());
+        }
+    });
 }
 
 fn urdf_outcome(text: &str) {
-    if let Err(e) = urdf::from_str(text, "base", "tip") {
-        assert!(!e.to_string().is_empty());
+    timed("URDF", || {
+        for tip in ["tip", "l2"] {
+            let mut options = urdf::Options::new("base", tip);
+            options.locks.push(("j2".into(), 0.1));
+            for result in [urdf::from_str(text, "base", tip), urdf::read(text, &options)] {
+                if let Err(e) = result {
+                    clear(&e.to_string());
+                }
+            }
+        }
+    });
+}
+
+fn config(cases: u32) -> ProptestConfig {
+    ProptestConfig {
+        cases,
+        ..ProptestConfig::default()
     }
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig { cases: 1000, ..ProptestConfig::default() })]
+fn toml_case(file: usize, mutations: &[Mutation]) {
+    let files = robot_files();
+    let text = mutations.iter().fold(files[file].clone(), |t, m| apply(&t, m));
+    toml_outcome(&text);
+}
 
+fn urdf_case(mutations: &[Mutation]) {
+    let text = mutations.iter().fold(URDF.to_string(), |t, m| apply(&t, m));
+    urdf_outcome(&text);
+}
+
+fn bytes_case(bytes: &[u8]) {
+    let text = String::from_utf8_lossy(bytes);
+    toml_outcome(&text);
+    urdf_outcome(&text);
+}
+
+proptest! {
+    #![proptest_config(config(4000))]
     #[test]
     fn toml_mutations(file in 0usize..5, mutations in prop::collection::vec(mutation(), 1..4)) {
-        let files = robot_files();
-        let text = mutations.iter().fold(files[file].clone(), |t, m| apply(&t, m));
-        toml_outcome(&text);
-    }
-
-    #[test]
-    fn urdf_mutations(mutations in prop::collection::vec(mutation(), 1..4)) {
-        let text = mutations.iter().fold(URDF.to_string(), |t, m| apply(&t, m));
-        urdf_outcome(&text);
+        toml_case(file, &mutations);
     }
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 500, ..ProptestConfig::default() })]
+    #![proptest_config(config(4000))]
+    #[test]
+    fn urdf_mutations(mutations in prop::collection::vec(mutation(), 1..4)) {
+        urdf_case(&mutations);
+    }
+}
 
+proptest! {
+    #![proptest_config(config(2500))]
     #[test]
     fn arbitrary_bytes(bytes in prop::collection::vec(any::<u8>(), 0..400)) {
-        let text = String::from_utf8_lossy(&bytes);
-        toml_outcome(&text);
-        urdf_outcome(&text);
+        bytes_case(&bytes);
+    }
+}
+
+proptest! {
+    #![proptest_config(config(400_000))]
+    #[test]
+    #[ignore = "long run: cargo test -p symdyn-model --release --test readers_never_panic -- --ignored"]
+    fn long_toml_mutations(file in 0usize..5, mutations in prop::collection::vec(mutation(), 1..6)) {
+        toml_case(file, &mutations);
+    }
+}
+
+proptest! {
+    #![proptest_config(config(400_000))]
+    #[test]
+    #[ignore = "long run: cargo test -p symdyn-model --release --test readers_never_panic -- --ignored"]
+    fn long_urdf_mutations(mutations in prop::collection::vec(mutation(), 1..6)) {
+        urdf_case(&mutations);
+    }
+}
+
+proptest! {
+    #![proptest_config(config(200_000))]
+    #[test]
+    #[ignore = "long run: cargo test -p symdyn-model --release --test readers_never_panic -- --ignored"]
+    fn long_arbitrary_bytes(bytes in prop::collection::vec(any::<u8>(), 0..2000)) {
+        bytes_case(&bytes);
     }
 }
 

@@ -16,6 +16,8 @@ mod errors;
 mod expand;
 mod fallback;
 mod file;
+#[cfg(test)]
+mod fuzz;
 mod parse;
 mod rows;
 mod spans;

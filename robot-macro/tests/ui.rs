@@ -1,6 +1,7 @@
 //! One compile-fail test per diagnostic of `#[derive(Robot)]`: `tests/ui/*.rs`,
 //! each with the expected compiler output in the `.stderr` beside it
-//! (regenerate with `TRYBUILD=overwrite` and review the diff).
+//! (regenerate with `TRYBUILD=overwrite` and review the diff); `tests/ui-pass/*.rs`
+//! compile and run.
 
 use std::path::PathBuf;
 
@@ -26,4 +27,5 @@ fn diagnostics() {
     install_ui_robots();
     let cases = trybuild::TestCases::new();
     cases.compile_fail("tests/ui/*.rs");
+    cases.pass("tests/ui-pass/*.rs");
 }

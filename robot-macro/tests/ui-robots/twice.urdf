@@ -1,0 +1,4 @@
+<robot name="twice">
+  <link name="base"/>
+  <link name="base"/>
+</robot>

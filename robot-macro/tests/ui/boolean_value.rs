@@ -1,0 +1,8 @@
+use symdyn::Robot;
+
+#[derive(Robot)]
+#[dh(theta = q1, d = 0, a = true, alpha = 0)]
+#[inertial(mass = 1.0, com = [-0.2, 0, 0], inertia = box(0.4, 0.05, 0.05))]
+pub struct Arm;
+
+fn main() {}
