@@ -28,6 +28,7 @@ pub mod op_space;
 pub mod rne;
 pub mod robot_model;
 pub mod scalar;
+pub mod schema;
 pub mod spec;
 pub mod symbolic;
 pub mod toml_spec;
@@ -41,7 +42,7 @@ pub use numeric::NumericModel;
 pub use robot_model::{RegressorModel, RobotModel, solve_spd};
 pub use scalar::Scalar;
 pub use spec::{
-    Angle, BodyAxis, Convention, Drive, Geometry, Joint, JointKind, Limits, Link, MAX_DOF, Spec,
-    Transform,
+    Angle, BodyAxis, Convention, Drive, Geometry, Joint, JointKind, Limits, Link, LockSource, MAX_DOF,
+    Reduction, Shape, Spec, Transform,
 };
 pub use validate::{Field, Location, ValidationError};
