@@ -7,13 +7,14 @@
 //! the study writes them: `d_b` for the base height, `d_i` for joint `i`'s
 //! one length, or `a_i` and `d_i` when it has both).
 
-use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+use nalgebra::{DMatrix, Matrix3, SMatrix, SVector, Vector3};
 use num_traits::Zero;
 use symdyn_expr::Expr;
-use symdyn_model::chain::{Chain, Pose};
+use symdyn_model::chain::{Chain, ChainLink, Pose};
+use symdyn_model::euler::{self, EulerKind};
 use symdyn_model::scalar::angle_sin_cos;
 use symdyn_model::{
-    Convention, Geometry, JointKind, Spec, crba, energy, jacobian, kinematics, rne,
+    Convention, Geometry, JointKind, Spec, coriolis, energy, jacobian, kinematics, rne, symbolic,
 };
 
 use crate::error::CliError;
@@ -45,11 +46,39 @@ impl ExprMatrix {
         self.entries[r * self.cols + c]
     }
 
-    fn simplified(self) -> ExprMatrix {
+    fn of_dynamic(m: &DMatrix<Expr>) -> ExprMatrix {
         ExprMatrix {
-            entries: self.entries.into_iter().map(Expr::simplify).collect(),
-            ..self
+            rows: m.nrows(),
+            cols: m.ncols(),
+            entries: (0..m.nrows())
+                .flat_map(|r| (0..m.ncols()).map(move |c| m[(r, c)]))
+                .collect(),
         }
+    }
+
+    fn scalar(e: Expr) -> ExprMatrix {
+        ExprMatrix {
+            rows: 1,
+            cols: 1,
+            entries: vec![e],
+        }
+    }
+
+    /// Simplified entry by entry; an entry larger than
+    /// [`MAX_SIMPLIFY_NODES`] is left as it is (the report summarises it).
+    /// Returns the node count of the largest entry too.
+    fn simplified(self) -> (ExprMatrix, usize) {
+        let mut largest = 0;
+        let entries = self
+            .entries
+            .into_iter()
+            .map(|e| {
+                let n = node_count(e);
+                largest = largest.max(n);
+                if n <= MAX_SIMPLIFY_NODES { e.simplify() } else { e }
+            })
+            .collect();
+        (ExprMatrix { entries, ..self }, largest)
     }
 }
 
@@ -67,8 +96,9 @@ pub struct ClosedForms {
     pub p_e: ExprMatrix,
     /// Geometric Jacobian, rows `[v; ω]`, world frame.
     pub jacobian: ExprMatrix,
-    /// Analytical Jacobian with ZYZ angles `(φ, ϑ, ψ)` of the end effector as
-    /// the symbols `phi`, `theta`: `J_A = T_A(φ)⁻¹ J`.
+    /// Analytical Jacobian for ZYZ angles, written with the end effector's
+    /// rotation entries (the model's `T(φ)⁻¹ ω` without atan2), so the
+    /// arm's own φ(q), ϑ(q) are substituted.
     pub analytic_jacobian: ExprMatrix,
     /// `B(q)`.
     pub mass_matrix: ExprMatrix,
@@ -80,63 +110,126 @@ pub struct ClosedForms {
     pub kinetic_energy: Expr,
     /// `U(q)`.
     pub potential_energy: Expr,
-    /// The length symbols and their values, when lengths are symbolic.
+    /// The parameter symbols and their values, when parameters are symbolic.
     pub lengths: Vec<(String, f64)>,
+    /// Geometric Jacobian of each link's centre of mass (6×N), for robots
+    /// small enough to print them.
+    pub com_jacobians: Vec<ExprMatrix>,
+    /// `Ḃ − 2C` and whether `N + Nᵀ` simplified to exactly zero, for robots
+    /// small enough to print it.
+    pub skew: Option<(ExprMatrix, bool)>,
+    /// Graph nodes of the largest entry (entries above
+    /// [`MAX_SIMPLIFY_NODES`] are summarised, not printed).
+    pub largest_entry_nodes: usize,
 }
 
+/// Most joints for which the per-link Jacobians and `Ḃ − 2C` are printed.
+pub const MAX_PRINTED_DOF: usize = 6;
+
+/// Which of the robot's values become symbols in the printed closed forms.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Symbols {
+    /// Every value numeric.
+    None,
+    /// The DH lengths and base/tool translations as `d_i` (`a_i`), `d_b`.
+    Lengths,
+    /// The study's symbols: lengths, masses `m_i`, centre-of-mass offsets
+    /// as multiples of the link's length where they are (`−d_1/2`), inertia
+    /// about the centre of mass `I_{i,xx}`…, and gravity `g_0`; the algebra
+    /// is then exact (no float residue of cancelling terms).
+    Study,
+}
+
+/// Largest expression (graph nodes) the report simplifies and prints; larger
+/// entries are summarised, so a 12-joint robot's report stays fast.
+pub const MAX_SIMPLIFY_NODES: usize = 4000;
+
 /// Derives every closed form of `spec` (`N` joints) on this thread's
-/// expression graph.
-pub fn derive<const N: usize>(
-    spec: &Spec,
-    symbolic_lengths: bool,
-) -> Result<ClosedForms, CliError> {
+/// expression graph, from the model's chain and its generic algorithms
+/// (the same ones `symdyn_model::symbolic` and the generated code use).
+pub fn derive<const N: usize>(spec: &Spec, symbols: Symbols) -> Result<ClosedForms, CliError> {
     let mut chain =
         Chain::<Expr, N>::from_spec(spec).map_err(|e| CliError::Model(e.to_string()))?;
-    let lengths = if symbolic_lengths {
-        symbolize_lengths(spec, &mut chain)
-    } else {
-        Vec::new()
+    let mut lengths = match symbols {
+        Symbols::None => Vec::new(),
+        Symbols::Lengths | Symbols::Study => symbolize_lengths(spec, &mut chain),
     };
+    if symbols == Symbols::Study {
+        symbolize_links(spec, &mut chain, &mut lengths);
+    }
     let q = SVector::<Expr, N>::from_fn(|i, _| Expr::sym(&format!("q{}", i + 1)));
     let qd = SVector::<Expr, N>::from_fn(|i, _| Expr::sym(&format!("qd{}", i + 1)));
     let zero = SVector::<Expr, N>::zeros();
 
+    let mut largest = 0;
+    let mut simplified = |m: ExprMatrix| {
+        let (m, n) = m.simplified();
+        largest = largest.max(n);
+        m
+    };
     let kin = kinematics::forward_kinematics(&chain, &q);
     let link_transforms = (0..N)
-        .map(|i| ExprMatrix::of(&single_joint(&chain, i).to_homogeneous()).simplified())
+        .map(|i| simplified(ExprMatrix::of(&single_joint(&chain, i).to_homogeneous())))
         .collect();
     let frames = kin
         .links
         .iter()
-        .map(|p| ExprMatrix::of(&p.to_homogeneous()).simplified())
+        .map(|p| simplified(ExprMatrix::of(&p.to_homogeneous())))
         .collect();
-    let end_effector = ExprMatrix::of(&kin.end_effector.to_homogeneous()).simplified();
-    let p_e = ExprMatrix::of(&kin.end_effector.translation).simplified();
+    let end_effector = simplified(ExprMatrix::of(&kin.end_effector.to_homogeneous()));
+    let p_e = simplified(ExprMatrix::of(&kin.end_effector.translation));
 
-    let j = jacobian::jacobian(&chain, &q);
-    let analytic = analytic_jacobian(&j);
-    let b = crba::mass_matrix(&chain, &q);
-    let c = christoffel(&b, &q, &qd);
+    let j = jacobian::point_jacobian(&chain, &kin, N - 1, &kin.end_effector.translation);
+    let analytic = euler::analytic_jacobian_unchecked(EulerKind::Zyz, &kin.end_effector.rotation, &j);
+    let b = symbolic::mass_matrix_by_columns(&chain, &q);
+    let c = coriolis::coriolis_matrix(&chain, &q, &qd);
     let g = rne::rne(&chain, &q, &zero, &zero, true);
+    let base = simplified(ExprMatrix::of(&chain.base.to_homogeneous()));
+    let jacobian = simplified(ExprMatrix::of(&j));
+    let analytic_jacobian = simplified(ExprMatrix::of(&analytic));
+    let mass_matrix = simplified(ExprMatrix::of(&b));
+    let coriolis = simplified(ExprMatrix::of(&c));
+    let gravity = simplified(ExprMatrix::of(&g));
+    let small = N <= MAX_PRINTED_DOF;
+    let com_jacobians = if small {
+        (0..N)
+            .map(|i| simplified(ExprMatrix::of(&jacobian::com_jacobian(&chain, &q, i))))
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let skew = small.then(|| {
+        // Ḃ from B's graph (before simplification), then N = Ḃ − 2C.
+        let pairs: Vec<(Expr, Expr)> = (0..N).map(|i| (q[i], qd[i])).collect();
+        let n = b.map(|e| e.time_derivative(&pairs)) - c * Expr::int(2);
+        let zero = (n + n.transpose()).iter().all(|e| e.simplify().is_zero());
+        (simplified(ExprMatrix::of(&n)), zero)
+    });
+    let kinetic = simplified(ExprMatrix::scalar(energy::kinetic_energy(&chain, &q, &qd)));
+    let potential = simplified(ExprMatrix::scalar(energy::potential_energy(&chain, &q)));
     Ok(ClosedForms {
-        base: ExprMatrix::of(&chain.base.to_homogeneous()).simplified(),
+        base,
         link_transforms,
         frames,
         end_effector,
         p_e,
-        jacobian: ExprMatrix::of(&j).simplified(),
-        analytic_jacobian: ExprMatrix::of(&analytic).simplified(),
-        mass_matrix: ExprMatrix::of(&b).simplified(),
-        coriolis: ExprMatrix::of(&c).simplified(),
-        gravity: ExprMatrix::of(&g).simplified(),
-        kinetic_energy: energy::kinetic_energy(&chain, &q, &qd).simplify(),
-        potential_energy: energy::potential_energy(&chain, &q).simplify(),
+        jacobian,
+        analytic_jacobian,
+        mass_matrix,
+        coriolis,
+        gravity,
+        kinetic_energy: kinetic.get(0, 0),
+        potential_energy: potential.get(0, 0),
         lengths,
+        com_jacobians,
+        skew,
+        largest_entry_nodes: largest,
     })
 }
 
 /// The unsimplified graph of the quantities `symdyn eval` shows, in the
-/// symbols `q1..qN`, `qd1..qdN`, `qdd1..qddN`.
+/// symbols `q1..qN`, `qd1..qdN`, `qdd1..qddN`: the one symbolic derivation
+/// ([`symbolic::derive`]) the generated code is emitted from.
 pub struct Graph {
     /// `T_E^B`, 4×4.
     pub fkine: ExprMatrix,
@@ -154,19 +247,24 @@ pub struct Graph {
 
 /// Builds the [`Graph`] of `spec` on this thread's expression graph.
 pub fn graph<const N: usize>(spec: &Spec) -> Result<Graph, CliError> {
-    let chain = Chain::<Expr, N>::from_spec(spec).map_err(|e| CliError::Model(e.to_string()))?;
-    let symbols =
-        |prefix: &str| SVector::<Expr, N>::from_fn(|i, _| Expr::sym(&format!("{prefix}{}", i + 1)));
-    let (q, qd, qdd) = (symbols("q"), symbols("qd"), symbols("qdd"));
-    let zero = SVector::<Expr, N>::zeros();
-    let b = crba::mass_matrix(&chain, &q);
+    let d = symbolic::derive(spec).map_err(|e| CliError::Model(e.to_string()))?;
+    if d.dof != N {
+        return Err(CliError::Model(format!(
+            "the derivation has {} joints, {N} were expected",
+            d.dof
+        )));
+    }
     Ok(Graph {
-        fkine: ExprMatrix::of(&kinematics::end_effector(&chain, &q).to_homogeneous()),
-        jacobian: ExprMatrix::of(&jacobian::jacobian(&chain, &q)),
-        mass_matrix: ExprMatrix::of(&b),
-        coriolis: ExprMatrix::of(&christoffel(&b, &q, &qd)),
-        gravity: ExprMatrix::of(&rne::rne(&chain, &q, &zero, &zero, true)),
-        inverse_dynamics: ExprMatrix::of(&rne::rne(&chain, &q, &qd, &qdd, true)),
+        fkine: ExprMatrix::of(&d.end_effector),
+        jacobian: ExprMatrix::of_dynamic(&d.jacobian),
+        mass_matrix: ExprMatrix::of_dynamic(&d.mass_matrix),
+        coriolis: ExprMatrix::of_dynamic(&d.coriolis),
+        gravity: ExprMatrix::of_dynamic(&DMatrix::from_column_slice(N, 1, d.gravity.as_slice())),
+        inverse_dynamics: ExprMatrix::of_dynamic(&DMatrix::from_column_slice(
+            N,
+            1,
+            d.tau.as_slice(),
+        )),
     })
 }
 
@@ -184,46 +282,76 @@ fn single_joint<const N: usize>(chain: &Chain<Expr, N>, i: usize) -> Pose<Expr> 
     kinematics::forward_kinematics(&one, &q).links[0]
 }
 
-/// `C_ij = Σ_k c_ijk q̇_k`, `c_ijk = ½ (∂b_ij/∂q_k + ∂b_ik/∂q_j − ∂b_jk/∂q_i)`
-/// (Siciliano eq. 7.45; the minus sign of ERRATA item 6).
-fn christoffel<const N: usize>(
-    b: &SMatrix<Expr, N, N>,
-    q: &SVector<Expr, N>,
-    qd: &SVector<Expr, N>,
-) -> SMatrix<Expr, N, N> {
-    SMatrix::<Expr, N, N>::from_fn(|i, j| {
-        let mut c = Expr::zero();
-        for k in 0..N {
-            let c_ijk = (b[(i, j)].diff(q[k]) + b[(i, k)].diff(q[j]) - b[(j, k)].diff(q[i])) * 0.5;
-            c += c_ijk * qd[k];
+/// The study's link symbols: mass `m_i`; each non-zero centre-of-mass
+/// offset as ±½ or ±1 times one of the joint's length symbols when it is
+/// (`−d_1/2`), else `c_{i,x}`…; the inertia about the centre of mass
+/// entry by entry (`I_{i,xx}`…, zeros kept exact); gravity's non-zero
+/// components `g_0` (when it has one) or `g_x`, `g_y`, `g_z`.
+fn symbolize_links<const N: usize>(
+    spec: &Spec,
+    chain: &mut Chain<Expr, N>,
+    symbols: &mut Vec<(String, f64)>,
+) {
+    let mut symbol = |name: String, value: f64, symbols: &mut Vec<(String, f64)>| {
+        let e = Expr::sym(&name);
+        if !symbols.iter().any(|(n, _)| *n == name) {
+            symbols.push((name, value));
         }
-        c
-    })
+        e
+    };
+    let axes = ["x", "y", "z"];
+    for (i, joint) in spec.joints.iter().enumerate() {
+        let n = i + 1;
+        let link = &joint.link;
+        let own_lengths: Vec<(String, f64)> = symbols
+            .iter()
+            .filter(|(name, _)| *name == format!("d{n}") || *name == format!("a{n}"))
+            .cloned()
+            .collect();
+        let m = symbol(format!("m{n}"), link.mass, symbols);
+        let com = Vector3::from_fn(|r, _| {
+            let c = link.com[r];
+            if c == 0.0 {
+                return Expr::zero();
+            }
+            for (name, value) in &own_lengths {
+                for (p, q) in [(1, 2), (-1, 2), (1, 1), (-1, 1)] {
+                    if (c - value * p as f64 / q as f64).abs() <= 1e-12 * value.abs() {
+                        return Expr::sym(name) * Expr::rational(p, q);
+                    }
+                }
+            }
+            symbol(format!("c_{n}{}", axes[r]), c, symbols)
+        });
+        let ic = Matrix3::from_fn(|r, k| {
+            let (r, k) = (r.min(k), r.max(k));
+            let v = link.inertia[r][k];
+            if v == 0.0 {
+                Expr::zero()
+            } else {
+                symbol(format!("I_{n}{}{}", axes[r], axes[k]), v, symbols)
+            }
+        });
+        let io = ic + (Matrix3::identity() * com.dot(&com) - com * com.transpose()) * m;
+        chain.links[i] = ChainLink {
+            mass: m,
+            first_moment: com * m,
+            inertia: io,
+            centroidal: Some((com, ic)),
+        };
+    }
+    let g = spec.gravity;
+    let nonzero = g.iter().filter(|v| **v != 0.0).count();
+    chain.gravity = Vector3::from_fn(|r, _| match (g[r], nonzero) {
+        (v, _) if v == 0.0 => Expr::zero(),
+        (v, 1) => symbol("g0".into(), v.abs(), symbols) * v.signum(),
+        (v, _) => symbol(format!("g_{}", axes[r]), v, symbols),
+    });
 }
 
-/// `J_A = diag(I, T(φ)⁻¹) J` with the ZYZ rate matrix
-/// `T(φ) = [[0, −sφ, cφ sϑ], [0, cφ, sφ sϑ], [1, 0, cϑ]]`, whose inverse is
-/// `(1/sϑ) [[−cφ cϑ, −sφ cϑ, sϑ], [−sφ sϑ, cφ sϑ, 0], [cφ, sφ, 0]]`
-/// (undefined at sϑ = 0, the representation singularity).
-fn analytic_jacobian<const N: usize>(j: &SMatrix<Expr, 6, N>) -> SMatrix<Expr, 6, N> {
-    let (s_phi, c_phi) = Expr::sym("phi").sin_cos();
-    let (s_theta, c_theta) = Expr::sym("theta").sin_cos();
-    let zero = Expr::zero();
-    let t_inv = Matrix3::new(
-        -(c_phi * c_theta),
-        -(s_phi * c_theta),
-        s_theta,
-        -(s_phi * s_theta),
-        c_phi * s_theta,
-        zero,
-        c_phi,
-        s_phi,
-        zero,
-    ) / s_theta;
-    let mut out = *j;
-    let omega = j.fixed_rows::<3>(3).into_owned();
-    out.fixed_rows_mut::<3>(3).copy_from(&(t_inv * omega));
-    out
+/// Number of graph nodes `e` is built of.
+fn node_count(e: Expr) -> usize {
+    symdyn_expr::with_graph(|g| g.reachable(&[e.id()]).len())
 }
 
 /// Replaces the chain's non-zero DH lengths and base/tool translations by

@@ -1,8 +1,8 @@
 //! The report's inverse-kinematics section: every closed-form solution of
 //! the study arm for a target position, each checked by forward kinematics.
 
-use nalgebra::{SVector, Vector3};
-use symdyn_model::ik::{RprLengths, rpr_closed_form};
+use nalgebra::{Matrix4, SVector, Vector3};
+use symdyn_model::ik::{IkOptions, RprLengths, rpr_closed_form, solve_dls};
 use symdyn_model::{ModelError, NumericModel, RobotModel, Spec};
 
 use crate::document::Document;
@@ -27,7 +27,7 @@ pub fn applies_to(spec: &Spec) -> bool {
 pub fn section(spec: &Spec, target: Option<[f64; 3]>) -> Result<Document, CliError> {
     let model = NumericModel::<3>::new(spec).map_err(|e| CliError::Model(e.to_string()))?;
     let (target, origin) = match target {
-        Some(t) => (Vector3::from(t), "given with `--ik-target`".to_string()),
+        Some(t) => (Vector3::from(t), "the requested target".to_string()),
         None => {
             let p = model
                 .fkine(&SVector::from(STUDY_Q))
@@ -47,7 +47,7 @@ pub fn section(spec: &Spec, target: Option<[f64; 3]>) -> Result<Document, CliErr
     })?;
     let mut doc = Document::default();
     doc.paragraph(format!(
-        "Target $p_E = ({}, {}, {})$ m, {origin}. With $\\rho = \\sqrt{{x^2 + y^2}}$: $q_1 = \\mathrm{{atan2}}(y, x)$, $\\sin q_3 = (d_1 - \\rho)/d_3$ with both $q_3$ and $\\pi - q_3$, $q_2 = z - d_b - d_2 - d_3 \\cos q_3$ (ERRATA item 1; the study's own formula mixes x and y and misses the second solution). Each solution is put through forward kinematics; the last column is the distance of the reached position from the target.",
+        "Target $p_E = ({}, {}, {})$ m, {origin}. With $\\rho = \\sqrt{{x^2 + y^2}}$: $q_1 = \\mathrm{{atan2}}(y, x)$, $\\sin q_3 = (d_1 - \\rho)/d_3$ with both $q_3$ and $\\pi - q_3$, $q_2 = z - d_b - d_2 - d_3 \\cos q_3$ (erratum 1: the study's own formula mixes $x$ and $y$, uses $\\arccos$ with $d_2$ and misses the second solution). Each solution is put through forward kinematics; the last column is the distance of the reached position from the target.",
         number(target.x),
         number(target.y),
         number(target.z)
@@ -68,16 +68,16 @@ pub fn section(spec: &Spec, target: Option<[f64; 3]>) -> Result<Document, CliErr
                     number(reached.y),
                     number(reached.z)
                 ),
-                format!("{:.1e}", (reached - target).norm()),
+                number((reached - target).norm()),
             ]
         })
         .collect();
     doc.table(
         [
             "solution",
-            "q1 [rad]",
-            "q2 [m]",
-            "q3 [rad]",
+            "$q_1$ [rad]",
+            "$q_2$ [m]",
+            "$q_3$ [rad]",
             "FK position [m]",
             "|FK − target| [m]",
         ]
@@ -85,5 +85,83 @@ pub fn section(spec: &Spec, target: Option<[f64; 3]>) -> Result<Document, CliErr
         .to_vec(),
         rows,
     );
+    limits(&mut doc, &lengths, &model, &target, &solutions);
     Ok(doc)
+}
+
+/// The workspace's limits (an unreachable target, the base axis) and the
+/// numeric inverse kinematics against the closed form.
+fn limits(
+    doc: &mut Document,
+    lengths: &RprLengths,
+    model: &NumericModel<3>,
+    target: &Vector3<f64>,
+    solutions: &[SVector<f64, 3>],
+) {
+    let RprLengths { d1, d3, .. } = *lengths;
+    let far = Vector3::new(d1 + d3 + 0.2, 0.0, target.z);
+    let far_answer = match rpr_closed_form(lengths, &far) {
+        Err(ModelError::Unreachable(_)) => format!(
+            "is reported unreachable by the solver (radius {} m), not answered with a wrong angle",
+            number(far.x)
+        ),
+        Err(e) => format!("fails otherwise: {e}"),
+        Ok(s) => format!("unexpectedly gives {} solutions", s.len()),
+    };
+    doc.paragraph(format!(
+        "**Unreachable targets.** The arm reaches the radii $|d_1 - \\rho| \\le d_3$, i.e. $\\rho \\in [{}, {}]$ m, at any height (the prismatic joint has no limit in the model). The target $({}, 0, {})$ m {far_answer}.",
+        number((d1 - d3).max(0.0)),
+        number(d1 + d3),
+        number(far.x),
+        number(far.z)
+    ));
+    let axis = Vector3::new(0.0, 0.0, target.z);
+    let axis_answer = match rpr_closed_form(lengths, &axis) {
+        Ok(s) => format!(
+            "has {} solutions, printed with $q_1 = 0$: $q_1$ is arbitrary there, since turning joint 1 moves no point of the axis",
+            s.len()
+        ),
+        Err(ModelError::Unreachable(_)) => format!(
+            "is unreachable for this arm, since $d_1 = {} > d_3 = {}$: the wrist cannot bring the end effector back to the axis; an arm with $d_1 \\le d_3$ would reach it with $q_1$ arbitrary",
+            number(d1),
+            number(d3)
+        ),
+        Err(e) => format!("fails: {e}"),
+    };
+    doc.paragraph(format!(
+        "**On the base axis** ($\\rho = 0$, where $\\mathrm{{atan2}}(0, 0)$ is undefined) the target $(0, 0, {})$ m {axis_answer}.",
+        number(axis.z)
+    ));
+    let mut pose = Matrix4::identity();
+    pose.fixed_view_mut::<3, 1>(0, 3).copy_from(target);
+    let options = IkOptions {
+        orientation: false,
+        ..IkOptions::default()
+    };
+    let text = match solve_dls(model, &pose, &SVector::zeros(), &options) {
+        Ok(q) => {
+            let nearest = solutions
+                .iter()
+                .enumerate()
+                .map(|(k, s)| (k, (s - q).norm()))
+                .min_by(|a, b| a.1.total_cmp(&b.1));
+            let reached = model.fkine(&q).fixed_view::<3, 1>(0, 3).into_owned();
+            match nearest {
+                Some((k, distance)) => format!(
+                    "converges to $q = ({}, {}, {})$, {} m from the target, which is closed-form solution {} to within {} (the iteration finds one solution, the one its start leads to; the closed form finds all)",
+                    number(q[0]),
+                    number(q[1]),
+                    number(q[2]),
+                    number((reached - target).norm()),
+                    k + 1,
+                    number(distance)
+                ),
+                None => "converges, but there is no closed-form solution to compare".into(),
+            }
+        }
+        Err(e) => format!("does not converge: {e}"),
+    };
+    doc.paragraph(format!(
+        "**Numeric inverse kinematics.** Damped least squares on the position rows of $J$, started at $q = 0$, {text}."
+    ));
 }

@@ -13,11 +13,13 @@ mod closed_form;
 mod comparison;
 mod document;
 mod dof;
+mod energy;
 mod error;
 mod eval;
 mod figures;
 mod fixture;
 mod generate;
+mod html;
 mod ik;
 mod latex;
 mod list;
@@ -27,6 +29,7 @@ mod report;
 mod robots;
 mod scenario;
 mod simulate;
+mod theory;
 
 use std::process::ExitCode;
 
