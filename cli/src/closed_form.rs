@@ -292,7 +292,7 @@ fn symbolize_links<const N: usize>(
     chain: &mut Chain<Expr, N>,
     symbols: &mut Vec<(String, f64)>,
 ) {
-    let mut symbol = |name: String, value: f64, symbols: &mut Vec<(String, f64)>| {
+    let symbol = |name: String, value: f64, symbols: &mut Vec<(String, f64)>| {
         let e = Expr::sym(&name);
         if !symbols.iter().any(|(n, _)| *n == name) {
             symbols.push((name, value));

@@ -7,7 +7,7 @@
 use nalgebra::SVector;
 use symdyn_model::{NumericModel, RobotModel, rne};
 
-use crate::document::Document;
+use crate::document::{self, Document};
 use crate::error::CliError;
 use crate::fixture::FixtureState;
 use crate::latex::number;
@@ -118,17 +118,16 @@ pub fn compare<const N: usize>(robot: &Robot, state: &FixtureState) -> Result<Do
     };
     let mut doc = Document::default();
     doc.paragraph(format!(
-        "At the state $q = ({})$, $\\dot q = ({})$, $\\ddot q = ({})$ (the first state of the fixture `tests/fixtures/{}.json`; for the study arm, the study's state). Lagrange: the generated closed-form code (`symdyn_robots`), $\\tau = B\\ddot q + C\\dot q + g$. Newton–Euler: the numeric recursion, $B e_i = \\mathrm{{RNE}}(q, 0, e_i)$ without gravity. Toolbox: {}.",
+        "At the state $q = ({})$, $\\dot q = ({})$, $\\ddot q = ({})$ (for the study arm, the study's state). Lagrange: the generated closed-form code, $\\tau = B\\ddot q + C\\dot q + g$. Newton–Euler: the numeric recursion, $B e_i = \\mathrm{{NE}}(q, 0, e_i, 0)$. Toolbox: {}.",
         join(q),
         join(qd),
         join(qdd),
-        robot.spec.name,
-        robot.fixture.as_ref().map_or("", |f| f.source.as_str())
+        document::text(robot.fixture.as_ref().map_or("", |f| f.source.as_str()))
     ));
     let Some(lag) = lag else {
         doc.paragraph(format!(
-            "symdyn_robots has no generated robot '{}' to compare.",
-            robot.spec.name
+            "No generated code of '{}' is built into symdyn to compare.",
+            document::text(&robot.spec.name)
         ));
         return Ok(doc);
     };
@@ -143,8 +142,8 @@ pub fn compare<const N: usize>(robot: &Robot, state: &FixtureState) -> Result<Do
             number(l),
             number(r),
             number(t),
-            format!("{:.1e}", l - r),
-            format!("{:.1e}", l - t),
+            number(l - r),
+            number(l - t),
         ]);
     };
     for i in 0..N {
@@ -196,10 +195,12 @@ pub fn compare<const N: usize>(robot: &Robot, state: &FixtureState) -> Result<Do
         rows,
     );
     doc.paragraph(format!(
-        "Largest difference: {worst_rne:.1e} between Lagrange and Newton–Euler, {worst_toolbox:.1e} between Lagrange and the toolbox (B is symmetric; its lower triangle is not repeated)."
+        "Largest difference: {} between Lagrange and Newton–Euler, {} between Lagrange and the toolbox (B is symmetric; its lower triangle is not repeated).",
+        number(worst_rne),
+        number(worst_toolbox)
     ));
     if robot.spec.name == "rpr" {
-        doc.paragraph("The study's own table (B11 = 1.5, B33 = 0.14, C q̇ = (15.0, −7.1, 9.5), τ = (8.7, 50, 13)) differs in B11, B33, (C q̇)1, (C q̇)3 and τ because it counts the parallel-axis term twice (ERRATA item 4); B22, B23, g and (C q̇)2 agree with the values above.");
+        doc.paragraph("The study's own table ($B_{11} = 1.5$, $B_{33} = 0.14$, $C \\dot q = (15.0, -7.1, 9.5)$, $\\tau = (8.7, 50, 13)$) differs in $B_{11}$, $B_{33}$, $(C \\dot q)_1$, $(C \\dot q)_3$ and $\\tau$ because it counts the parallel-axis term twice (erratum 4); $B_{22}$, $B_{23}$, $g$ and $(C \\dot q)_2$ agree with the values above.");
     }
     Ok(doc)
 }

@@ -13,12 +13,54 @@ pub const MAX_ENTRY_CHARS: usize = 1500;
 /// digits for reading (`0.44999999999999996` → `0.45`), or a note of its
 /// size when it is too long to read.
 pub fn expr(e: Expr) -> String {
+    // The printer writes a tree: a graph with shared subexpressions can be
+    // exponentially larger written out, so its size is measured first.
+    let size = tree_size(e, MAX_ENTRY_CHARS);
+    if size > MAX_ENTRY_CHARS / 4 {
+        return format!(
+            "\\text{{(an expression of more than {} terms: in the generated code, counted in appendix A)}}",
+            MAX_ENTRY_CHARS / 4
+        );
+    }
     let text = round_decimals(&symdyn_expr::latex(e));
     if text.len() <= MAX_ENTRY_CHARS {
         text
     } else {
-        format!("\\text{{(expression of {} characters)}}", text.len())
+        format!(
+            "\\text{{(an expression of {} characters: in the generated code, counted in appendix A)}}",
+            text.len()
+        )
     }
+}
+
+/// Number of nodes of `e` written out as a tree, counted up to `limit`
+/// (shared subexpressions counted each time they occur).
+fn tree_size(e: Expr, limit: usize) -> usize {
+    symdyn_expr::with_graph(|g| {
+        let mut memo = std::collections::HashMap::new();
+        tree_size_of(g, e.id(), limit, &mut memo)
+    })
+}
+
+fn tree_size_of(
+    g: &symdyn_expr::Graph,
+    id: symdyn_expr::Id,
+    limit: usize,
+    memo: &mut std::collections::HashMap<symdyn_expr::Id, usize>,
+) -> usize {
+    if let Some(&n) = memo.get(&id) {
+        return n;
+    }
+    let mut n = 1usize;
+    for child in g.node(id).children() {
+        if n > limit {
+            break;
+        }
+        n = n.saturating_add(tree_size_of(g, child, limit, memo));
+    }
+    let n = n.min(limit + 1);
+    memo.insert(id, n);
+    n
 }
 
 /// Rewrites every decimal literal (digits with a point) of `latex` with
@@ -80,18 +122,63 @@ pub fn pmatrix(rows: usize, cols: usize, entry: impl Fn(usize, usize) -> String)
     )
 }
 
-/// A number with up to six significant digits and no trailing zeros;
-/// `0` for values within 1e-12 of zero.
+/// A number with up to six significant digits and no trailing zeros
+/// (`0.5697`, `44.8317`); outside 1e-4 ≤ |x| < 1e6 in short scientific
+/// notation with three significant digits (`2.4e-4`, `1.38e-12`); exact
+/// zero as `0`.
 pub fn number(x: f64) -> String {
-    if x.abs() < 1e-12 {
+    if x == 0.0 {
         return "0".into();
+    }
+    if !x.is_finite() {
+        return format!("{x}");
     }
     let magnitude = x.abs().log10().floor();
     if !(-4.0..6.0).contains(&magnitude) {
-        return format!("{x:.5e}");
+        return scientific(x, 3);
     }
     // Six significant digits: decimals = 5 - floor(log10 |x|), at least 0.
     let decimals = (5.0 - magnitude).max(0.0) as usize;
+    let s = format!("{x:.decimals$}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    };
+    if s == "-0" { "0".into() } else { s }
+}
+
+/// `x` in scientific notation with `digits` significant digits, trailing
+/// zeros dropped: `2.4e-4`, `-1e-7`, `1.23e6`.
+pub fn scientific(x: f64, digits: usize) -> String {
+    let text = format!("{x:.prec$e}", prec = digits.saturating_sub(1));
+    match text.split_once('e') {
+        Some((mantissa, exponent)) => {
+            let mantissa = if mantissa.contains('.') {
+                mantissa.trim_end_matches('0').trim_end_matches('.')
+            } else {
+                mantissa
+            };
+            format!("{mantissa}e{exponent}")
+        }
+        None => text,
+    }
+}
+
+/// A measured value for the report's tables: four significant digits
+/// (`0.5697`, `2.4e-4`).
+pub fn measured(x: f64) -> String {
+    if x == 0.0 {
+        return "0".into();
+    }
+    if !x.is_finite() {
+        return format!("{x}");
+    }
+    let magnitude = x.abs().log10().floor();
+    if !(-3.0..5.0).contains(&magnitude) {
+        return scientific(x, 2);
+    }
+    let decimals = (3.0 - magnitude).max(0.0) as usize;
     let s = format!("{x:.decimals$}");
     let s = if s.contains('.') {
         s.trim_end_matches('0').trim_end_matches('.').to_string()
@@ -135,14 +222,20 @@ mod tests {
     #[test]
     fn numbers_are_compact() {
         assert_eq!(number(0.0), "0");
-        assert_eq!(number(1e-15), "0");
+        assert_eq!(number(1e-15), "1e-15");
+        assert_eq!(number(2.4e-4), "0.00024");
+        assert_eq!(number(2.4e-5), "2.4e-5");
+        assert_eq!(measured(0.569705), "0.5697");
+        assert_eq!(measured(2.4e-4), "2.4e-4");
+        assert_eq!(measured(-0.00001), "-1e-5");
+        assert_eq!(measured(123.456), "123.5");
         assert_eq!(number(0.25), "0.25");
         assert_eq!(number(4.57), "4.57");
         assert_eq!(number(-44.8317), "-44.8317");
         assert_eq!(number(1.1561869), "1.15619");
         assert_eq!(number(123456.0), "123456");
-        assert_eq!(number(1234567.0), "1.23457e6");
-        assert_eq!(number(-0.0000001), "-1.00000e-7");
+        assert_eq!(number(1234567.0), "1.23e6");
+        assert_eq!(number(-0.0000001), "-1e-7");
     }
 
     #[test]

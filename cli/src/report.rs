@@ -245,6 +245,14 @@ fn robot_section(doc: &mut Document, spec: &Spec, forms: &ClosedForms) {
 /// Section 1.2: transforms, p_E.
 fn kinematics_section(doc: &mut Document, spec: &Spec, forms: &ClosedForms, study_arm: bool) {
     doc.heading(3, "1.2 Direct kinematics");
+    if forms.largest_entry_nodes > closed_form::MAX_SIMPLIFY_NODES
+        || forms.largest_entry_nodes > latex::MAX_ENTRY_CHARS
+    {
+        doc.paragraph(format!(
+            "Some closed forms of this robot are too large to read (the largest entry is a graph of {} nodes): those entries are summarised by their size instead of printed. The code `symdyn generate` emits holds every one of them; appendix A counts its operations.",
+            forms.largest_entry_nodes
+        ));
+    }
     doc.paragraph("Frame to frame ($T_i^{i-1}$, the DH row of joint $i$), sines and cosines written in full and the products simplified ($\\sin^2 + \\cos^2 = 1$):");
     doc.math(format!("T_0^B = {}", latex::matrix(&forms.base)));
     for (i, t) in forms.link_transforms.iter().enumerate() {

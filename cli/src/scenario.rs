@@ -7,6 +7,7 @@ use symdyn_control::scenarios::{self, CheckResult, Relation, Scenario};
 use symdyn_model::{JointKind, Spec};
 
 use crate::error::CliError;
+use crate::latex::measured;
 
 /// A scenario's run: the log, its check, and the robot's joint kinds.
 pub struct Outcome {
@@ -69,13 +70,13 @@ pub fn check_rows(check: &CheckResult) -> Vec<Vec<String>> {
                 Relation::Near {
                     expected,
                     tolerance,
-                } => format!("{expected:.6e} ± {tolerance:.2e}"),
-                Relation::AtMost(b) => format!("≤ {b:.6e}"),
-                Relation::AtLeast(b) => format!("≥ {b:.6e}"),
+                } => format!("{} ± {}", measured(expected), measured(tolerance)),
+                Relation::AtMost(b) => format!("≤ {}", measured(b)),
+                Relation::AtLeast(b) => format!("≥ {}", measured(b)),
             };
             vec![
                 q.name.clone(),
-                format!("{:.6e}", q.measured),
+                measured(q.measured),
                 required,
                 if q.holds() { "ok" } else { "FAIL" }.to_string(),
             ]

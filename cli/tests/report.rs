@@ -4,7 +4,9 @@
 
 mod common;
 
-use common::{scratch, symdyn, symdyn_in};
+use std::path::{Path, PathBuf};
+
+use common::{robot_file, scratch, symdyn, symdyn_in};
 
 #[test]
 fn the_study_report_has_every_section_and_every_plot_decodes() {
@@ -14,25 +16,42 @@ fn the_study_report_has_every_section_and_every_plot_decodes() {
     assert!(stdout.contains("wrote study/report.md"), "{stdout}");
     let md = std::fs::read_to_string(dir.join("study/report.md")).expect("report.md");
     for heading in [
-        "# symdyn report: rpr",
-        "## 1 The robot",
-        "## 2 Kinematics",
-        "### 2.1 Frame to frame",
-        "### 2.2 Every frame in the base frame",
-        "### 2.3 End-effector position",
-        "### 2.4 Geometric Jacobian",
-        "### 2.5 Analytical Jacobian (ZYZ Euler angles)",
-        "## 3 Inverse kinematics",
-        "## 4 Dynamics",
-        "### 4.1 Inertia matrix",
-        "### 4.2 Coriolis and centrifugal matrix",
-        "### 4.3 Gravity",
-        "### 4.4 Energies",
-        "### 4.5 Lagrange against Newton–Euler against the Robotics Toolbox",
-        "## 5 Control scenarios",
-        "## 6 Operation counts of the generated code",
+        "# Robot study: rpr",
+        "## Contents",
+        "## 1 Kinematics",
+        "### 1.1 Robot model and DH table",
+        "### 1.2 Direct kinematics",
+        "### 1.3 Inverse kinematics",
+        "### 1.4 Geometric Jacobian",
+        "### 1.5 Analytical Jacobian (ZYZ Euler angles)",
+        "## 2 Kinetic and potential energy",
+        "### 2.1 Kinetic energy",
+        "### 2.2 Potential energy",
+        "## 3 Lagrangian dynamics",
+        "### 3.1 Inertia matrix",
+        "### 3.2 Coriolis and centrifugal matrix",
+        "### 3.3 Gravity",
+        "## 4 Newton–Euler formulation",
+        "### 4.2 Results: Lagrange against Newton–Euler against the Robotics Toolbox",
+        "## 5 Operational-space dynamics",
+        "## 6 Joint-space PD control with gravity compensation",
+        "## 7 Joint-space inverse dynamics control",
+        "## 8 Adaptive control",
+        "## 9 Operational-space PD control with gravity compensation",
+        "## 10 Operational-space inverse dynamics control",
+        "## 11 Compliance control",
+        "## 12 Admittance control",
+        "## 13 Force control with inner position loop",
+        "## 14 Parallel force/position control",
+        "## A Operation counts of the generated code",
     ] {
         assert!(md.contains(heading), "report lacks '{heading}'");
+        // ... and the table of contents links it.
+        if let Some(title) = heading.strip_prefix("## ").or(heading.strip_prefix("### ")) {
+            if title != "Contents" {
+                assert!(md.contains(&format!("[{title}](#")), "contents lack '{title}'");
+            }
+        }
     }
     for formula in [
         "T_0^B =",
@@ -46,10 +65,22 @@ fn the_study_report_has_every_section_and_every_plot_decodes() {
         "g(q) =",
         "T(q, \\dot q) =",
         "U(q) =",
+        "\\dot B - 2C =",
+        "B_A =",
     ] {
         assert!(md.contains(formula), "report lacks the formula '{formula}'");
     }
-    // Section 4.5 at the study's state: ERRATA's reference values (an
+    // Numbers are written for reading: no six-digit exponent forms, no
+    // signed zeros, and exact algebra leaves no rounding residue (the
+    // study arm's closed forms are in symbols with rational coefficients).
+    for bad in ["e0 ", "e0|", "0.000000", "e-1 ", "-0 ", "10^{-1"] {
+        assert!(!md.contains(bad), "report contains the number form '{bad}'");
+    }
+    let c_line = md.lines().find(|l| l.starts_with("C(q, \\dot q) =")).expect("C");
+    assert!(!c_line.contains("10^{") && !c_line.contains('.'), "float residue in C: {c_line}");
+    // Ḃ − 2C was shown skew-symmetric by the computation, not assumed.
+    assert!(md.contains("every entry of $N + N^T$ simplifies to exactly 0"));
+    // Section 4.2 at the study's state: ERRATA's reference values (an
     // independent symbolic Lagrange derivation), as the report prints them.
     // (Prefixes of five significant digits, so rounding of the sixth cannot matter.)
     for value in [
@@ -118,13 +149,110 @@ fn the_study_report_has_every_section_and_every_plot_decodes() {
         assert!(md.contains(kind), "no '{kind}' plot in the report");
     }
     let html = std::fs::read_to_string(dir.join("study/report.html")).expect("report.html");
-    assert!(html.contains("<h2>5 Control scenarios</h2>") && html.contains("MathJax"));
+    assert!(html.contains("<h2 id=\"11-compliance-control\">11 Compliance control</h2>"));
+    assert!(!html.contains("<script") && !html.contains("https://"), "the page fetches or runs nothing");
+    // Every displayed formula became MathML (none left as an error).
+    let displayed = md.lines().filter(|l| *l == "$$").count() / 2;
+    assert_eq!(html.matches("display=\"block\"").count(), displayed);
+    assert!(!html.contains("<code class=\"math-error\""), "a formula did not convert");
+    rendered_in_chromium(&dir.join("study/report.html"), images.len());
     for name in &scenarios {
         assert!(
             dir.join(format!("study/logs/{name}.csv")).is_file(),
             "no log for {name}"
         );
     }
+}
+
+/// Headless Chromium, installed by `.ci/install-chromium`.
+fn chromium() -> Option<PathBuf> {
+    ["chromium", "chromium-browser", "google-chrome"]
+        .iter()
+        .find_map(|name| {
+            std::env::var_os("PATH").and_then(|paths| {
+                std::env::split_paths(&paths)
+                    .map(|p| p.join(name))
+                    .find(|p| p.is_file())
+            })
+        })
+}
+
+/// Renders `page` in headless Chromium and checks, on the laid-out page,
+/// that every formula is a MathML element with a non-zero box, that no raw
+/// `$` is visible and that every image loaded. The page itself runs no
+/// script: a copy gets a probe that writes the measurements into the DOM,
+/// which `--dump-dom` prints (its security policy widened only for that
+/// inline script).
+fn rendered_in_chromium(page: &Path, images: usize) {
+    let Some(browser) = chromium() else {
+        assert!(
+            std::env::var("CI").as_deref() != Ok("true"),
+            "CI must have Chromium: .ci/run installs it with .ci/install-chromium"
+        );
+        eprintln!(
+            "\n\n*** SKIPPED: the HTML rendering check needs Chromium; run .ci/install-chromium (as root) ***\n"
+        );
+        return;
+    };
+    let html = std::fs::read_to_string(page).expect("page");
+    let probe = html
+        .replace("default-src 'none';", "default-src 'none'; script-src 'unsafe-inline';")
+        .replace(
+            "</body>",
+            "<script>window.addEventListener('load', () => {\n\
+             const math = [...document.querySelectorAll('math')];\n\
+             const boxed = math.filter(m => { const r = m.getBoundingClientRect(); return r.width > 0 && r.height > 0; });\n\
+             const imgs = [...document.images];\n\
+             const p = document.createElement('pre'); p.id = 'probe';\n\
+             p.textContent = ['math', math.length, 'boxed', boxed.length, 'dollars', document.body.innerText.split('$').length - 1, 'images', imgs.length, 'loaded', imgs.filter(i => i.naturalWidth > 0).length].join(' ');\n\
+             document.body.appendChild(p); });</script></body>",
+        );
+    let probe_path = page.with_file_name("probe.html");
+    std::fs::write(&probe_path, probe).expect("probe");
+    let out = std::process::Command::new(browser)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--allow-file-access-from-files",
+            "--dump-dom",
+        ])
+        .arg(format!("file://{}", probe_path.canonicalize().expect("path").display()))
+        .output()
+        .expect("chromium runs");
+    let dom = String::from_utf8_lossy(&out.stdout);
+    let line = dom
+        .split("<pre id=\"probe\">")
+        .nth(1)
+        .and_then(|r| r.split('<').next())
+        .unwrap_or_else(|| panic!("no probe result; chromium said {}", String::from_utf8_lossy(&out.stderr)));
+    let words: Vec<&str> = line.split_whitespace().collect();
+    let value = |key: &str| -> usize {
+        let at = words.iter().position(|w| *w == key).expect(key);
+        words[at + 1].parse().expect("count")
+    };
+    let math = value("math");
+    assert!(math >= 300, "{line}");
+    assert_eq!(value("boxed"), math, "formulas without a box: {line}");
+    assert_eq!(value("dollars"), 0, "raw $ visible: {line}");
+    assert_eq!(value("images"), images, "{line}");
+    assert_eq!(value("loaded"), images, "images that did not load: {line}");
+}
+
+#[test]
+fn names_from_a_robot_file_cannot_inject_markup() {
+    let dir = scratch("report-hostile");
+    let spec = std::fs::read_to_string(robot_file("rpr")).expect("rpr.toml");
+    let hostile = "<script>alert(1)</script> *x* [a](javascript:b) $x$ `y`";
+    let spec = spec.replacen("name = \"q1\"", &format!("name = \"{hostile}\""), 1);
+    std::fs::write(dir.join("hostile.toml"), spec).expect("write");
+    symdyn_in(&dir, &["report", "--robot", "hostile.toml", "--no-scenarios", "--out", "h"]).ok();
+    let md = std::fs::read_to_string(dir.join("h/report.md")).expect("report.md");
+    assert!(md.contains("\\<script\\>alert\\(1\\)\\<\\/script\\>"), "not escaped in Markdown");
+    assert!(!md.contains("<script") && !md.contains("](javascript"));
+    let html = std::fs::read_to_string(dir.join("h/report.html")).expect("report.html");
+    assert!(html.contains("&lt;script&gt;alert(1)&lt;/script&gt; *x* [a](javascript:b) $x$ `y`"));
+    assert!(!html.contains("<script") && !html.contains("href=\"javascript"));
 }
 
 #[test]
@@ -175,7 +303,7 @@ fn symbolic_lengths_use_the_studys_names() {
     for symbol in ["d_{b} = 0.15", "d_{1} = 0.4", "d_{2} = 0.3", "d_{3} = 0.24"] {
         assert!(md.contains(symbol), "no '{symbol}'");
     }
-    assert!(md.contains("5 Control scenarios") && md.contains("--no-scenarios"));
+    assert!(md.contains("6–14 Control") && md.contains("left out"));
     // The lengths appear as symbols in the formulas, e.g. p_E's d_{3}.
     let p_e = md.lines().find(|l| l.starts_with("p_E =")).expect("p_E");
     assert!(
