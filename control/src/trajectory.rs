@@ -190,6 +190,29 @@ impl<const D: usize> Trajectory<D> for Sinusoid<D> {
     }
 }
 
+/// `mean + Σ_k amplitude_k ∘ sin(omega_k t)`: several frequencies at once,
+/// a persistently exciting reference for parameter identification.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SumOfSinusoids<const D: usize, const K: usize> {
+    /// Centre q̄.
+    pub mean: SVector<f64, D>,
+    /// `(amplitude, ω [rad/s])` of each term.
+    pub terms: [(SVector<f64, D>, f64); K],
+}
+
+impl<const D: usize, const K: usize> Trajectory<D> for SumOfSinusoids<D, K> {
+    fn sample(&self, t: f64) -> Reference<D> {
+        let mut r = Reference::at_rest(self.mean);
+        for (amplitude, w) in &self.terms {
+            let (s, c) = (w * t).sin_cos();
+            r.position += amplitude * s;
+            r.velocity += amplitude * (w * c);
+            r.acceleration += amplitude * (-w * w * s);
+        }
+        r
+    }
+}
+
 /// A periodic square-wave acceleration, `+amplitude` for the first half of
 /// each period and `-amplitude` for the second, integrated in closed form to
 /// q̇_d and q_d from `q0`, `qd0` at `t = 0`.
@@ -387,6 +410,19 @@ mod tests {
             );
             assert!((a - r.acceleration).norm() < tol, "acceleration at {t}");
         }
+    }
+
+    #[test]
+    fn a_sum_of_sinusoids_has_consistent_derivatives() {
+        let traj = SumOfSinusoids {
+            mean: Vector3::new(0.1, 0.0, -0.2),
+            terms: [
+                (Vector3::new(0.5, 0.2, 0.0), 1.3),
+                (Vector3::new(0.1, 0.0, 0.3), 4.0),
+            ],
+        };
+        check_derivatives(&traj, &[0.0, 0.4, 2.7], 1e-6);
+        assert_eq!(traj.sample(0.0).position, traj.mean);
     }
 
     #[test]

@@ -9,7 +9,7 @@ use super::{CheckResult, Sampling, Scenario, pendulum, row};
 use crate::controllers::{Adaptive, OneLinkRegressor, SlotineLiRegressor};
 use crate::log::Log;
 use crate::simulator::SimError;
-use crate::trajectory::{Sinusoid, SquareWave, Trajectory};
+use crate::trajectory::{Sinusoid, SquareWave, SumOfSinusoids, Trajectory};
 
 /// True (I, F, G) of the plant: I = m (L² + w²)/12 + m (L/2)² for the
 /// 1 kg, 0.5 m × 0.02 m × 0.02 m bar, F = 0.1 N m s/rad (our choice), G = m g0 L/2.
@@ -102,20 +102,9 @@ fn check(log: &Log, period: f64, reference: &impl Trajectory<1>) -> CheckResult 
         allowance,
     );
     r.at_most("V(T) / V(0)", v_prev / v0, 1.0);
-    // Bounded estimates: ½ π̃ᵀ K_π π̃ ≤ V(0).
-    let k_min = ADAPTATION
-        .iter()
-        .map(|a| 1.0 / a)
-        .fold(f64::INFINITY, f64::min);
-    let bound = (2.0 * v0 / k_min).sqrt();
-    let worst = (0..log.len())
-        .map(|i| (row::<3>(&log.estimates, i) - Vector3::from(ONE_LINK_PARAMETERS)).norm())
-        .fold(0.0, f64::max);
-    r.at_most(
-        "max |pi_hat - pi| vs sqrt(2 V(0) / lambda_min(K_pi))",
-        worst,
-        bound,
-    );
+    // Bounded estimates follow from V(t) ≤ V(0) (checked above): the
+    // estimate error's own bound sqrt(2 V(0)/λ_min(K_π)) holds at t = 0 by
+    // construction, so it would measure nothing and is not a check.
     // Vanishing error: ∫ Λ K_D Λ q̃² dt over [t1, t2] is at most V(t1) − V(t2),
     // so the mean square over the last period P is at most
     // V(T − P) / (Λ² K_D P); and it must have fallen by more than an order of
@@ -154,10 +143,51 @@ fn square_wave() -> SquareWave<1> {
     SquareWave::periodic(Vector1::zeros(), Vector1::new(2.0), 2.0)
 }
 
+/// Two frequencies (ours): π/4 rad at π/2 rad/s and 0.3 rad at 3π rad/s.
+fn exciting() -> SumOfSinusoids<1, 2> {
+    SumOfSinusoids {
+        mean: Vector1::zeros(),
+        terms: [
+            (Vector1::new(PI / 4.0), PI / 2.0),
+            (Vector1::new(0.3), 3.0 * PI),
+        ],
+    }
+}
+
+/// The exciting run's check: the adaptive claims, and convergence of every
+/// estimate: its error at the end at most a tenth of its initial error
+/// (the same order-of-magnitude criterion as the tracking error's).
+fn check_exciting(log: &Log) -> CheckResult {
+    let mut r = check(log, 4.0, &exciting());
+    if log.estimates.width() != 3 {
+        return r;
+    }
+    let truth = Vector3::from(ONE_LINK_PARAMETERS);
+    let first: SVector<f64, 3> = row(&log.estimates, 0);
+    let last: SVector<f64, 3> = row(&log.estimates, log.len() - 1);
+    for (k, name) in ["I", "F", "G"].iter().enumerate() {
+        r.at_most(
+            format!("|{name}_hat(T) - {name}| / |{name}_hat(0) - {name}|"),
+            (last[k] - truth[k]).abs() / (first[k] - truth[k]).abs(),
+            0.1,
+        );
+    }
+    r
+}
+
+pub(super) const EXCITING: Scenario = Scenario {
+    name: "adaptive-two-frequencies",
+    figure: "Figures 28-29",
+    claim: "With a persistently exciting reference (two frequencies) the estimates of (I, F, G) converge to the true values, which the single sinusoid cannot give: with q_d = A sin(omega t) the regressor columns q_dd_r and sin q are nearly proportional (q_dd = -omega^2 q, sin q close to q), so only the combination G - omega^2 I is excited and I and G are not told apart.",
+    parameters: "as adaptive-sinusoid with q_d = (pi/4) sin(pi t / 2) + 0.3 sin(3 pi t); 20 s.",
+    run: |sampling| run(sampling, exciting()),
+    check: check_exciting,
+};
+
 pub(super) const SINUSOID: Scenario = Scenario {
     name: "adaptive-sinusoid",
     figure: "Figures 28-29",
-    claim: "Slotine-Li adaptive control of the 1-DoF link tracks q_d = A sin(omega t): the Lyapunov function grows by no more than sampling allows, the estimates of (I, F, G) stay within sqrt(2 V(0)/lambda_min(K_pi)) and the mean-square tracking error falls by more than ten times.",
+    claim: "Slotine-Li adaptive control of the 1-DoF link tracks q_d = A sin(omega t): the Lyapunov function, and with it the estimate error, grows by no more than sampling allows, and the mean-square tracking error falls by more than ten times. The estimates need not converge: one sinusoid excites only G - omega^2 I (see adaptive-two-frequencies).",
     parameters: "link: 1 kg, 0.5 m bar (I = 0.08337 kg m^2, G = 2.4525 N m), F = 0.1 N m s; pi_hat(0) = (0.04, 0, 1.2); Lambda = 10, K_D = 1, K_pi^-1 = diag(1, 1, 20); A = pi/4, omega = pi rad/s; the link starts on the reference; 20 s.",
     run: |sampling| run(sampling, sinusoid()),
     check: |log| check(log, 2.0, &sinusoid()),

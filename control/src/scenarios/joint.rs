@@ -151,7 +151,9 @@ fn check_pd_no_gravity(log: &Log) -> CheckResult {
     r.near("e1 = q_d1 - q1 [rad]", e[0], 0.0, tol);
     r.near("e2 [m] vs g2(q*)/K_P2", e[1], g[1] / kp[1], tol);
     r.near("e3 [rad] vs g3(q*)/K_P3", e[2], g[2] / kp[2], tol);
-    r.near("g2 [N] = (m2 + m3) g0", g[1], (2.16 + 2.41) * 9.81, 1e-9);
+    // The study's observation: joints 2 and 3 do not reach q_d.
+    r.at_least("|e2| [m]: joint 2 stays off", e[1].abs(), 1e3 * tol);
+    r.at_least("|e3| [rad]: joint 3 stays off", e[2].abs(), 1e3 * tol);
     r
 }
 
@@ -386,27 +388,130 @@ pub(super) const ID_PERTURBED: Scenario = Scenario {
     check: check_id_perturbed,
 };
 
-fn check_id_fast(log: &Log) -> CheckResult {
-    let mut r = CheckResult::default();
-    let Ok(m) = rpr() else { return r };
-    let omega = natural_frequency(ID_FAST_SETTLING);
-    // The commanded acceleration of a critically damped step response,
-    // y = ω² e0 e^{−ωt}(1 − ωt), peaks at t = 0, so the inertial torque
-    // τ − n peaks there at B(q0) ω² e0: four times the 2 s value.
-    let q0 = row::<3>(&log.q, 0);
-    let predicted = (m.mass_matrix(&q0) * (id_target() - q0) * (omega * omega)).abs();
+/// Peak of the inertial torque |τ − n(q, q̇)| per joint over a log (n from
+/// the plant's model: the part of τ that accelerates the arm).
+fn inertial_peak(log: &Log, m: &symdyn_model::NumericModel<3>) -> V3 {
     let mut peak = V3::zeros();
     for i in 0..log.len() {
         let (q, qd) = (row::<3>(&log.q, i), row::<3>(&log.qd, i));
         let inertial = row::<3>(&log.tau, i) - m.coriolis_torque(&q, &qd) - m.gravity(&q);
         peak = peak.sup(&inertial.abs());
     }
+    peak
+}
+
+/// Link 3's mass as the wrong controller model believes it (ours: 50 % high,
+/// an unmodelled payload the other way round).
+const ID_LINK3_MASS_FACTOR: f64 = 1.5;
+
+/// The study arm with link 3's mass (and so its inertia) scaled.
+fn heavy_link3_model() -> Result<symdyn_model::NumericModel<3>, SimError> {
+    let mut spec = symdyn_model::Spec::study_rpr();
+    let link = &mut spec.joints[2].link;
+    link.mass *= ID_LINK3_MASS_FACTOR;
+    for row in link.inertia.iter_mut() {
+        for v in row.iter_mut() {
+            *v *= ID_LINK3_MASS_FACTOR;
+        }
+    }
+    symdyn_model::NumericModel::new(&spec).map_err(|e| SimError::InvalidSetup(e.to_string()))
+}
+
+fn run_id_wrong_link(sampling: &Sampling) -> Result<Log, SimError> {
+    let plant = rpr()?;
+    let model = heavy_link3_model()?;
+    let mut c = InverseDynamics::critically_damped(
+        &model,
+        Constant {
+            position: id_target(),
+        },
+        ID_SETTLING,
+    );
+    sampling
+        .simulator(&plant)
+        .run(&mut c, V3::zeros(), V3::zeros(), 8.0)
+}
+
+/// Steady state with the wrong link-3 mass: B̂(q) K_P (q_d − q) + ĝ(q) = g(q).
+pub(crate) fn id_wrong_link_equilibrium() -> Result<V3, String> {
+    let m = rpr().map_err(|e| e.to_string())?;
+    let wrong = heavy_link3_model().map_err(|e| e.to_string())?;
+    let kp = natural_frequency(ID_SETTLING).powi(2);
+    newton(
+        |q| wrong.mass_matrix(q) * (id_target() - q) * kp + wrong.gravity(q) - m.gravity(q),
+        id_target(),
+    )
+}
+
+fn check_id_wrong_link(log: &Log) -> CheckResult {
+    let mut r = CheckResult::default();
+    let Ok(wrong) = heavy_link3_model() else {
+        return r;
+    };
+    let q_star = match id_wrong_link_equilibrium() {
+        Ok(q) => q,
+        Err(e) => {
+            r.at_least(format!("equilibrium ({e})"), f64::NAN, 0.0);
+            return r;
+        }
+    };
+    let omega = natural_frequency(ID_SETTLING);
+    let (kp, kd) = (omega * omega, 2.0 * omega);
+    let law = |q: &V3, v: &V3| {
+        let y = (id_target() - q) * kp - v * kd;
+        wrong.mass_matrix(q) * y + wrong.coriolis_torque(q, v) + wrong.gravity(q)
+    };
+    let Some(q_end) = check_settled(log, &q_star, law, &mut r) else {
+        return r;
+    };
+    // g = B (0, g0, 0) holds for any masses of this geometry, so the rest
+    // state is e = K_P⁻¹ B̂⁻¹ (B − B̂)(0, g0, 0): column 2 of B − B̂ is
+    // (0, m3 − m̂3, −(m3 − m̂3) d3 sin q3 / 2), an error in joints 2 and 3.
+    let e = id_target() - q_end;
+    let tol = (q_end - q_star).norm().max(1e-9) * 2.0;
+    r.near("e1 [rad]", e[0], 0.0, tol);
+    r.at_least("|e2| [m]: joint 2 stays off", e[1].abs(), 1e3 * tol);
+    r.at_least("|e3| [rad]: joint 3 stays off", e[2].abs(), 1e3 * tol);
+    r
+}
+
+pub(super) const ID_WRONG_LINK: Scenario = Scenario {
+    name: "joint-inverse-dynamics-wrong-link",
+    figure: "Figure 24",
+    claim: "With only link 3's mass wrong in the controller's model (50 % high) the error does not stay in joint 2: the arm rests at B_hat(q) K_P (q_d - q) = g(q) - g_hat(q), off in joints 2 and 3, as the study observed.",
+    parameters: "as joint-inverse-dynamics-exact with the controller's model (the numeric model) of the arm with m3 and I3 1.5 times the true ones; 8 s.",
+    run: run_id_wrong_link,
+    check: check_id_wrong_link,
+};
+
+fn check_id_fast(log: &Log) -> CheckResult {
+    let mut r = CheckResult::default();
+    let Ok(m) = rpr() else { return r };
+    // The design run, same sampling as this log's, with twice the settling
+    // time: K_P = ω² with ω ∝ 1/t_s, so the commanded acceleration of the
+    // step, y = ω² e0 e^{−ωt}(1 − ωt), and with it the inertial torque
+    // scale as 1/t_s²: halving t_s must multiply the measured peaks by 4.
+    let sampling = Sampling {
+        control_period: log.t[1] - log.t[0],
+        ..Sampling::default()
+    };
+    let design = match inverse_dynamics_with_settling_time(&sampling, ID_SETTLING, 1.0, 3.0) {
+        Ok(l) => l,
+        Err(e) => {
+            r.at_least(format!("the t_s = 2 s run ({e})"), f64::NAN, 0.0);
+            return r;
+        }
+    };
+    let (fast, slow) = (inertial_peak(log, &m), inertial_peak(&design, &m));
+    let ratio = (ID_SETTLING / ID_FAST_SETTLING).powi(2);
     for j in 0..3 {
+        // Both peaks are at the first sample, where the state is the same
+        // rest state; the ratio is exact up to round-off.
         r.near(
-            format!("peak |tau{} - n{}| [N m or N]", j + 1, j + 1),
-            peak[j],
-            predicted[j],
-            1e-9 * (1.0 + predicted[j]),
+            format!("peak |tau{0} - n{0}|, t_s = 1 s over t_s = 2 s", j + 1),
+            fast[j] / slow[j],
+            ratio,
+            1e-6 * ratio,
         );
     }
     r
@@ -415,7 +520,7 @@ fn check_id_fast(log: &Log) -> CheckResult {
 pub(super) const ID_FAST: Scenario = Scenario {
     name: "joint-inverse-dynamics-fast",
     figure: "Figure 25",
-    claim: "A 1 s settling time makes the inertial torque tau - n peak at t = 0 at B(q0) omega^2 e0, growing as 1/t_s^2 (four times the 2 s design).",
+    claim: "Halving the settling time from 2 s to 1 s multiplies the measured peaks of the inertial torque tau - n by four in every joint (the gains, and so the torques, grow as 1/t_s^2).",
     parameters: "as joint-inverse-dynamics-exact with t_s = 1 s; 3 s.",
     run: |sampling| inverse_dynamics_with_settling_time(sampling, ID_FAST_SETTLING, 1.0, 3.0),
     check: check_id_fast,

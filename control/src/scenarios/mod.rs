@@ -237,16 +237,18 @@ pub fn find(name: &str) -> Option<&'static Scenario> {
     SCENARIOS.iter().find(|s| s.name == name)
 }
 
-static SCENARIOS: [Scenario; 20] = [
+static SCENARIOS: [Scenario; 22] = [
     joint::PD_GRAVITY,
     joint::PD_NO_GRAVITY,
     joint::PD_DESIRED_GRAVITY,
     joint::PD_SINUSOID,
     joint::ID_EXACT,
     joint::ID_PERTURBED,
+    joint::ID_WRONG_LINK,
     joint::ID_FAST,
     adaptive::SINUSOID,
     adaptive::SQUARE_WAVE,
+    adaptive::EXCITING,
     operational::PD_GRAVITY,
     operational::PD_NO_GRAVITY,
     operational::INVERSE_DYNAMICS,

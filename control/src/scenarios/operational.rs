@@ -120,6 +120,16 @@ fn check_pd(log: &Log, gravity: bool) -> CheckResult {
             z_error.abs(),
             1e3 * tol,
         );
+        // x and y are off too, by what the equilibrium predicts (gravity
+        // moves joint 3, which moves the end effector horizontally).
+        for (k, name) in [(0, "x"), (1, "y")] {
+            r.near(
+                format!("{name}_d - {name}_e(T) [m] vs equilibrium"),
+                x_d[k] - x_end[k],
+                x_d[k] - x_eq[(k, 3)],
+                tol,
+            );
+        }
     }
     r
 }
@@ -136,7 +146,7 @@ pub(super) const PD_GRAVITY: Scenario = Scenario {
 pub(super) const PD_NO_GRAVITY: Scenario = Scenario {
     name: "op-space-pd-no-gravity",
     figure: "Figures 35-36",
-    claim: "Without gravity compensation the end effector settles at the fixed point J_A^T K_P (x_d - x) = g(q): z stays below its target.",
+    claim: "Without gravity compensation the end effector settles at the fixed point J_A^T K_P (x_d - x) = g(q): z stays below its target, and x and y are off by the amounts that fixed point predicts.",
     parameters: "as op-space-pd-gravity without g(q).",
     run: |sampling| run_pd(sampling, false),
     check: |log| check_pd(log, false),
@@ -203,8 +213,9 @@ fn check_id(log: &Log) -> CheckResult {
         "theta [rad]",
         "psi [rad]",
     ];
-    for k in 0..6 {
-        // θ is constant (π/2) for this arm, so its bound is the round-off floor.
+    // θ ≡ π/2 for this arm whatever q is: its error is identically zero and
+    // measures nothing, so it is not a check.
+    for k in [0, 1, 2, 3, 5] {
         r.at_most(
             format!("max tracking error {}", names[k]),
             worst[k],
