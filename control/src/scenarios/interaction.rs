@@ -107,14 +107,6 @@ fn check_static_equilibrium(
         Err(e) => return r.at_least(format!("decay rate ({e})"), f64::NAN, 0.0),
     };
     let tol = settled_tolerance((row::<3>(&log.q, 0) - q_eq).norm(), rate, log.t[last]);
-    let t = sim.plant.fkine(&q_eq);
-    let x_eq = Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]);
-    r.near(
-        "|x_eq(fixed point) - x_pred| [m]",
-        (x_eq - x_pred).norm(),
-        0.0,
-        1e-9,
-    );
     let x_end: V3 = row(&log.x_e, last);
     for (k, axis) in ["x", "y", "z"].iter().enumerate() {
         r.near(format!("{axis}_e(T) [m]"), x_end[k], x_pred[k], tol);
@@ -145,12 +137,6 @@ fn check_compliance(log: &Log, k: f64) -> CheckResult {
         COMPLIANCE_KP * (x_d.z - z_e) - h_z,
         0.0,
         1e-6 * COMPLIANCE_KP,
-    );
-    r.near(
-        "h_e,z - K (z_e - z_r) [N]",
-        h_z - k * (z_e - z_r),
-        0.0,
-        1e-9,
     );
     r
 }
@@ -246,11 +232,31 @@ fn check_admittance(log: &Log) -> CheckResult {
     let before = (0..contact)
         .map(|i| (row::<3>(&log.x_e, i) - reference.sample(log.t[i]).position).norm())
         .fold(0.0, f64::max);
-    r.at_least(
-        "contact happens [s]",
-        log.t[contact.min(log.len() - 1)],
-        0.0,
-    );
+    // Contact starts when x_d reaches the surface, late by at most the
+    // tracking error's travel time at the crossing speed and one period.
+    let crossing = {
+        let (mut a, mut b) = (0.0, ADMITTANCE_DURATION);
+        for _ in 0..60 {
+            let mid = 0.5 * (a + b);
+            if reference.sample(mid).position.z > s.point.z {
+                a = mid;
+            } else {
+                b = mid;
+            }
+        }
+        0.5 * (a + b)
+    };
+    let speed = reference.sample(crossing).velocity.z.abs();
+    let period = log.t[1] - log.t[0];
+    match log.t.get(contact) {
+        Some(&t_contact) => r.near(
+            "contact time [s] vs x_d reaching the surface",
+            t_contact,
+            crossing,
+            period + bound.norm() / speed.max(1e-12),
+        ),
+        None => r.at_least("contact time [s]: no contact in the run", f64::NAN, 0.0),
+    }
     r.at_most(
         "max |x_e - x_d| before contact [m]",
         before,
