@@ -462,16 +462,27 @@ mod tests {
         let (q, qd) = ([0.3, -0.1, 1.1], [0.7, -0.4, 0.9]);
         let qv = SVector::<f64, 3>::from_column_slice(&q);
         let qdv = SVector::<f64, 3>::from_column_slice(&qd);
-        for symbolic in [false, true] {
+        for symbols in [Symbols::None, Symbols::Lengths, Symbols::Study] {
             symdyn_expr::reset();
-            let forms = derive::<3>(&spec, symbolic).expect("derives");
+            let forms = derive::<3>(&spec, symbols).expect("derives");
             let mut env = env(&q, &qd);
             for (name, value) in &forms.lengths {
                 env.set(name, *value);
             }
-            if symbolic {
-                let names: Vec<&str> = forms.lengths.iter().map(|(n, _)| n.as_str()).collect();
-                assert_eq!(names, ["d_b", "d1", "d2", "d3"], "the study's names");
+            let names: Vec<&str> = forms.lengths.iter().map(|(n, _)| n.as_str()).collect();
+            match symbols {
+                Symbols::None => assert!(names.is_empty()),
+                Symbols::Lengths => assert_eq!(names, ["d_b", "d1", "d2", "d3"], "the study's names"),
+                Symbols::Study => {
+                    for name in ["d_b", "d1", "m1", "m3", "I_3yy", "g0"] {
+                        assert!(names.contains(&name), "{name} in {names:?}");
+                    }
+                    // Exact algebra: no float constant is left in B or C.
+                    for e in forms.mass_matrix.entries.iter().chain(&forms.coriolis.entries) {
+                        let text = symdyn_expr::latex(*e);
+                        assert!(!text.contains('.'), "a float in {text}");
+                    }
+                }
             }
             let close = |a: &[f64], b: &[f64], what: &str| {
                 for (x, y) in a.iter().zip(b) {

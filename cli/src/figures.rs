@@ -8,7 +8,7 @@
 //! that stayed zero) get no figure.
 
 use symdyn_control::log::{Log, Series as LogSeries};
-use symdyn_control::scenarios::ONE_LINK_PARAMETERS;
+use symdyn_control::scenarios::{ONE_LINK_PARAMETERS, exact_inverse_dynamics_error};
 use symdyn_model::JointKind;
 
 use crate::plot::{Figure, Panel, Series, Stroke};
@@ -141,7 +141,75 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
             panels,
         ));
     }
+    // Where desired and actual overlap, their difference is what the eye
+    // cannot see: an error panel per joint (and the analytic error of the
+    // exact inverse-dynamics run beside the measured one).
+    if log.q_d.width() == log.q.width() && log.q.width() > 0 {
+        let analytic = (title == "joint-inverse-dynamics-exact" && log.q.width() == 3).then(|| {
+            let e0 = nalgebra::Vector3::from_fn(|j, _| log.q_d.row(0)[j] - log.q.row(0)[j]);
+            log.t
+                .iter()
+                .map(|&t| exact_inverse_dynamics_error(&e0, t))
+                .collect::<Vec<_>>()
+        });
+        let panels = (0..log.q.width())
+            .map(|j| {
+                let mut series = vec![Series {
+                    label: format!("e{} measured", j + 1),
+                    values: log.q_d.component(j).zip(log.q.component(j)).map(|(d, a)| d - a).collect(),
+                    stroke: Stroke::Solid,
+                    colour: j,
+                }];
+                if let Some(a) = &analytic {
+                    series.push(Series {
+                        label: format!("e{} analytic", j + 1),
+                        values: a.iter().map(|e| e[j]).collect(),
+                        stroke: Stroke::Dashed,
+                        colour: j,
+                    });
+                }
+                panel(format!("e{} = q{}d - q{}", j + 1, j + 1, j + 1), joint_unit(j, "rad", "m"), series)
+            })
+            .collect();
+        out.push(named(
+            "errors",
+            if analytic.is_some() {
+                "the joint errors, measured (solid) and the analytic solution of the error dynamics (dashed)"
+            } else {
+                "the joint errors q_d - q"
+            },
+            title,
+            "joint errors",
+            log,
+            panels,
+        ));
+    }
     let axes = ["x", "y", "z"];
+    if log.x_d.width() > 0 && log.x_e.width() >= 3 {
+        let panels = (0..3)
+            .map(|j| {
+                let values = log.x_d.component(j).zip(log.x_e.component(j)).map(|(d, a)| d - a).collect();
+                panel(
+                    format!("{} error", axes[j]),
+                    "m",
+                    vec![Series {
+                        label: format!("{0}_d - {0}_e", axes[j]),
+                        values,
+                        stroke: Stroke::Solid,
+                        colour: 3 + j,
+                    }],
+                )
+            })
+            .collect();
+        out.push(named(
+            "position_errors",
+            "the end-effector position errors x_d - x_e",
+            title,
+            "end-effector position errors",
+            log,
+            panels,
+        ));
+    }
     if log.x_d.width() > 0 && log.x_e.width() >= 3 {
         let panels = (0..3)
             .map(|j| {
@@ -237,7 +305,7 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
                         j,
                         format!("f{} desired", axes[j]),
                         Stroke::Dashed,
-                        6,
+                        1,
                     );
                 }
                 push(
@@ -353,6 +421,18 @@ fn push(
     }
 }
 
+/// Whether every series of `p` is constant (to round-off).
+fn is_flat(p: &Panel) -> bool {
+    p.series.iter().all(|s| {
+        let (lo, hi) = s
+            .values
+            .iter()
+            .filter(|v| v.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| (lo.min(v), hi.max(v)));
+        !(hi - lo > 1e-9 * (1.0 + lo.abs().max(hi.abs())))
+    })
+}
+
 fn panel(quantity: String, unit: &str, series: Vec<Series>) -> Panel {
     Panel {
         quantity,
@@ -369,6 +449,11 @@ fn named(
     log: &Log,
     panels: Vec<Panel>,
 ) -> NamedFigure {
+    // A panel whose every curve is constant carries nothing (fx, fy of a
+    // vertical contact, θ ≡ π/2 of the study arm): left out, unless every
+    // panel is, so a figure always has one.
+    let informative: Vec<Panel> = panels.iter().filter(|p| !is_flat(p)).cloned().collect();
+    let panels = if informative.is_empty() { panels } else { informative };
     NamedFigure {
         has_reference: panels
             .iter()
@@ -423,8 +508,11 @@ mod tests {
         let keys: Vec<&str> = figs.iter().map(|f| f.key).collect();
         // No joint reference, no orientation reference, no contact: no
         // orientation or force figure, and the joint plots have no dashes.
-        assert_eq!(keys, ["positions", "velocities", "torques", "position"]);
-        assert!(!figs[0].has_reference && figs[3].has_reference);
+        assert_eq!(
+            keys,
+            ["positions", "velocities", "torques", "position_errors", "position"]
+        );
+        assert!(!figs[0].has_reference && figs[4].has_reference);
         let units: Vec<&str> = figs[0]
             .figure
             .panels
@@ -439,7 +527,7 @@ mod tests {
             .map(|p| p.unit.as_str())
             .collect();
         assert_eq!(torque_units, ["N m", "N", "N m"]);
-        assert_eq!(figs[3].figure.title, "os: end-effector position");
+        assert_eq!(figs[4].figure.title, "os: end-effector position");
         // Every series has one value per sample.
         for f in &figs {
             for p in &f.figure.panels {
@@ -468,7 +556,9 @@ mod tests {
             .iter()
             .find(|f| f.key == "force")
             .expect("contact force figure");
-        assert_eq!(force.figure.panels[2].series[0].values, [0.0, -3.0]);
+        // Only z carries a force: the flat x and y panels are left out.
+        assert_eq!(force.figure.panels.len(), 1);
+        assert_eq!(force.figure.panels[0].series[0].values, [0.0, -3.0]);
         let estimates = figs
             .iter()
             .find(|f| f.key == "estimates")

@@ -208,8 +208,14 @@ fn draw_panel<DB: DrawingBackend>(
         .x_label_area_size(if is_last { 44 } else { 28 })
         .y_label_area_size(78)
         .build_cartesian_2d(t_range, y_range)?;
+    let y_step = (y_range_of(panel).end - y_range_of(panel).start) / 6.0;
+    let t_step = (time.last().copied().unwrap_or(1.0) - time.first().copied().unwrap_or(0.0)) / 10.0;
+    let y_format = move |v: &f64| tick_label(*v, y_step);
+    let t_format = move |v: &f64| tick_label(*v, t_step);
     let mut mesh = chart.configure_mesh();
     mesh.y_desc(format!("{} [{}]", panel.quantity, panel.unit))
+        .y_label_formatter(&y_format)
+        .x_label_formatter(&t_format)
         .label_style(("sans-serif", 14))
         .axis_desc_style(("sans-serif", 16))
         .light_line_style(RGBColor(235, 235, 235))
@@ -249,12 +255,72 @@ fn draw_panel<DB: DrawingBackend>(
     }
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(legend_corner(time, panel))
         .background_style(WHITE.mix(0.85))
         .border_style(RGBColor(160, 160, 160))
         .label_font(("sans-serif", 14))
         .draw()?;
     Ok(())
+}
+
+/// The panel's value range (what [`value_range`] draws).
+fn y_range_of(panel: &Panel) -> std::ops::Range<f64> {
+    value_range(panel)
+}
+
+/// A tick label with as many decimals as the tick spacing `step` needs
+/// (so neighbouring ticks never read the same), and never `-0`.
+fn tick_label(v: f64, step: f64) -> String {
+    let decimals = if step > 0.0 && step.is_finite() {
+        (-(step.abs().log10().floor())).max(0.0) as usize + 1
+    } else {
+        3
+    };
+    let decimals = decimals.min(9);
+    let text = format!("{v:.decimals$}");
+    let text = if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        text
+    };
+    if text.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+        "0".to_string()
+    } else {
+        text
+    }
+}
+
+/// The corner of the panel whose quarter holds the fewest samples, so the
+/// legend covers as little of the curves as possible.
+fn legend_corner(time: &[f64], panel: &Panel) -> SeriesLabelPosition {
+    let range = value_range(panel);
+    let (t0, t1) = (
+        time.first().copied().unwrap_or(0.0),
+        time.last().copied().unwrap_or(1.0),
+    );
+    let corners = [
+        (SeriesLabelPosition::UpperRight, true, true),
+        (SeriesLabelPosition::LowerRight, true, false),
+        (SeriesLabelPosition::UpperLeft, false, true),
+        (SeriesLabelPosition::LowerLeft, false, false),
+    ];
+    let mut best = (usize::MAX, SeriesLabelPosition::UpperRight);
+    for (position, right, upper) in corners {
+        let count = panel
+            .series
+            .iter()
+            .flat_map(|s| time.iter().zip(&s.values))
+            .filter(|(t, v)| {
+                let x = (**t - t0) / (t1 - t0).max(f64::MIN_POSITIVE);
+                let y = (**v - range.start) / (range.end - range.start).max(f64::MIN_POSITIVE);
+                (if right { x > 0.6 } else { x < 0.4 }) && (if upper { y > 0.6 } else { y < 0.4 })
+            })
+            .count();
+        if count < best.0 {
+            best = (count, position);
+        }
+    }
+    best.1
 }
 
 /// The vertical range of a panel with a 5 % margin; a constant signal gets a
@@ -442,6 +508,15 @@ mod tests {
             .count();
         assert!(dashed > 10, "{dashed} line elements");
         let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn tick_labels_have_the_digits_their_spacing_needs_and_no_negative_zero() {
+        assert_eq!(tick_label(0.56970, 1e-4), "0.5697");
+        assert_eq!(tick_label(0.56975, 1e-5), "0.56975");
+        assert_eq!(tick_label(-0.00001, 0.1), "0");
+        assert_eq!(tick_label(2.0, 0.5), "2");
+        assert_eq!(tick_label(150.0, 50.0), "150");
     }
 
     #[test]

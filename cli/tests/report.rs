@@ -311,3 +311,30 @@ fn symbolic_lengths_use_the_studys_names() {
         "{p_e}"
     );
 }
+
+/// A 12-joint arm (the most the model takes): its closed forms are too
+/// large to print, so the report summarises them instead of expanding them
+/// (which took minutes and gigabytes), and still writes every section.
+#[test]
+fn a_twelve_joint_report_summarises_what_is_too_large_to_print() {
+    let dir = scratch("report-twelve");
+    let mut toml = String::from("name = \"chain12\"\nconvention = \"standard\"\ngravity = [0.0, 0.0, -9.81]\n");
+    for i in 0..12 {
+        let alpha = if i % 2 == 0 { "pi/2" } else { "-pi/2" };
+        let d = if i % 2 == 0 { 0.1 } else { 0.0 };
+        let a = if i % 3 == 2 { 0.05 } else { 0.2 };
+        toml.push_str(&format!(
+            "\n[[joint]]\nname = \"j{}\"\ntype = \"revolute\"\ntheta = 0.0\nd = {d}\na = {a}\nalpha = \"{alpha}\"\nmass = 1.0\ncom = [-0.05, 0.0, 0.0]\nbox = [0.1, 0.05, 0.05]\n",
+            i + 1
+        ));
+    }
+    std::fs::write(dir.join("chain12.toml"), toml).expect("write");
+    symdyn_in(&dir, &["report", "--robot", "chain12.toml", "--out", "r12"]).ok();
+    let md = std::fs::read_to_string(dir.join("r12/report.md")).expect("report.md");
+    assert!(md.contains("12 joints") && md.contains("## A Operation counts"));
+    assert!(md.contains("too large to read"), "no summary note");
+    assert!(md.contains("in the generated code, counted in appendix A"));
+    // No displayed formula is unreadably long.
+    let longest = md.lines().map(str::len).max().unwrap_or(0);
+    assert!(longest < 40_000, "a line of {longest} characters");
+}

@@ -291,6 +291,12 @@ pub(crate) fn critically_damped_error(e0: &V3, omega: f64, t: f64) -> V3 {
     e0 * ((1.0 + omega * t) * (-omega * t).exp())
 }
 
+/// The analytic error e(t) = e0 (1 + ωt) e^{−ωt} of the exact
+/// inverse-dynamics scenario (ω of its 2 s settling time), for plots.
+pub fn exact_inverse_dynamics_error(e0: &V3, t: f64) -> V3 {
+    critically_damped_error(e0, natural_frequency(ID_SETTLING), t)
+}
+
 fn check_id_exact(log: &Log) -> CheckResult {
     let mut r = CheckResult::default();
     let Ok(m) = rpr() else { return r };
