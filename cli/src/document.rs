@@ -152,7 +152,7 @@ impl Document {
         self.blocks
             .iter()
             .filter_map(|b| match b {
-                Block::Heading { level, text } if (2..=3).contains(level) => {
+                Block::Heading { level, text } if (2..=3).contains(level) && text != "Contents" => {
                     Some((*level, text.clone()))
                 }
                 _ => None,

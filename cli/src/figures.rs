@@ -8,7 +8,7 @@
 //! that stayed zero) get no figure.
 
 use symdyn_control::log::{Log, Series as LogSeries};
-use symdyn_control::scenarios::{ONE_LINK_PARAMETERS, exact_inverse_dynamics_error};
+use symdyn_control::scenarios::{ONE_LINK_PARAMETERS, contact_setup, exact_inverse_dynamics_error};
 use symdyn_model::JointKind;
 
 use crate::plot::{Figure, Panel, Series, Stroke};
@@ -185,6 +185,7 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
         ));
     }
     let axes = ["x", "y", "z"];
+    let contact = contact_setup(title);
     if log.x_d.width() > 0 && log.x_e.width() >= 3 {
         let panels = (0..3)
             .map(|j| {
@@ -240,6 +241,12 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
                     Stroke::Solid,
                     3,
                 );
+                // Along the surface normal: the surface and where the
+                // end effector is predicted to rest.
+                if let (2, Some(c)) = (j, contact) {
+                    series.push(constant("surface z_r", c.surface_z, log.len(), 2));
+                    series.push(constant("predicted rest z_e", c.predicted_z, log.len(), 6));
+                }
                 panel(format!("{} end effector", axes[j]), "m", series)
             })
             .collect();
@@ -326,6 +333,30 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
             "contact force",
             log,
             panels,
+        ));
+        if let Some(zoom) = force_transient(title, log) {
+            out.push(zoom);
+        }
+    }
+    // The study's figures 49 and 51: K z_e against K z_r + f_d, equal at a
+    // zero steady-state force error.
+    if let (Some(c), Some(f_d), true) = (contact, contact.and_then(|c| c.desired_force), log.x_e.width() >= 3) {
+        let series = vec![
+            Series {
+                label: "K z_e".into(),
+                values: log.x_e.component(2).map(|z| c.stiffness * z).collect(),
+                stroke: Stroke::Solid,
+                colour: 0,
+            },
+            constant("K z_r + f_d", c.stiffness * c.surface_z + f_d, log.len(), 5),
+        ];
+        out.push(named(
+            "force_balance",
+            "K z_e against K z_r + f_d (the study's figures 49 and 51): they meet when the contact force equals f_d",
+            title,
+            "force balance",
+            log,
+            vec![panel("force balance".into(), "N", series)],
         ));
     }
     if log.estimates.width() > 0 {
@@ -418,6 +449,55 @@ fn push(
             stroke,
             colour,
         });
+    }
+}
+
+/// The normal contact force over the first second after contact begins,
+/// where the transient is (the whole-run plot shows it a few pixels wide).
+fn force_transient(title: &str, log: &Log) -> Option<NamedFigure> {
+    let start = (0..log.len()).find(|&i| log.h_e.row(i)[2] != 0.0)?;
+    let t0 = log.t[start];
+    let end = (start..log.len())
+        .find(|&i| log.t[i] > t0 + 1.0)
+        .unwrap_or(log.len());
+    let begin = start.saturating_sub(1);
+    if end - begin < 3 {
+        return None;
+    }
+    let window = |s: &LogSeries| -> Vec<f64> { s.component(2).skip(begin).take(end - begin).collect() };
+    let mut series = vec![Series {
+        label: "fz contact".into(),
+        values: window(&log.h_e),
+        stroke: Stroke::Solid,
+        colour: 6,
+    }];
+    if log.f_d.width() > 2 {
+        series.push(Series {
+            label: "fz desired".into(),
+            values: window(&log.f_d),
+            stroke: Stroke::Dashed,
+            colour: 1,
+        });
+    }
+    Some(NamedFigure {
+        has_reference: series.len() > 1,
+        key: "force_transient",
+        shows: "the normal contact force over the first second of contact (zoomed)",
+        figure: Figure {
+            title: format!("{title}: contact force, first second of contact"),
+            time: log.t[begin..end].to_vec(),
+            panels: vec![panel("force z".into(), "N", series)],
+        },
+    })
+}
+
+/// A constant line of `len` samples (a surface, a prediction).
+fn constant(label: &str, value: f64, len: usize, colour: usize) -> Series {
+    Series {
+        label: label.to_string(),
+        values: vec![value; len],
+        stroke: Stroke::Dashed,
+        colour,
     }
 }
 

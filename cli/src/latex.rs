@@ -22,7 +22,11 @@ pub fn expr(e: Expr) -> String {
             MAX_ENTRY_CHARS / 4
         );
     }
-    let text = round_decimals(&symdyn_expr::latex(e));
+    // `\sin{\left(q_{1} \right)}` reads as `\sin(q_{1})`: function
+    // arguments need no stretchy parentheses.
+    let text = round_decimals(&symdyn_expr::latex(e))
+        .replace("{\\left(", "(")
+        .replace(" \\right)}", ")");
     if text.len() <= MAX_ENTRY_CHARS {
         text
     } else {

@@ -253,7 +253,7 @@ fn kinematics_section(doc: &mut Document, spec: &Spec, forms: &ClosedForms, stud
             forms.largest_entry_nodes
         ));
     }
-    doc.paragraph("Frame to frame ($T_i^{i-1}$, the DH row of joint $i$), sines and cosines written in full and the products simplified ($\\sin^2 + \\cos^2 = 1$):");
+    doc.paragraph("Frame to frame ($T_i^{i-1}$, the DH row of joint $i$), sines and cosines written in full and the products simplified ($\\sin^2 q + \\cos^2 q = 1$):");
     doc.math(format!("T_0^B = {}", latex::matrix(&forms.base)));
     for (i, t) in forms.link_transforms.iter().enumerate() {
         doc.math(format!("T_{{{}}}^{{{}}} = {}", i + 1, i, latex::matrix(t)));

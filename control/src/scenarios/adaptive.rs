@@ -74,7 +74,9 @@ fn check(log: &Log, period: f64, reference: &impl Trajectory<1>) -> CheckResult 
     // held torque: V may rise by no more than the sum of these over the run.
     let v0 = lyapunov(log, 0);
     let t_s = log.t[1] - log.t[0];
-    let (mut rise, mut allowance) = (0.0, 0.0);
+    let end = log.t[log.len() - 1];
+    let last_period = log.index_at(end - period);
+    let (mut rise, mut allowance, mut allowance_last) = (0.0, 0.0, 0.0);
     let mut v_prev = v0;
     for i in 1..log.len() {
         let v = lyapunov(log, i);
@@ -95,6 +97,9 @@ fn check(log: &Log, period: f64, reference: &impl Trajectory<1>) -> CheckResult 
         let update = 0.5 * t_s * t_s * w.dot(&Vector3::from(ADAPTATION).component_mul(&w));
         let hold = t_s * sigma.abs() * (log.tau.row(k + 1)[0] - log.tau.row(k)[0]).abs();
         allowance += update + hold;
+        if k >= last_period {
+            allowance_last += update + hold;
+        }
     }
     r.at_most(
         "total increase of V over the run [J] vs the sampling allowance",
@@ -105,10 +110,11 @@ fn check(log: &Log, period: f64, reference: &impl Trajectory<1>) -> CheckResult 
     // Bounded estimates follow from V(t) ≤ V(0) (checked above): the
     // estimate error's own bound sqrt(2 V(0)/λ_min(K_π)) holds at t = 0 by
     // construction, so it would measure nothing and is not a check.
-    // Vanishing error: ∫ Λ K_D Λ q̃² dt over [t1, t2] is at most V(t1) − V(t2),
-    // so the mean square over the last period P is at most
-    // V(T − P) / (Λ² K_D P); and it must have fallen by more than an order of
-    // magnitude since the first period.
+    // Vanishing error: ∫ Λ K_D Λ q̃² dt over [t1, t2] is at most V(t1) − V(t2)
+    // plus what sampling may add over [t1, t2] (the allowance above), so the
+    // mean square over the last period P is at most
+    // (V(T − P) + allowance) / (Λ² K_D P); and it must have fallen by more
+    // than an order of magnitude since the first period.
     let mean_square = |t0: f64, t1: f64| {
         let (a, b) = (log.index_at(t0), log.index_at(t1));
         (a..b)
@@ -116,14 +122,13 @@ fn check(log: &Log, period: f64, reference: &impl Trajectory<1>) -> CheckResult 
             .sum::<f64>()
             / (b - a).max(1) as f64
     };
-    let end = log.t[log.len() - 1];
     let first = mean_square(0.0, period);
     let last = mean_square(end - period, end);
     let v_before = lyapunov(log, log.index_at(end - period));
     r.at_most(
-        "mean-square error, last period [rad^2] vs V(T - P) / (Lambda^2 K_D P)",
+        "mean-square error, last period [rad^2] vs (V(T - P) + sampling allowance) / (Lambda^2 K_D P)",
         last,
-        v_before / (LAMBDA * LAMBDA * KD * period),
+        (v_before + allowance_last) / (LAMBDA * LAMBDA * KD * period),
     );
     r.at_most("mean-square error, last / first period", last / first, 0.1);
     r
@@ -143,13 +148,13 @@ fn square_wave() -> SquareWave<1> {
     SquareWave::periodic(Vector1::zeros(), Vector1::new(2.0), 2.0)
 }
 
-/// Two frequencies (ours): π/4 rad at π/2 rad/s and 0.3 rad at 3π rad/s.
+/// Two frequencies (ours): π/4 rad at π/2 rad/s and 0.2 rad at 2π rad/s.
 fn exciting() -> SumOfSinusoids<1, 2> {
     SumOfSinusoids {
         mean: Vector1::zeros(),
         terms: [
             (Vector1::new(PI / 4.0), PI / 2.0),
-            (Vector1::new(0.3), 3.0 * PI),
+            (Vector1::new(0.2), 2.0 * PI),
         ],
     }
 }
@@ -179,7 +184,7 @@ pub(super) const EXCITING: Scenario = Scenario {
     name: "adaptive-two-frequencies",
     figure: "Figures 28-29",
     claim: "With a persistently exciting reference (two frequencies) the estimates of (I, F, G) converge to the true values, which the single sinusoid cannot give: with q_d = A sin(omega t) the regressor columns q_dd_r and sin q are nearly proportional (q_dd = -omega^2 q, sin q close to q), so only the combination G - omega^2 I is excited and I and G are not told apart.",
-    parameters: "as adaptive-sinusoid with q_d = (pi/4) sin(pi t / 2) + 0.3 sin(3 pi t); 20 s.",
+    parameters: "as adaptive-sinusoid with q_d = (pi/4) sin(pi t / 2) + 0.2 sin(2 pi t); 20 s.",
     run: |sampling| run(sampling, exciting()),
     check: check_exciting,
 };

@@ -501,3 +501,74 @@ pub(super) const PARALLEL_P: Scenario = Scenario {
     run: |sampling| run_parallel(sampling, false),
     check: |log| check_parallel(log, false),
 };
+
+/// The contact set-up of an interaction scenario, for plots: the surface
+/// (stiffness K, rest height z_r of its plane) and the end effector's
+/// predicted rest height, each computed from the set-up as its check does.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactSetup {
+    /// Surface stiffness K [N/m].
+    pub stiffness: f64,
+    /// Height z_r of the surface at rest [m].
+    pub surface_z: f64,
+    /// Predicted rest height z_e of the end effector [m].
+    pub predicted_z: f64,
+    /// Desired contact force along z, for force control [N].
+    pub desired_force: Option<f64>,
+}
+
+/// The [`ContactSetup`] of the scenario `name`, `None` for a scenario
+/// without contact.
+pub fn contact_setup(name: &str) -> Option<ContactSetup> {
+    let compliance = |k: f64| -> Option<ContactSetup> {
+        let (x_d, s) = (compliance_target().ok()?, surface(-0.05, k).ok()?);
+        Some(ContactSetup {
+            stiffness: k,
+            surface_z: s.point.z,
+            predicted_z: (COMPLIANCE_KP * x_d.z + k * s.point.z) / (COMPLIANCE_KP + k),
+            desired_force: None,
+        })
+    };
+    let force = |f_e: f64| -> Option<ContactSetup> {
+        let s = surface(0.0, FORCE_K).ok()?;
+        Some(ContactSetup {
+            stiffness: FORCE_K,
+            surface_z: s.point.z,
+            predicted_z: s.point.z + f_e / FORCE_K,
+            desired_force: Some(FORCE),
+        })
+    };
+    let proportional = FORCE_K * KF * FORCE / (1.0 + FORCE_K * KF);
+    match name {
+        "compliance-stiff-environment" => compliance(500.0),
+        "compliance-equal-stiffness" => compliance(50.0),
+        "compliance-soft-environment" => compliance(1.0),
+        "admittance" => {
+            let (reference, s) = (admittance_reference().ok()?, surface(-0.05, ADMITTANCE_K).ok()?);
+            let z_d = reference.sample(ADMITTANCE_DURATION).position.z;
+            Some(ContactSetup {
+                stiffness: ADMITTANCE_K,
+                surface_z: s.point.z,
+                predicted_z: (ADMITTANCE_KPT * z_d + ADMITTANCE_K * s.point.z)
+                    / (ADMITTANCE_KPT + ADMITTANCE_K),
+                desired_force: None,
+            })
+        }
+        "force-control-pi" | "parallel-force-position-pi" => force(FORCE),
+        "force-control-p" => force(proportional),
+        "parallel-force-position-p" => {
+            let (s, reference) = (surface(0.0, FORCE_K).ok()?, parallel_reference().ok()?);
+            let x_d = reference.sample(FORCE_DURATION).position;
+            let f = ParallelForcePosition::<symdyn_model::NumericModel<3>, PointToPoint<3>>::proportional_equilibrium_force(
+                &x_d,
+                &s.point,
+                &Vector3::z(),
+                FORCE,
+                KF,
+                FORCE_K,
+            );
+            force(f)
+        }
+        _ => None,
+    }
+}

@@ -29,6 +29,7 @@ use crate::log::Log;
 use crate::simulator::{RobotState, SimError, Simulator};
 
 pub use adaptive::ONE_LINK_PARAMETERS;
+pub use interaction::{ContactSetup, contact_setup};
 pub use joint::{exact_inverse_dynamics_error, inverse_dynamics_with_settling_time};
 
 /// How a measured number must relate to its prediction.
