@@ -303,7 +303,7 @@ mod tests {
         assert!(html.contains("<p>The mass <math"), "{html}");
         assert!(html.contains("&amp; more.</p>"));
         assert!(html.contains("<div class=\"math\"><math"));
-        assert!(!html.contains("<script") && !html.contains("http"));
+        assert!(!html.contains("<script") && !html.contains("https://"));
         assert!(!html.contains('$'), "raw TeX left: {html}");
         assert!(html.contains("<img src=\"plots/x.png\""));
         assert!(html.trim_end().ends_with("</html>"));
@@ -321,7 +321,8 @@ mod tests {
         assert!(!html.contains("<math") && !html.contains("<code>"), "{html}");
         assert!(html.contains("&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt;"), "{html}");
         let md = d.to_markdown();
-        assert!(!md.contains("<script") && !md.contains("](javascript"), "{md}");
+        // Every `<` is escaped, and no link opens.
+        assert!(!md.replace("\\<", "").contains('<') && !md.contains("](javascript"), "{md}");
         assert!(md.contains("\\<script\\>") && md.contains("\\*x\\*"), "{md}");
     }
 

@@ -385,8 +385,8 @@ fn scenarios_section(doc: &mut Document, spec: &Spec, out: &Path) -> Result<Vec<
                 entry.figure()
             ),
         );
-        doc.paragraph(format!("Claim: {}", entry.claim()));
-        doc.paragraph(format!("Set-up: {}", entry.parameters()));
+        doc.paragraph(format!("**Claim.** {}", entry.claim_latex()));
+        doc.paragraph(format!("**Set-up.** {}", entry.parameters_latex()));
         let section = result?;
         if !section.passed {
             failures.push(entry.name().to_string());

@@ -249,7 +249,7 @@ fn names_from_a_robot_file_cannot_inject_markup() {
     symdyn_in(&dir, &["report", "--robot", "hostile.toml", "--no-scenarios", "--out", "h"]).ok();
     let md = std::fs::read_to_string(dir.join("h/report.md")).expect("report.md");
     assert!(md.contains("\\<script\\>alert\\(1\\)\\<\\/script\\>"), "not escaped in Markdown");
-    assert!(!md.contains("<script") && !md.contains("](javascript"));
+    assert!(!md.replace("\\<", "").contains("<script") && !md.contains("](javascript"));
     let html = std::fs::read_to_string(dir.join("h/report.html")).expect("report.html");
     assert!(html.contains("&lt;script&gt;alert(1)&lt;/script&gt; *x* [a](javascript:b) $x$ `y`"));
     assert!(!html.contains("<script") && !html.contains("href=\"javascript"));

@@ -183,8 +183,8 @@ fn check_exciting(log: &Log) -> CheckResult {
 pub(super) const EXCITING: Scenario = Scenario {
     name: "adaptive-two-frequencies",
     figure: "Figures 28-29",
-    claim: "With a persistently exciting reference (two frequencies) the estimates of (I, F, G) converge to the true values, which the single sinusoid cannot give: with q_d = A sin(omega t) the regressor columns q_dd_r and sin q are nearly proportional (q_dd = -omega^2 q, sin q close to q), so only the combination G - omega^2 I is excited and I and G are not told apart.",
-    parameters: "as adaptive-sinusoid with q_d = (pi/4) sin(pi t / 2) + 0.2 sin(2 pi t); 20 s.",
+    claim: "With a persistently exciting reference (two frequencies) the estimates of $(I, F, G)$ converge to the true values, which the single sinusoid cannot give: with $q_d = A \\sin \\omega t$ the regressor columns $\\ddot q_r$ and $\\sin q$ are nearly proportional ($\\ddot q_d = -\\omega^2 q_d$, $\\sin q \\approx q$), so only the combination $G - \\omega^2 I$ is excited and $I$ and $G$ are not told apart.",
+    parameters: "as adaptive-sinusoid with $q_d = \\frac{\\pi}{4} \\sin \\frac{\\pi t}{2} + 0.2 \\sin 2\\pi t$; 20 s.",
     run: |sampling| run(sampling, exciting()),
     check: check_exciting,
 };
@@ -192,8 +192,8 @@ pub(super) const EXCITING: Scenario = Scenario {
 pub(super) const SINUSOID: Scenario = Scenario {
     name: "adaptive-sinusoid",
     figure: "Figures 28-29",
-    claim: "Slotine-Li adaptive control of the 1-DoF link tracks q_d = A sin(omega t): the Lyapunov function, and with it the estimate error, grows by no more than sampling allows, and the mean-square tracking error falls by more than ten times. The estimates need not converge: one sinusoid excites only G - omega^2 I (see adaptive-two-frequencies).",
-    parameters: "link: 1 kg, 0.5 m bar (I = 0.08337 kg m^2, G = 2.4525 N m), F = 0.1 N m s; pi_hat(0) = (0.04, 0, 1.2); Lambda = 10, K_D = 1, K_pi^-1 = diag(1, 1, 20); A = pi/4, omega = pi rad/s; the link starts on the reference; 20 s.",
+    claim: "Slotine–Li adaptive control of the 1-DoF link tracks $q_d = A \\sin \\omega t$: the Lyapunov function $V$, and with it the estimate error, grows by no more than sampling allows, and the mean-square tracking error falls by more than ten times. The estimates need not converge: one sinusoid excites only $G - \\omega^2 I$ (see adaptive-two-frequencies).",
+    parameters: "link: 1 kg, 0.5 m bar ($I = 0.08337$ kg m², $G = 2.4525$ N m), $F = 0.1$ N m s; $\\hat\\pi(0) = (0.04, 0, 1.2)$; $\\Lambda = 10$, $K_D = 1$, $K_\\pi^{-1} = \\mathrm{diag}(1, 1, 20)$; $A = \\pi/4$, $\\omega = \\pi$ rad/s; the link starts on the reference; 20 s.",
     run: |sampling| run(sampling, sinusoid()),
     check: |log| check(log, 2.0, &sinusoid()),
 };
@@ -201,8 +201,8 @@ pub(super) const SINUSOID: Scenario = Scenario {
 pub(super) const SQUARE_WAVE: Scenario = Scenario {
     name: "adaptive-square-wave",
     figure: "Figures 30-31",
-    claim: "With a periodic square-wave q_dd_d the adaptive controller still tracks: V grows by no more than sampling allows, the estimates stay bounded and the mean-square error falls by more than ten times.",
-    parameters: "as adaptive-sinusoid with q_dd_d = +-2 rad/s^2, period 2 s, q_d_dot(0) = -1 rad/s so q_d is periodic.",
+    claim: "With a periodic square-wave $\\ddot q_d$ the adaptive controller still tracks: $V$ grows by no more than sampling allows, the estimates stay bounded and the mean-square error falls by more than ten times.",
+    parameters: "as adaptive-sinusoid with $\\ddot q_d = \\pm 2$ rad/s², period 2 s, $\\dot q_d(0) = -1$ rad/s so $q_d$ is periodic.",
     run: |sampling| run(sampling, square_wave()),
     check: |log| check(log, 2.0, &square_wave()),
 };

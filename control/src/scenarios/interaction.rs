@@ -144,8 +144,8 @@ fn check_compliance(log: &Log, k: f64) -> CheckResult {
 pub(super) const COMPLIANCE_STIFF: Scenario = Scenario {
     name: "compliance-stiff-environment",
     figure: "Figure 42",
-    claim: "Compliance control with K = 500 >> K_P = 50: the surface stops the end effector, which rests at K_P (x_d - x_e) = K (x_e - x_r), 4.5 mm into it.",
-    parameters: "q0 = (0, 0.1, -pi/4); x_d 0.10 m below the start, surface (normal +z) 0.05 m below; K_P = 50 N/m, K_D = 30 N s/m, K = 500 N/m; 6 s.",
+    claim: "Compliance control with $K = 500 \\gg K_P = 50$: the surface stops the end effector, which rests at $K_P (x_d - x_e) = K (x_e - x_r)$, 4.5 mm into it.",
+    parameters: "$q_0 = (0, 0.1, -\\pi/4)$; $x_d$ 0.10 m below the start, surface (normal $+z$) 0.05 m below; $K_P = 50$ N/m, $K_D = 30$ N s/m, $K = 500$ N/m; 6 s.",
     run: |sampling| run_compliance(sampling, 500.0),
     check: |log| check_compliance(log, 500.0),
 };
@@ -153,8 +153,8 @@ pub(super) const COMPLIANCE_STIFF: Scenario = Scenario {
 pub(super) const COMPLIANCE_EQUAL: Scenario = Scenario {
     name: "compliance-equal-stiffness",
     figure: "Figure 43",
-    claim: "With K = K_P = 50 the end effector rests halfway between x_d and the surface's rest position.",
-    parameters: "as compliance-stiff-environment with K = 50 N/m.",
+    claim: "With $K = K_P = 50$ the end effector rests halfway between $x_d$ and the surface's rest position.",
+    parameters: "as compliance-stiff-environment with $K = 50$ N/m.",
     run: |sampling| run_compliance(sampling, 50.0),
     check: |log| check_compliance(log, 50.0),
 };
@@ -162,8 +162,8 @@ pub(super) const COMPLIANCE_EQUAL: Scenario = Scenario {
 pub(super) const COMPLIANCE_SOFT: Scenario = Scenario {
     name: "compliance-soft-environment",
     figure: "Figure 44",
-    claim: "With K = 1 << K_P = 50 the end effector almost reaches x_d (1 mm short).",
-    parameters: "as compliance-stiff-environment with K = 1 N/m.",
+    claim: "With $K = 1 \\ll K_P = 50$ the end effector almost reaches $x_d$ (1 mm short).",
+    parameters: "as compliance-stiff-environment with $K = 1$ N/m.",
     run: |sampling| run_compliance(sampling, 1.0),
     check: |log| check_compliance(log, 1.0),
 };
@@ -302,8 +302,8 @@ fn check_admittance(log: &Log) -> CheckResult {
 pub(super) const ADMITTANCE: Scenario = Scenario {
     name: "admittance",
     figure: "Figure 47",
-    claim: "Admittance control follows x_d until contact, then the compliant reference x_t, and settles where K_Pt (x_d - x_e) = K (x_e - x_r).",
-    parameters: "q0 = (0, 0.1, -pi/4); x_d: cubic 0.10 m down in 2 s; surface 0.05 m below the start; K_Pt = 50 N/m, K = 10 N/m, M_t = 1 kg, K_Dt = 15.5 N s/m; inner loop K_P = 400, K_D = 40; 8 s.",
+    claim: "Admittance control follows $x_d$ until contact, then the compliant reference $x_t$, and settles where $K_{Pt} (x_d - x_e) = K (x_e - x_r)$.",
+    parameters: "$q_0 = (0, 0.1, -\\pi/4)$; $x_d$: cubic 0.10 m down in 2 s; surface 0.05 m below the start; $K_{Pt} = 50$ N/m, $K = 10$ N/m, $M_t = 1$ kg, $K_{Dt} = 15.5$ N s/m; inner loop $K_P = 400$, $K_D = 40$; 8 s.",
     run: run_admittance,
     check: check_admittance,
 };
@@ -421,8 +421,8 @@ fn check_force(log: &Log, integral: bool) -> CheckResult {
 pub(super) const FORCE_PI: Scenario = Scenario {
     name: "force-control-pi",
     figure: "Figures 48-49",
-    claim: "Force control with inner position loop and C_F = K_F + K_I/s reaches f_d with zero steady-state error, at K x_e = K x_r + f_d.",
-    parameters: "q0 = (0, 0.1, -pi/4), surface (normal +z, K = 5 N/m) touching the end effector; f_d = 0.25 N down; K_F = 5 m/N, K_I = 5 m/(N s); M_d = 1, K_P = 50, K_D = 72.1; x_F measured from the surface point; 10 s.",
+    claim: "Force control with inner position loop and $C_F = K_F + K_I/s$ reaches $f_d$ with zero steady-state error, at $K x_e = K x_r + f_d$.",
+    parameters: "$q_0 = (0, 0.1, -\\pi/4)$, surface (normal $+z$, $K = 5$ N/m) touching the end effector; $f_d = 0.25$ N down; $K_F = 5$ m/N, $K_I = 5$ m/(N s); $M_d = 1$, $K_P = 50$, $K_D = 72.1$; $x_F$ measured from the surface point; 10 s.",
     run: |sampling| run_force(sampling, true),
     check: |log| check_force(log, true),
 };
@@ -430,8 +430,8 @@ pub(super) const FORCE_PI: Scenario = Scenario {
 pub(super) const FORCE_P: Scenario = Scenario {
     name: "force-control-p",
     figure: "Figures 50-51",
-    claim: "With C_F = K_F only the contact force settles at K K_F f_d / (1 + K K_F), short of f_d.",
-    parameters: "as force-control-pi with K_I = 0.",
+    claim: "With $C_F = K_F$ only the contact force settles at $K K_F f_d / (1 + K K_F)$, short of $f_d$.",
+    parameters: "as force-control-pi with $K_I = 0$.",
     run: |sampling| run_force(sampling, false),
     check: |log| check_force(log, false),
 };
@@ -487,8 +487,8 @@ fn check_parallel(log: &Log, integral: bool) -> CheckResult {
 pub(super) const PARALLEL_PI: Scenario = Scenario {
     name: "parallel-force-position-pi",
     figure: "Figures 52-53",
-    claim: "Parallel force/position control with PI force action: x and y follow the position reference, z is ruled by the force, which reaches f_d with zero steady-state error.",
-    parameters: "as force-control-pi; x_d: cubic 5 cm along x and y in 3 s, 2 cm below the surface.",
+    claim: "Parallel force/position control with PI force action: $x$ and $y$ follow the position reference, $z$ is ruled by the force, which reaches $f_d$ with zero steady-state error.",
+    parameters: "as force-control-pi; $x_d$: cubic 5 cm along $x$ and $y$ in 3 s, 2 cm below the surface.",
     run: |sampling| run_parallel(sampling, true),
     check: |log| check_parallel(log, true),
 };
@@ -496,8 +496,8 @@ pub(super) const PARALLEL_PI: Scenario = Scenario {
 pub(super) const PARALLEL_P: Scenario = Scenario {
     name: "parallel-force-position-p",
     figure: "Figure 54",
-    claim: "With P force action the parallel controller settles at f_e = K (n.(x_d - x_r) + K_F f_d) / (1 + K_F K), a non-zero force error.",
-    parameters: "as parallel-force-position-pi with K_I = 0.",
+    claim: "With P force action the parallel controller settles at $f_e = K (n^T (x_d - x_r) + K_F f_d) / (1 + K_F K)$, a non-zero force error.",
+    parameters: "as parallel-force-position-pi with $K_I = 0$.",
     run: |sampling| run_parallel(sampling, false),
     check: |log| check_parallel(log, false),
 };

@@ -102,8 +102,8 @@ fn check_pd_converges(log: &Log, gravity: GravityCompensation) -> CheckResult {
 pub(super) const PD_GRAVITY: Scenario = Scenario {
     name: "joint-pd-gravity",
     figure: "Figure 17",
-    claim: "Joint PD with gravity compensation g(q) drives q from 0 to q_d = (pi/6, 0.1, pi/3) with no steady-state error.",
-    parameters: "q0 = 0, q_d = (pi/6, 0.1, pi/3); K_P = diag(50, 200, 20), K_D = diag(15, 60, 2); 5 s at 1 kHz, RK4.",
+    claim: "Joint PD with gravity compensation $g(q)$ drives $q$ from 0 to $q_d = (\\pi/6, 0.1, \\pi/3)$ with no steady-state error.",
+    parameters: "$q_0 = 0$, $q_d = (\\pi/6, 0.1, \\pi/3)$; $K_P = \\mathrm{diag}(50, 200, 20)$, $K_D = \\mathrm{diag}(15, 60, 2)$; 5 s at 1 kHz, RK4.",
     run: |sampling| run_pd(sampling, GravityCompensation::Measured),
     check: |log| check_pd_converges(log, GravityCompensation::Measured),
 };
@@ -111,8 +111,8 @@ pub(super) const PD_GRAVITY: Scenario = Scenario {
 pub(super) const PD_DESIRED_GRAVITY: Scenario = Scenario {
     name: "joint-pd-constant-gravity",
     figure: "Figure 19",
-    claim: "Joint PD with the constant compensation g(q_d) also reaches q_d exactly, since q_d is still an equilibrium.",
-    parameters: "as joint-pd-gravity, with g(q_d) in place of g(q).",
+    claim: "Joint PD with the constant compensation $g(q_d)$ also reaches $q_d$ exactly, since $q_d$ is still an equilibrium.",
+    parameters: "as joint-pd-gravity, with $g(q_d)$ in place of $g(q)$.",
     run: |sampling| run_pd(sampling, GravityCompensation::Desired),
     check: |log| check_pd_converges(log, GravityCompensation::Desired),
 };
@@ -160,7 +160,7 @@ fn check_pd_no_gravity(log: &Log) -> CheckResult {
 pub(super) const PD_NO_GRAVITY: Scenario = Scenario {
     name: "joint-pd-no-gravity",
     figure: "Figure 18",
-    claim: "Without gravity compensation joints 2 and 3 settle with the static deflection K_P^-1 g(q*) at the fixed point K_P (q_d - q*) = g(q*); joint 1 has none.",
+    claim: "Without gravity compensation joints 2 and 3 settle with the static deflection $K_P^{-1} g(q^*)$ at the fixed point $K_P (q_d - q^*) = g(q^*)$; joint 1 has none.",
     parameters: "as joint-pd-gravity, with no gravity term.",
     run: |sampling| run_pd(sampling, GravityCompensation::Off),
     check: check_pd_no_gravity,
@@ -220,8 +220,8 @@ fn check_pd_sinusoid(log: &Log) -> CheckResult {
 pub(super) const PD_SINUSOID: Scenario = Scenario {
     name: "joint-pd-sinusoid",
     figure: "Figure 20",
-    claim: "With q_d(t) = q_bar + Delta sin(omega t) the PD + g(q) tracking error stays bounded by |B q_dd + C q_d| / lambda_min(K_P - omega^2 B) and settles into a periodic oscillation.",
-    parameters: "q_bar = (pi/6, 0.1, pi/3), Delta = (0.2, 0.05, 0.3), omega = 2 rad/s; gains as joint-pd-gravity; q0 = 0; 4 pi s.",
+    claim: "With $q_d(t) = \\bar q + \\Delta \\sin \\omega t$ the PD + $g(q)$ tracking error stays bounded by $\\|B \\ddot q_d + C \\dot q_d\\| / \\lambda_{\\min}(K_P - \\omega^2 B)$ and settles into a periodic oscillation.",
+    parameters: "$\\bar q = (\\pi/6, 0.1, \\pi/3)$, $\\Delta = (0.2, 0.05, 0.3)$, $\\omega = 2$ rad/s; gains as joint-pd-gravity; $q_0 = 0$; $4\\pi$ s.",
     run: |sampling| {
         let plant = rpr()?;
         let model = Rpr;
@@ -328,8 +328,8 @@ fn check_id_exact(log: &Log) -> CheckResult {
 pub(super) const ID_EXACT: Scenario = Scenario {
     name: "joint-inverse-dynamics-exact",
     figure: "Figure 23",
-    claim: "With the exact model the joint error follows the analytic solution of e_dd + K_D e_d + K_P e = 0, within the zero-order-hold bound max|B^-1 (tau_k+1 - tau_k)| / omega^2.",
-    parameters: "q0 = 0, q_d = (pi/6, 0.1, -pi/3); K_P = omega^2, K_D = 2 omega with omega = 5.8335/t_s, t_s = 2 s (2 % settling, critically damped); 4 s at 1 kHz.",
+    claim: "With the exact model the joint error follows the analytic solution of $\\ddot e + K_D \\dot e + K_P e = 0$, within the zero-order-hold bound $\\max |B^{-1} (\\tau_{k+1} - \\tau_k)| / \\omega^2$.",
+    parameters: "$q_0 = 0$, $q_d = (\\pi/6, 0.1, -\\pi/3)$; $K_P = \\omega^2$, $K_D = 2\\omega$ with $\\omega = 5.8335/t_s$, $t_s = 2$ s (2 % settling, critically damped); 4 s at 1 kHz.",
     run: |sampling| inverse_dynamics_with_settling_time(sampling, ID_SETTLING, 1.0, 4.0),
     check: check_id_exact,
 };
@@ -386,8 +386,8 @@ fn check_id_perturbed(log: &Log) -> CheckResult {
 pub(super) const ID_PERTURBED: Scenario = Scenario {
     name: "joint-inverse-dynamics-perturbed",
     figure: "Figure 24",
-    claim: "With B, C, g all 20 % low in the controller the arm settles at the fixed point B_hat(q) K_P (q_d - q) = g(q) - g_hat(q): since g(q) = B(q) (0, g0, 0) for this arm, the error is ((1 - f)/f) g0/K_P in the prismatic joint 2 and zero in joints 1 and 3.",
-    parameters: "as joint-inverse-dynamics-exact with B_hat = 0.8 B, C_hat = 0.8 C, g_hat = 0.8 g; 8 s.",
+    claim: "With $B$, $C$, $g$ all 20 % low in the controller the arm settles at the fixed point $\\hat B(q) K_P (q_d - q) = g(q) - \\hat g(q)$: since $g(q) = B(q) (0, g_0, 0)^T$ for this arm, the error is $\\frac{1 - f}{f} g_0/K_P$ in the prismatic joint 2 and zero in joints 1 and 3.",
+    parameters: "as joint-inverse-dynamics-exact with $\\hat B = 0.8 B$, $\\hat C = 0.8 C$, $\\hat g = 0.8 g$; 8 s.",
     run: |sampling| {
         inverse_dynamics_with_settling_time(sampling, ID_SETTLING, ID_MODEL_FACTOR, 8.0)
     },
@@ -484,8 +484,8 @@ fn check_id_wrong_link(log: &Log) -> CheckResult {
 pub(super) const ID_WRONG_LINK: Scenario = Scenario {
     name: "joint-inverse-dynamics-wrong-link",
     figure: "Figure 24",
-    claim: "With only link 3's mass wrong in the controller's model (50 % high) the error does not stay in joint 2: the arm rests at B_hat(q) K_P (q_d - q) = g(q) - g_hat(q), off in joints 2 and 3, as the study observed.",
-    parameters: "as joint-inverse-dynamics-exact with the controller's model (the numeric model) of the arm with m3 and I3 1.5 times the true ones; 8 s.",
+    claim: "With only link 3's mass wrong in the controller's model (50 % high) the error does not stay in joint 2: the arm rests at $\\hat B(q) K_P (q_d - q) = g(q) - \\hat g(q)$, off in joints 2 and 3, as the study observed.",
+    parameters: "as joint-inverse-dynamics-exact with the controller's model (the numeric model) of the arm with $m_3$ and $I_3$ 1.5 times the true ones; 8 s.",
     run: run_id_wrong_link,
     check: check_id_wrong_link,
 };
@@ -526,8 +526,8 @@ fn check_id_fast(log: &Log) -> CheckResult {
 pub(super) const ID_FAST: Scenario = Scenario {
     name: "joint-inverse-dynamics-fast",
     figure: "Figure 25",
-    claim: "Halving the settling time from 2 s to 1 s multiplies the measured peaks of the inertial torque tau - n by four in every joint (the gains, and so the torques, grow as 1/t_s^2).",
-    parameters: "as joint-inverse-dynamics-exact with t_s = 1 s; 3 s.",
+    claim: "Halving the settling time from 2 s to 1 s multiplies the measured peaks of the inertial torque $\\tau - n$ by four in every joint (the gains, and so the torques, grow as $1/t_s^2$).",
+    parameters: "as joint-inverse-dynamics-exact with $t_s = 1$ s; 3 s.",
     run: |sampling| inverse_dynamics_with_settling_time(sampling, ID_FAST_SETTLING, 1.0, 3.0),
     check: check_id_fast,
 };

@@ -20,6 +20,7 @@ mod adaptive;
 mod interaction;
 mod joint;
 mod operational;
+mod text;
 
 use nalgebra::{DMatrix, DVector, SMatrix, SVector};
 use std::fmt;
@@ -203,12 +204,21 @@ impl Scenario {
     pub fn figure(&self) -> &'static str {
         self.figure
     }
-    /// The physical claim, in one sentence.
-    pub fn claim(&self) -> &'static str {
+    /// The physical claim, in one sentence, as plain Unicode text.
+    pub fn claim(&self) -> String {
+        text::plain(self.claim)
+    }
+    /// The parameters used (the report's where it gives them, ours
+    /// otherwise), as plain Unicode text.
+    pub fn parameters(&self) -> String {
+        text::plain(self.parameters)
+    }
+    /// The claim as text with LaTeX math between `$` (for the report).
+    pub fn claim_latex(&self) -> &'static str {
         self.claim
     }
-    /// The parameters used (the report's where it gives them, ours otherwise).
-    pub fn parameters(&self) -> &'static str {
+    /// The parameters as text with LaTeX math between `$` (for the report).
+    pub fn parameters_latex(&self) -> &'static str {
         self.parameters
     }
     /// Runs the simulation at the study's sampling (1 kHz).

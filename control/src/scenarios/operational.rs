@@ -137,8 +137,8 @@ fn check_pd(log: &Log, gravity: bool) -> CheckResult {
 pub(super) const PD_GRAVITY: Scenario = Scenario {
     name: "op-space-pd-gravity",
     figure: "Figure 34",
-    claim: "Operational-space PD with gravity compensation brings the end effector from q = 0 to the pose of q = (pi/3, 0.4, -pi/2).",
-    parameters: "x = (p, ZYZ angles); K_P = diag(400 N/m x3, 4 N m/rad x3), K_D = diag(60 x3, 1 x3); 6 s at 1 kHz.",
+    claim: "Operational-space PD with gravity compensation brings the end effector from $q = 0$ to the pose of $q = (\\pi/3, 0.4, -\\pi/2)$.",
+    parameters: "$x = (p, \\phi_{ZYZ})$; $K_P = \\mathrm{diag}(400\\ \\mathrm{N/m} \\times 3, 4\\ \\mathrm{N\\,m/rad} \\times 3)$, $K_D = \\mathrm{diag}(60 \\times 3, 1 \\times 3)$; 6 s at 1 kHz.",
     run: |sampling| run_pd(sampling, true),
     check: |log| check_pd(log, true),
 };
@@ -146,8 +146,8 @@ pub(super) const PD_GRAVITY: Scenario = Scenario {
 pub(super) const PD_NO_GRAVITY: Scenario = Scenario {
     name: "op-space-pd-no-gravity",
     figure: "Figures 35-36",
-    claim: "Without gravity compensation the end effector settles at the fixed point J_A^T K_P (x_d - x) = g(q): z stays below its target, and x and y are off by the amounts that fixed point predicts.",
-    parameters: "as op-space-pd-gravity without g(q).",
+    claim: "Without gravity compensation the end effector settles at the fixed point $J_A^T K_P (x_d - x) = g(q)$: $z$ stays below its target, and $x$ and $y$ are off by the amounts that fixed point predicts.",
+    parameters: "as op-space-pd-gravity without $g(q)$.",
     run: |sampling| run_pd(sampling, false),
     check: |log| check_pd(log, false),
 };
@@ -228,8 +228,8 @@ fn check_id(log: &Log) -> CheckResult {
 pub(super) const INVERSE_DYNAMICS: Scenario = Scenario {
     name: "op-space-inverse-dynamics",
     figure: "Figures 39-40",
-    claim: "Operational-space inverse dynamics tracks the cubic joint trajectory from 0 to (-pi/3, 0.3, pi/2) mapped through fkine, in position and ZYZ orientation, within the zero-order-hold bound max|J_A B^-1 (tau_k+1 - tau_k)| / omega^2.",
-    parameters: "cubic in joint space over 4 s; K_P = 100, K_D = 20 on all six coordinates (omega_n = 10 rad/s, critically damped); least-squares J_A^+ (6x3); 5 s at 1 kHz.",
+    claim: "Operational-space inverse dynamics tracks the cubic joint trajectory from 0 to $(-\\pi/3, 0.3, \\pi/2)$ mapped through the direct kinematics, in position and ZYZ orientation, within the zero-order-hold bound $\\max |J_A B^{-1} (\\tau_{k+1} - \\tau_k)| / \\omega^2$.",
+    parameters: "cubic in joint space over 4 s; $K_P = 100$, $K_D = 20$ on all six coordinates ($\\omega_n = 10$ rad/s, critically damped); least-squares $J_A^{+}$ ($6 \\times 3$); 5 s at 1 kHz.",
     run: run_id,
     check: check_id,
 };
