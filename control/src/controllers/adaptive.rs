@@ -13,7 +13,7 @@
 use nalgebra::{SMatrix, SVector};
 use symdyn_model::{RegressorModel, RobotModel};
 
-use super::{ControlError, Controller, Desired, Measurement};
+use super::{ControlError, Controller, Desired, Measurement, check_reference};
 use crate::trajectory::{Reference, Trajectory};
 
 /// The regressor in Slotine–Li form: Y(q, q̇, q̇_r, q̈_r) π =
@@ -124,7 +124,9 @@ impl<R: SlotineLiRegressor<N, P>, T: Trajectory<N>, const N: usize, const P: usi
     for Adaptive<R, T, N, P>
 {
     fn step(&mut self, m: &Measurement<N>) -> Result<SVector<f64, N>, ControlError> {
+        m.check_finite()?;
         let r = self.trajectory.sample(m.t);
+        check_reference("joint reference", &r)?;
         self.last = r;
         let e = r.position - m.q;
         let e_dot = r.velocity - m.qd;

@@ -17,7 +17,7 @@ use nalgebra::{Matrix3, SVector, Vector3, Vector6};
 use std::convert::Infallible;
 use symdyn_model::RobotModel;
 
-use super::{ControlError, Controller, Desired, Measurement};
+use super::{ControlError, Controller, Desired, Measurement, check_reference};
 use crate::integrate::rk4_step;
 use crate::operational::{PositionState, solve_jacobian};
 use crate::trajectory::{Reference, Trajectory};
@@ -89,7 +89,9 @@ impl<'m, M, T: Trajectory<3>> Admittance<'m, M, T> {
 
 impl<M: RobotModel<N>, T: Trajectory<3>, const N: usize> Controller<N> for Admittance<'_, M, T> {
     fn step(&mut self, m: &Measurement<N>) -> Result<SVector<f64, N>, ControlError> {
+        m.check_finite()?;
         let r = self.trajectory.sample(m.t);
+        check_reference("end-effector reference", &r)?;
         self.last = r;
         let m_t_inv = self.m_t.try_inverse().ok_or_else(|| {
             ControlError::InvalidParameter(format!(

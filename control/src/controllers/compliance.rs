@@ -14,7 +14,7 @@
 use nalgebra::{Matrix3, SVector, Vector3};
 use symdyn_model::RobotModel;
 
-use super::{ControlError, Controller, Desired, Measurement};
+use super::{ControlError, Controller, Desired, Measurement, check_finite};
 use crate::operational::PositionState;
 
 /// Position compliance controller.
@@ -47,6 +47,8 @@ impl<'m, M> Compliance<'m, M> {
 
 impl<M: RobotModel<N>, const N: usize> Controller<N> for Compliance<'_, M> {
     fn step(&mut self, m: &Measurement<N>) -> Result<SVector<f64, N>, ControlError> {
+        m.check_finite()?;
+        check_finite("the desired position x_d", self.x_d.as_slice())?;
         let s = PositionState::new(self.model, &m.q, &m.qd);
         let rt = self.r_d.transpose();
         let f = self.r_d * (self.kp * (rt * (self.x_d - s.p)) - self.kd * (rt * s.pd));

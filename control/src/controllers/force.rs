@@ -18,7 +18,7 @@
 use nalgebra::{Matrix3, SVector, Vector3};
 use symdyn_model::RobotModel;
 
-use super::{ControlError, Controller, Desired, Measurement};
+use super::{ControlError, Controller, Desired, Measurement, check_finite};
 use crate::operational::{PositionState, solve_jacobian};
 
 /// The force regulator C_F(s) = K_F + K_I/s (K_I = 0: proportional only),
@@ -128,6 +128,9 @@ impl<'m, M> ForceControl<'m, M> {
 
 impl<M: RobotModel<N>, const N: usize> Controller<N> for ForceControl<'_, M> {
     fn step(&mut self, m: &Measurement<N>) -> Result<SVector<f64, N>, ControlError> {
+        m.check_finite()?;
+        check_finite("the force reference f_d", self.f_d.as_slice())?;
+        check_finite("the position reference x_o", self.x_o.as_slice())?;
         let s = PositionState::new(self.model, &m.q, &m.qd);
         let f_e = m.h_e.fixed_rows::<3>(0).into_owned();
         self.x_f = self.x_o + self.law.update(&(self.f_d - f_e), m.dt);

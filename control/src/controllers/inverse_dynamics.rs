@@ -9,7 +9,7 @@
 use nalgebra::{Matrix4, SMatrix, SVector};
 use symdyn_model::RobotModel;
 
-use super::{ControlError, Controller, Desired, Measurement};
+use super::{ControlError, Controller, Desired, Measurement, check_reference};
 use crate::trajectory::{Reference, Trajectory};
 
 /// Computed-torque controller on the controller's own model `M`.
@@ -56,7 +56,9 @@ impl<M: RobotModel<N>, T: Trajectory<N>, const N: usize> Controller<N>
     for InverseDynamics<'_, M, T, N>
 {
     fn step(&mut self, m: &Measurement<N>) -> Result<SVector<f64, N>, ControlError> {
+        m.check_finite()?;
         let r = self.trajectory.sample(m.t);
+        check_reference("joint reference", &r)?;
         self.last = r;
         let y = r.acceleration + self.kd * (r.velocity - m.qd) + self.kp * (r.position - m.q);
         // B̂ y + Ĉ q̇ + ĝ (+ the model's friction) is the model's inverse dynamics at q̈ = y.

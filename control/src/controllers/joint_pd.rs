@@ -10,7 +10,7 @@
 use nalgebra::{SMatrix, SVector};
 use symdyn_model::RobotModel;
 
-use super::{ControlError, Controller, Desired, Measurement};
+use super::{ControlError, Controller, Desired, Measurement, check_reference};
 use crate::trajectory::{Reference, Trajectory};
 
 /// Which gravity term the PD law adds.
@@ -63,7 +63,9 @@ impl<'m, M: RobotModel<N>, T: Trajectory<N>, const N: usize> JointPd<'m, M, T, N
 
 impl<M: RobotModel<N>, T: Trajectory<N>, const N: usize> Controller<N> for JointPd<'_, M, T, N> {
     fn step(&mut self, m: &Measurement<N>) -> Result<SVector<f64, N>, ControlError> {
+        m.check_finite()?;
         let r = self.trajectory.sample(m.t);
+        check_reference("joint reference", &r)?;
         self.last = r;
         let g = match self.gravity {
             GravityCompensation::Measured => self.model.gravity(&m.q),

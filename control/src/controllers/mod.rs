@@ -30,6 +30,8 @@ use nalgebra::{SVector, Vector3, Vector6};
 use std::fmt;
 use symdyn_model::ModelError;
 
+use crate::trajectory::Reference;
+
 /// What a controller sees at a sampling instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Measurement<const N: usize> {
@@ -44,6 +46,57 @@ pub struct Measurement<const N: usize> {
     /// Force-sensor reading: the wrench `[f; μ]` the end effector exerts on
     /// the environment, base axes (zero out of contact).
     pub h_e: Vector6<f64>,
+}
+
+impl<const N: usize> Measurement<N> {
+    /// `Err(NonFinite)` naming the first reading that is NaN or infinite.
+    ///
+    /// Every controller calls this before using a sample: a generated
+    /// function that does not depend on some input (τ of a robot whose
+    /// gravity does not involve q₁) would otherwise turn a failed sensor into
+    /// a finite, plausible torque.
+    pub fn check_finite(&self) -> Result<(), ControlError> {
+        check_finite("the sampling time t", &[self.t])?;
+        check_finite("the control period dt", &[self.dt])?;
+        check_finite("the measured joint positions q", self.q.as_slice())?;
+        check_finite("the measured joint velocities qd", self.qd.as_slice())?;
+        check_finite("the force-sensor reading h_e", self.h_e.as_slice())
+    }
+}
+
+/// `Err(NonFinite)` if a component of `values` is NaN or infinite; the
+/// message names `what` and the (1-based) component.
+pub fn check_finite(what: &str, values: &[f64]) -> Result<(), ControlError> {
+    match values.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(i) if values.len() == 1 => {
+            Err(ControlError::NonFinite(format!("{what} is {}", values[i])))
+        }
+        Some(i) => Err(ControlError::NonFinite(format!(
+            "{what}: component {} is {}",
+            i + 1,
+            values[i]
+        ))),
+    }
+}
+
+/// `Err(NonFinite)` if the reference sample `r` (`what`: joint or
+/// end-effector reference) has a NaN or infinite component.
+pub fn check_reference<const D: usize>(what: &str, r: &Reference<D>) -> Result<(), ControlError> {
+    for (part, v) in [
+        ("position", &r.position),
+        ("velocity", &r.velocity),
+        ("acceleration", &r.acceleration),
+    ] {
+        if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+            return Err(ControlError::NonFinite(format!(
+                "the {what} {part}: component {} is {}",
+                i + 1,
+                v[i]
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// The references a controller tracked at its last step, for the log.

@@ -11,7 +11,7 @@
 use nalgebra::{SMatrix, SVector, Vector3, Vector6};
 use symdyn_model::RobotModel;
 
-use super::{ControlError, Controller, Desired, Measurement};
+use super::{ControlError, Controller, Desired, Measurement, check_reference};
 use crate::operational::{OperationalState, pose_error, solve_jacobian};
 use crate::trajectory::{Reference, Trajectory};
 
@@ -47,7 +47,9 @@ impl<M: RobotModel<N>, T: Trajectory<6>, const N: usize> Controller<N>
     for OpSpaceInverseDynamics<'_, M, T>
 {
     fn step(&mut self, m: &Measurement<N>) -> Result<SVector<f64, N>, ControlError> {
+        m.check_finite()?;
         let r = self.trajectory.sample(m.t);
+        check_reference("end-effector reference", &r)?;
         self.last = r;
         let s = OperationalState::new(self.model, &m.q, &m.qd)?;
         let a = r.acceleration

@@ -10,7 +10,7 @@
 use nalgebra::{SMatrix, SVector, Vector3, Vector6};
 use symdyn_model::RobotModel;
 
-use super::{ControlError, Controller, Desired, Measurement};
+use super::{ControlError, Controller, Desired, Measurement, check_reference};
 use crate::operational::{OperationalState, pose_error};
 use crate::trajectory::{Reference, Trajectory};
 
@@ -53,7 +53,9 @@ impl<'m, M, T: Trajectory<6>> OpSpacePd<'m, M, T> {
 
 impl<M: RobotModel<N>, T: Trajectory<6>, const N: usize> Controller<N> for OpSpacePd<'_, M, T> {
     fn step(&mut self, m: &Measurement<N>) -> Result<SVector<f64, N>, ControlError> {
+        m.check_finite()?;
         let r = self.trajectory.sample(m.t);
+        check_reference("end-effector reference", &r)?;
         self.last = r;
         let s = OperationalState::new(self.model, &m.q, &m.qd)?;
         let force = self.kp * pose_error(&r.position, &s.x) + self.kd * (r.velocity - s.xd);

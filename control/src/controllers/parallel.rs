@@ -15,7 +15,7 @@ use nalgebra::{Matrix3, SVector, Vector3};
 use symdyn_model::RobotModel;
 
 use super::force::{ForceLaw, inner_loop};
-use super::{ControlError, Controller, Desired, Measurement};
+use super::{ControlError, Controller, Desired, Measurement, check_finite, check_reference};
 use crate::operational::PositionState;
 use crate::trajectory::{Reference, Trajectory};
 
@@ -86,7 +86,10 @@ impl<M: RobotModel<N>, T: Trajectory<3>, const N: usize> Controller<N>
     for ParallelForcePosition<'_, M, T>
 {
     fn step(&mut self, m: &Measurement<N>) -> Result<SVector<f64, N>, ControlError> {
+        m.check_finite()?;
         let r = self.trajectory.sample(m.t);
+        check_reference("end-effector reference", &r)?;
+        check_finite("the force reference f_d", self.f_d.as_slice())?;
         self.last = r;
         let s = PositionState::new(self.model, &m.q, &m.qd);
         let f_e = m.h_e.fixed_rows::<3>(0).into_owned();
