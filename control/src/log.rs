@@ -4,7 +4,15 @@
 //! different robots return the same type. Signals a run does not produce
 //! (a joint reference under an operational-space controller, parameter
 //! estimates of a non-adaptive one) have width 0 and no CSV columns.
+//!
+//! The simulator hands each control sample to a [`Recorder`]: a [`Log`]
+//! keeps every row (memory grows with the run), a [`CsvWriter`] streams rows
+//! to a file and keeps none, and a [`Decimated`] log keeps at most a fixed
+//! number of rows (every row while the run fits, then every 2nd, 4th, ...
+//! sample, always the first and the last), so a run of any length has
+//! bounded memory. A pair of recorders records into both.
 
+use std::borrow::Cow;
 use std::io::{self, Write};
 
 /// A vector-valued time series stored row after row.
@@ -57,6 +65,26 @@ impl Series {
             .extend(std::iter::repeat_n(f64::NAN, self.width - row.len()));
     }
 
+    /// Removes every row, keeping the allocation.
+    pub fn clear(&mut self) {
+        self.data.clear();
+    }
+
+    /// Keeps rows 0, 2, 4, ... (in place, no allocation).
+    fn retain_even_rows(&mut self) {
+        let w = self.width;
+        let rows = self.len();
+        for (to, from) in (0..rows).step_by(2).enumerate() {
+            self.data.copy_within(from * w..(from + 1) * w, to * w);
+        }
+        self.data.truncate(rows.div_ceil(2) * w);
+    }
+
+    /// Makes room for `rows` more rows exactly (no growth beyond it).
+    fn reserve_exact(&mut self, rows: usize) {
+        self.data.reserve_exact(rows * self.width);
+    }
+
     /// Row `i`.
     pub fn row(&self, i: usize) -> &[f64] {
         &self.data[i * self.width..(i + 1) * self.width]
@@ -75,6 +103,84 @@ impl Series {
             self.width
         );
         self.data.iter().skip(j).step_by(self.width).copied()
+    }
+}
+
+/// One control sample as the simulator hands it to a [`Recorder`]: the
+/// signals of a [`Log`] row, `None` (or empty) for those the run does not
+/// produce.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Sample<'a> {
+    /// Time [s].
+    pub t: f64,
+    /// Joint positions q.
+    pub q: &'a [f64],
+    /// Joint velocities q̇.
+    pub qd: &'a [f64],
+    /// Joint position reference q_d.
+    pub q_d: Option<&'a [f64]>,
+    /// Joint velocity reference q̇_d.
+    pub qd_d: Option<&'a [f64]>,
+    /// Commanded joint torques/forces τ.
+    pub tau: &'a [f64],
+    /// End-effector position x_e.
+    pub x_e: &'a [f64],
+    /// End-effector orientation, ZYZ.
+    pub orientation: &'a [f64],
+    /// End-effector position reference x_d.
+    pub x_d: Option<&'a [f64]>,
+    /// Orientation reference, ZYZ.
+    pub orientation_d: Option<&'a [f64]>,
+    /// Compliant reference x_t.
+    pub x_t: Option<&'a [f64]>,
+    /// Contact wrench h_e.
+    pub h_e: &'a [f64],
+    /// Force reference f_d.
+    pub f_d: Option<&'a [f64]>,
+    /// Parameter estimates π̂ (empty if none).
+    pub estimates: &'a [f64],
+}
+
+impl<'a> Sample<'a> {
+    /// The signals in CSV column order (`None`: not produced).
+    fn signals(&self) -> [Option<&'a [f64]>; 13] {
+        let nonempty = |s: &'a [f64]| Some(s).filter(|s| !s.is_empty());
+        [
+            Some(self.q),
+            Some(self.qd),
+            self.q_d,
+            self.qd_d,
+            Some(self.tau),
+            Some(self.x_e),
+            Some(self.orientation),
+            self.x_d,
+            self.orientation_d,
+            self.x_t,
+            Some(self.h_e),
+            self.f_d,
+            nonempty(self.estimates),
+        ]
+    }
+}
+
+/// Where the simulator puts each control sample.
+pub trait Recorder {
+    /// Records one sample. The first sample fixes the width of every signal:
+    /// a later sample lacking a signal leaves it missing (NaN, an empty CSV
+    /// field); extra components beyond the first sample's width are dropped.
+    fn record(&mut self, sample: &Sample<'_>) -> io::Result<()>;
+}
+
+impl<A: Recorder, B: Recorder> Recorder for (A, B) {
+    fn record(&mut self, sample: &Sample<'_>) -> io::Result<()> {
+        self.0.record(sample)?;
+        self.1.record(sample)
+    }
+}
+
+impl<R: Recorder + ?Sized> Recorder for &mut R {
+    fn record(&mut self, sample: &Sample<'_>) -> io::Result<()> {
+        (**self).record(sample)
     }
 }
 
@@ -147,6 +253,83 @@ impl Log {
         ]
     }
 
+    fn signals_mut(&mut self) -> [&mut Series; 13] {
+        [
+            &mut self.q,
+            &mut self.qd,
+            &mut self.q_d,
+            &mut self.qd_d,
+            &mut self.tau,
+            &mut self.x_e,
+            &mut self.orientation,
+            &mut self.x_d,
+            &mut self.orientation_d,
+            &mut self.x_t,
+            &mut self.h_e,
+            &mut self.f_d,
+            &mut self.estimates,
+        ]
+    }
+
+    /// An empty log whose signal widths are those of `sample`.
+    pub fn layout_of(sample: &Sample<'_>) -> Log {
+        let mut log = Log::default();
+        for (series, signal) in log.signals_mut().into_iter().zip(sample.signals()) {
+            *series = Series::new(signal.map_or(0, <[f64]>::len));
+        }
+        log
+    }
+
+    /// Appends `sample` as a row (see [`Recorder::record`] for the widths).
+    pub fn push(&mut self, sample: &Sample<'_>) {
+        if self.is_empty() && self.signals().iter().all(|s| s.width() == 0) {
+            *self = Log::layout_of(sample);
+        }
+        self.t.push(sample.t);
+        for (series, signal) in self.signals_mut().into_iter().zip(sample.signals()) {
+            if series.width() > 0 {
+                let row = signal.unwrap_or(&[]);
+                series.push(&row[..row.len().min(series.width())]);
+            }
+        }
+    }
+
+    /// Removes every row, keeping the widths and the allocation.
+    pub fn clear(&mut self) {
+        self.t.clear();
+        for series in self.signals_mut() {
+            series.clear();
+        }
+    }
+
+    /// Appends row `i` of `other` (a log of the same widths).
+    fn push_row_of(&mut self, other: &Log, i: usize) {
+        self.t.push(other.t[i]);
+        for (series, from) in self.signals_mut().into_iter().zip(other.signals()) {
+            if series.width() > 0 {
+                series.push(from.row(i));
+            }
+        }
+    }
+
+    fn retain_even_rows(&mut self) {
+        let rows = self.t.len();
+        for (to, from) in (0..rows).step_by(2).enumerate() {
+            self.t[to] = self.t[from];
+        }
+        self.t.truncate(rows.div_ceil(2));
+        for series in self.signals_mut() {
+            series.retain_even_rows();
+        }
+    }
+
+    fn reserve_exact(&mut self, rows: usize) {
+        self.t.reserve_exact(rows);
+        for series in self.signals_mut() {
+            series.reserve_exact(rows);
+        }
+    }
+
     /// Number of rows.
     pub fn len(&self) -> usize {
         self.t.len()
@@ -165,14 +348,14 @@ impl Log {
     }
 
     /// The CSV header: `t`, then `q1..qN`, `qd1..`, and so on (1-based
-    /// component numbers; `x_e` and the other Cartesian signals too).
+    /// component numbers; `x_e` and the other Cartesian signals too). Every
+    /// name passes through [`csv_field`].
     pub fn csv_header(&self) -> String {
         let mut header = String::from("t");
         for (name, s) in SIGNALS.iter().zip(self.signals()) {
             for j in 1..=s.width() {
                 header.push(',');
-                header.push_str(name);
-                header.push_str(&j.to_string());
+                header.push_str(&csv_field(&format!("{name}{j}")));
             }
         }
         header
@@ -182,24 +365,32 @@ impl Log {
     /// are empty fields).
     pub fn write_csv(&self, mut w: impl Write) -> io::Result<()> {
         writeln!(w, "{}", self.csv_header())?;
-        let signals = self.signals();
-        for (i, t) in self.t.iter().enumerate() {
-            write!(w, "{t}")?;
-            for s in signals {
-                if s.width() == 0 {
-                    continue;
-                }
-                for v in s.row(i) {
-                    if v.is_nan() {
-                        write!(w, ",")?;
-                    } else {
-                        write!(w, ",{v}")?;
-                    }
-                }
-            }
-            writeln!(w)?;
+        for i in 0..self.len() {
+            let row = self.signals().map(|s| Some(s.row(i)));
+            self.write_csv_row(&mut w, self.t[i], &row)?;
         }
         Ok(())
+    }
+
+    /// One CSV line of values in this log's layout: each signal's values,
+    /// padded with empty fields to its width.
+    fn write_csv_row(
+        &self,
+        w: &mut impl Write,
+        t: f64,
+        values: &[Option<&[f64]>; 13],
+    ) -> io::Result<()> {
+        write!(w, "{t}")?;
+        for (s, v) in self.signals().iter().zip(values) {
+            let v = v.unwrap_or(&[]);
+            for j in 0..s.width() {
+                match v.get(j) {
+                    Some(x) if !x.is_nan() => write!(w, ",{x}")?,
+                    _ => write!(w, ",")?,
+                }
+            }
+        }
+        writeln!(w)
     }
 
     /// The CSV text of [`Log::write_csv`].
@@ -208,6 +399,156 @@ impl Log {
         self.write_csv(&mut out)
             .expect("writing to a Vec cannot fail");
         String::from_utf8(out).expect("the CSV is ASCII")
+    }
+}
+
+impl Recorder for Log {
+    fn record(&mut self, sample: &Sample<'_>) -> io::Result<()> {
+        self.push(sample);
+        Ok(())
+    }
+}
+
+/// One CSV field holding the text `s` (RFC 4180): quoted, with quotes
+/// doubled, when it contains a comma, a quote, a line break or leading or
+/// trailing space; a leading `=`, `+`, `-`, `@`, tab or carriage return gets
+/// a `'` in front so that a spreadsheet shows the text instead of running it
+/// as a formula (OWASP's "CSV injection" advice).
+pub fn csv_field(s: &str) -> Cow<'_, str> {
+    let formula = s.starts_with(['=', '+', '-', '@', '\t', '\r']);
+    let quote = s.contains([',', '"', '\n', '\r']) || s.trim() != s;
+    let text = if formula {
+        Cow::Owned(format!("'{s}"))
+    } else {
+        Cow::Borrowed(s)
+    };
+    if quote {
+        Cow::Owned(format!("\"{}\"", text.replace('"', "\"\"")))
+    } else {
+        text
+    }
+}
+
+/// A [`Recorder`] that writes each sample as a CSV line as it comes (the
+/// header before the first) and keeps nothing.
+pub struct CsvWriter<W: Write> {
+    out: W,
+    layout: Option<Log>,
+    rows: usize,
+}
+
+impl<W: Write> CsvWriter<W> {
+    /// A writer into `out` (wrap a file in a `BufWriter`).
+    pub fn new(out: W) -> Self {
+        CsvWriter {
+            out,
+            layout: None,
+            rows: 0,
+        }
+    }
+
+    /// Rows written so far.
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// Flushes and returns the output.
+    pub fn finish(mut self) -> io::Result<W> {
+        self.out.flush()?;
+        Ok(self.out)
+    }
+}
+
+impl<W: Write> Recorder for CsvWriter<W> {
+    fn record(&mut self, sample: &Sample<'_>) -> io::Result<()> {
+        let layout = match &self.layout {
+            Some(layout) => layout,
+            None => {
+                let layout = Log::layout_of(sample);
+                writeln!(self.out, "{}", layout.csv_header())?;
+                self.layout.insert(layout)
+            }
+        };
+        layout.write_csv_row(&mut self.out, sample.t, &sample.signals())?;
+        self.rows += 1;
+        Ok(())
+    }
+}
+
+/// A [`Recorder`] that keeps at most `capacity` + 1 rows however long the
+/// run: every sample while they fit, then every 2nd, 4th, 8th, ... (the
+/// stride doubles each time the log is full; the rows kept are the samples
+/// whose index is a multiple of the stride), plus the last sample.
+#[derive(Clone, Debug)]
+pub struct Decimated {
+    log: Log,
+    last: Log,
+    capacity: usize,
+    stride: usize,
+    samples: usize,
+}
+
+impl Decimated {
+    /// At most `capacity` rows (at least 2) plus the last sample.
+    pub fn new(capacity: usize) -> Self {
+        Decimated {
+            log: Log::default(),
+            last: Log::default(),
+            capacity: capacity.max(2),
+            stride: 1,
+            samples: 0,
+        }
+    }
+
+    /// Samples recorded (kept or not).
+    pub fn samples(&self) -> usize {
+        self.samples
+    }
+
+    /// Every how many samples a row is kept (1: every sample, nothing lost).
+    pub fn stride(&self) -> usize {
+        self.stride
+    }
+
+    /// The rows kept, ending with the last sample.
+    pub fn finish(mut self) -> Log {
+        if !self.last.is_empty() {
+            self.log.push_row_of(&self.last, 0);
+        }
+        self.log
+    }
+}
+
+impl Recorder for Decimated {
+    fn record(&mut self, sample: &Sample<'_>) -> io::Result<()> {
+        let k = self.samples;
+        self.samples += 1;
+        if self.log.is_empty() {
+            self.log = Log::layout_of(sample);
+            self.last = Log::layout_of(sample);
+            self.last.reserve_exact(1);
+        }
+        self.last.clear();
+        if k % self.stride != 0 {
+            self.last.push(sample);
+            return Ok(());
+        }
+        if self.log.len() == self.capacity {
+            self.log.retain_even_rows();
+            self.stride *= 2;
+            if k % self.stride != 0 {
+                self.last.push(sample);
+                return Ok(());
+            }
+        }
+        if self.log.t.capacity() == self.log.len() {
+            // Grow without overshooting capacity + 1 rows (the last sample).
+            let len = self.log.len();
+            self.log
+                .reserve_exact(len.max(64).min(self.capacity + 1 - len));
+        }
+        self.log.push(sample);
+        Ok(())
     }
 }
 
@@ -257,5 +598,119 @@ mod tests {
         }
         assert_eq!(log.index_at(0.0015), 2);
         assert_eq!(log.index_at(10.0), 2);
+    }
+
+    fn sample_row(k: usize) -> ([f64; 2], [f64; 6]) {
+        let t = k as f64;
+        ([t, -t], [t; 6])
+    }
+
+    /// Records samples 0..n (q = (k, −k), τ of width 1, h_e = k) into `r`.
+    fn feed(r: &mut impl Recorder, n: usize) {
+        for k in 0..n {
+            let (q, h) = sample_row(k);
+            r.record(&Sample {
+                t: k as f64,
+                q: &q,
+                qd: &q,
+                tau: &q[..1],
+                h_e: &h,
+                q_d: (k % 2 == 0).then_some(&q[..]),
+                ..Default::default()
+            })
+            .unwrap();
+        }
+    }
+
+    #[test]
+    fn the_streamed_csv_is_the_in_memory_logs_csv() {
+        let mut log = Log::default();
+        let mut csv = CsvWriter::new(Vec::new());
+        feed(&mut (&mut log, &mut csv), 7);
+        assert_eq!(csv.rows(), 7);
+        let streamed = String::from_utf8(csv.finish().unwrap()).unwrap();
+        assert_eq!(streamed, log.to_csv());
+        assert!(streamed.starts_with("t,q1,q2,qd1,qd2,q_d1,q_d2,tau1,h_e1"));
+        // q_d is missing at odd samples: empty fields.
+        assert!(
+            streamed
+                .lines()
+                .nth(2)
+                .unwrap()
+                .starts_with("1,1,-1,1,-1,,,1,")
+        );
+    }
+
+    #[test]
+    fn a_decimated_log_keeps_multiples_of_its_stride_and_the_last_sample() {
+        for (capacity, n) in [(8, 5), (8, 8), (8, 9), (8, 100), (2, 33), (5, 1000)] {
+            let mut d = Decimated::new(capacity);
+            feed(&mut d, n);
+            let stride = d.stride();
+            assert_eq!(d.samples(), n);
+            let log = d.finish();
+            assert!(log.len() <= capacity + 1, "{capacity} {n}: {}", log.len());
+            let kept: Vec<usize> = log.t.iter().map(|t| *t as usize).collect();
+            let mut expected: Vec<usize> = (0..n).step_by(stride).collect();
+            if *expected.last().unwrap() != n - 1 {
+                expected.push(n - 1);
+            }
+            assert_eq!(kept, expected, "capacity {capacity}, {n} samples");
+            // Rows stay whole: q = (k, −k) and h_e = k at the kept k.
+            for (i, k) in kept.iter().enumerate() {
+                assert_eq!(log.q.row(i), &sample_row(*k).0);
+                assert_eq!(log.h_e.row(i), &sample_row(*k).1);
+            }
+            if n <= capacity {
+                assert_eq!(stride, 1, "a run that fits is kept whole");
+            } else {
+                // The coarsest stride that fits: half of it would not.
+                assert!(n.div_ceil(stride) <= capacity && n.div_ceil(stride / 2) > capacity);
+            }
+        }
+    }
+
+    #[test]
+    fn csv_fields_with_separators_quotes_or_formulas_are_escaped() {
+        assert_eq!(csv_field("q1"), "q1");
+        assert_eq!(csv_field("a,b"), "\"a,b\"");
+        assert_eq!(csv_field("say \"hi\""), "\"say \"\"hi\"\"\"");
+        assert_eq!(csv_field("two\nlines"), "\"two\nlines\"");
+        assert_eq!(csv_field(" padded"), "\" padded\"");
+        assert_eq!(csv_field("=HYPERLINK(1)"), "'=HYPERLINK(1)");
+        assert_eq!(csv_field("@SUM(A1),x"), "\"'@SUM(A1),x\"");
+        // Every escaped field reads back as one field holding the text (a
+        // minimal RFC 4180 reader: quoted field, "" is a quote).
+        for s in ["a,b", "x\"y", "l1\r\nl2", "\",\"", "plain", "-1"] {
+            let field = csv_field(s);
+            let line = format!("{field},end");
+            let (text, rest) = match line.strip_prefix('"') {
+                None => {
+                    let (a, b) = line.split_once(',').unwrap();
+                    (a.to_string(), b)
+                }
+                Some(quoted) => {
+                    let mut text = String::new();
+                    let mut chars = quoted.char_indices().peekable();
+                    let mut end = quoted.len();
+                    while let Some((i, c)) = chars.next() {
+                        if c == '"' {
+                            if chars.peek().map(|(_, c)| *c) == Some('"') {
+                                chars.next();
+                                text.push('"');
+                            } else {
+                                end = i + 1;
+                                break;
+                            }
+                        } else {
+                            text.push(c);
+                        }
+                    }
+                    (text, &quoted[end + 1..])
+                }
+            };
+            assert_eq!(rest, "end", "{s:?} -> {field}");
+            assert_eq!(text.trim_start_matches('\''), s, "{s:?} -> {field}");
+        }
     }
 }

@@ -16,7 +16,7 @@ use symdyn_model::{ModelError, RobotModel, solve_spd};
 use crate::controllers::{ControlError, Controller, Measurement};
 use crate::environment::PlanarSurface;
 use crate::integrate::{Dopri5, Dopri5Options, IntegrateError, OdeState, rk4};
-use crate::log::{Log, Series};
+use crate::log::{Log, Recorder, Sample};
 use crate::operational::zyz_angles;
 
 /// The plant's state (q, q̇).
@@ -85,14 +85,27 @@ pub enum SimError {
         /// Which quantity.
         what: String,
     },
-    /// |q| or |q̇| exceeded the divergence limit.
+    /// A joint position or velocity exceeded the divergence limit (checked
+    /// at every integrator stage, so the run stops before the blown-up state
+    /// breaks the plant's dynamics).
     Diverged {
-        /// Time [s].
+        /// Time [s] (of the integrator stage).
         t: f64,
-        /// The offending norm.
-        norm: f64,
+        /// Which joint (1-based).
+        joint: usize,
+        /// `"q"` or `"qd"`.
+        quantity: &'static str,
+        /// The offending value.
+        value: f64,
         /// The limit.
         limit: f64,
+    },
+    /// The recorder could not take a sample (writing the CSV failed).
+    Record {
+        /// Time [s].
+        t: f64,
+        /// The I/O error.
+        message: String,
     },
     /// The adaptive integrator gave up (step-size underflow, too many steps).
     Integration {
@@ -107,17 +120,31 @@ impl fmt::Display for SimError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             SimError::InvalidSetup(m) => write!(f, "invalid simulation set-up: {m}"),
-            SimError::Plant { t, error } => write!(f, "plant failed at t = {t:.6} s: {error}"),
+            SimError::Plant { t, error } => {
+                // The model's message may carry a matrix on further lines.
+                let error = error.to_string();
+                let first = error.lines().next().unwrap_or_default();
+                write!(f, "plant failed at t = {t:.6} s: {first}")
+            }
             SimError::Controller { t, error } => {
                 write!(f, "controller failed at t = {t:.6} s: {error}")
             }
             SimError::NonFinite { t, what } => {
                 write!(f, "at t = {t:.6} s {what} became NaN or infinite")
             }
-            SimError::Diverged { t, norm, limit } => write!(
+            SimError::Diverged {
+                t,
+                joint,
+                quantity,
+                value,
+                limit,
+            } => write!(
                 f,
-                "simulation diverged at t = {t:.6} s: state norm {norm:.3e} exceeds {limit:.3e}"
+                "simulation diverged at t = {t:.6} s: {quantity}{joint} = {value:.3e} exceeds the divergence limit {limit:.1e} (unstable gains or too slow a control rate?)"
             ),
+            SimError::Record { t, message } => {
+                write!(f, "recording the sample at t = {t:.6} s failed: {message}")
+            }
             SimError::Integration { t, message } => {
                 write!(f, "integration failed at t = {t:.6} s: {message}")
             }
@@ -141,7 +168,8 @@ pub struct Simulator<'p, P, const N: usize> {
     pub integrator: Integrator,
     /// Control period T [s] (default 1 ms).
     pub control_period: f64,
-    /// A state norm beyond which the run is stopped as diverged.
+    /// A joint position or velocity magnitude beyond which the run is
+    /// stopped as diverged.
     pub divergence_limit: f64,
 }
 
@@ -257,7 +285,8 @@ impl<'p, P: RobotModel<N>, const N: usize> Simulator<'p, P, N> {
 
     /// Runs `controller` from (q0, q̇0) for `duration` seconds and returns the
     /// log, one row per control sample (the last at the multiple of the
-    /// control period nearest `duration`).
+    /// control period nearest `duration`). The log grows with the run; see
+    /// [`Simulator::run_recorded`] for bounded memory.
     pub fn run<C: Controller<N>>(
         &self,
         controller: &mut C,
@@ -265,18 +294,25 @@ impl<'p, P: RobotModel<N>, const N: usize> Simulator<'p, P, N> {
         qd0: SVector<f64, N>,
         duration: f64,
     ) -> Result<Log, SimError> {
+        let mut log = Log::default();
+        self.run_recorded(controller, q0, qd0, duration, &mut log)?;
+        Ok(log)
+    }
+
+    /// Like [`Simulator::run`], handing each sample to `recorder` (a
+    /// [`crate::log::CsvWriter`], a [`crate::log::Decimated`] log, a pair of
+    /// both, ...) instead of keeping it; returns the number of samples.
+    pub fn run_recorded<C: Controller<N>, R: Recorder>(
+        &self,
+        controller: &mut C,
+        q0: SVector<f64, N>,
+        qd0: SVector<f64, N>,
+        duration: f64,
+        recorder: &mut R,
+    ) -> Result<usize, SimError> {
         self.validate(&q0, &qd0, duration)?;
         let period = self.control_period;
         let samples = (duration / period).round() as usize;
-        let mut log = Log {
-            q: Series::new(N),
-            qd: Series::new(N),
-            tau: Series::new(N),
-            x_e: Series::new(3),
-            orientation: Series::new(3),
-            h_e: Series::new(6),
-            ..Default::default()
-        };
         let mut state = RobotState { q: q0, qd: qd0 };
         // Kept across samples so the step size carries over (unused with RK4).
         let mut dopri = Dopri5::new(match self.integrator {
@@ -308,11 +344,23 @@ impl<'p, P: RobotModel<N>, const N: usize> Simulator<'p, P, N> {
                     what: format!("the controller's torque {tau:?}"),
                 });
             }
-            self.record(&mut log, t, &state, &tau, &h_e, controller);
+            self.record(recorder, t, &state, &tau, &h_e, controller)
+                .map_err(|e| SimError::Record {
+                    t,
+                    message: e.to_string(),
+                })?;
             if k == samples {
                 break;
             }
-            let mut f = |_: f64, s: &RobotState<N>| self.dynamics(s, &tau);
+            // Every stage state is checked against the divergence limit
+            // before the plant sees it: a blown-up state would otherwise
+            // surface as a singular inertia matrix or a NaN.
+            let mut f = |t: f64, s: &RobotState<N>| {
+                if let Some(diverged) = self.diverged(t, s) {
+                    return Err(Stage::Diverged(diverged));
+                }
+                self.dynamics(s, &tau).map_err(Stage::Plant)
+            };
             let next = match self.integrator {
                 Integrator::Dopri5(_) => dopri.integrate(&mut f, t, &state, t + period),
                 Integrator::Rk4 { steps_per_sample } => {
@@ -320,7 +368,14 @@ impl<'p, P: RobotModel<N>, const N: usize> Simulator<'p, P, N> {
                 }
             };
             state = next.map_err(|e| match e {
-                IntegrateError::Rhs { t, error } => SimError::Plant { t, error },
+                IntegrateError::Rhs {
+                    error: Stage::Diverged(d),
+                    ..
+                } => d,
+                IntegrateError::Rhs {
+                    t,
+                    error: Stage::Plant(error),
+                } => SimError::Plant { t, error },
                 IntegrateError::NonFinite { t } => SimError::NonFinite {
                     t,
                     what: "the plant state (q, qd)".into(),
@@ -330,74 +385,78 @@ impl<'p, P: RobotModel<N>, const N: usize> Simulator<'p, P, N> {
                     message: other.to_string(),
                 },
             })?;
-            let norm = state.q.norm().max(state.qd.norm());
-            if norm > self.divergence_limit {
-                return Err(SimError::Diverged {
-                    t: t + period,
-                    norm,
-                    limit: self.divergence_limit,
-                });
+            if let Some(diverged) = self.diverged(t + period, &state) {
+                return Err(diverged);
             }
         }
-        Ok(log)
+        Ok(samples + 1)
     }
 
-    fn record<C: Controller<N>>(
+    /// The largest joint position or velocity beyond the divergence limit
+    /// (NaN counts as beyond), if any.
+    fn diverged(&self, t: f64, s: &RobotState<N>) -> Option<SimError> {
+        let worst = |v: &SVector<f64, N>| {
+            v.iter()
+                .enumerate()
+                .map(|(i, x)| (i, if x.is_nan() { f64::INFINITY } else { x.abs() }, *x))
+                .fold((0, 0.0, 0.0), |a, b| if b.1 > a.1 { b } else { a })
+        };
+        let (q, qd) = (worst(&s.q), worst(&s.qd));
+        let (quantity, (joint, magnitude, value)) = if q.1 >= qd.1 { ("q", q) } else { ("qd", qd) };
+        (magnitude > self.divergence_limit).then_some(SimError::Diverged {
+            t,
+            joint: joint + 1,
+            quantity,
+            value,
+            limit: self.divergence_limit,
+        })
+    }
+
+    fn record<C: Controller<N>, R: Recorder>(
         &self,
-        log: &mut Log,
+        recorder: &mut R,
         t: f64,
         s: &RobotState<N>,
         tau: &SVector<f64, N>,
         h_e: &Vector6<f64>,
         controller: &C,
-    ) {
+    ) -> std::io::Result<()> {
         let pose = self.plant.fkine(&s.q);
         let rotation = pose.fixed_view::<3, 3>(0, 0).into_owned();
+        let orientation = zyz_angles(&rotation);
+        let x_e = [pose[(0, 3)], pose[(1, 3)], pose[(2, 3)]];
         let desired = controller.desired();
-        let estimates = controller.estimates();
-        if log.is_empty() {
-            // Optional signals get their width from the first sample.
-            let width = |present: bool, w: usize| Series::new(if present { w } else { 0 });
-            log.q_d = width(desired.q.is_some(), N);
-            log.qd_d = width(desired.qd.is_some(), N);
-            log.x_d = width(desired.position.is_some(), 3);
-            log.orientation_d = width(desired.orientation.is_some(), 3);
-            log.x_t = width(desired.compliant.is_some(), 3);
-            log.f_d = width(desired.force.is_some(), 3);
-            log.estimates = Series::new(estimates.len());
-        }
-        log.t.push(t);
-        log.q.push(s.q.as_slice());
-        log.qd.push(s.qd.as_slice());
-        log.tau.push(tau.as_slice());
-        log.x_e.push(&[pose[(0, 3)], pose[(1, 3)], pose[(2, 3)]]);
-        log.orientation.push(zyz_angles(&rotation).as_slice());
-        log.h_e.push(h_e.as_slice());
-        push_optional(&mut log.q_d, desired.q.as_ref().map(|v| v.as_slice()));
-        push_optional(&mut log.qd_d, desired.qd.as_ref().map(|v| v.as_slice()));
-        push_optional(
-            &mut log.x_d,
-            desired.position.as_ref().map(|v| v.as_slice()),
-        );
-        push_optional(
-            &mut log.orientation_d,
-            desired.orientation.as_ref().map(|v| v.as_slice()),
-        );
-        push_optional(
-            &mut log.x_t,
-            desired.compliant.as_ref().map(|v| v.as_slice()),
-        );
-        push_optional(&mut log.f_d, desired.force.as_ref().map(|v| v.as_slice()));
-        if log.estimates.width() > 0 {
-            let w = log.estimates.width().min(estimates.len());
-            log.estimates.push(&estimates[..w]);
-        }
+        recorder.record(&Sample {
+            t,
+            q: s.q.as_slice(),
+            qd: s.qd.as_slice(),
+            q_d: desired.q.as_ref().map(|v| v.as_slice()),
+            qd_d: desired.qd.as_ref().map(|v| v.as_slice()),
+            tau: tau.as_slice(),
+            x_e: &x_e,
+            orientation: orientation.as_slice(),
+            x_d: desired.position.as_ref().map(|v| v.as_slice()),
+            orientation_d: desired.orientation.as_ref().map(|v| v.as_slice()),
+            x_t: desired.compliant.as_ref().map(|v| v.as_slice()),
+            h_e: h_e.as_slice(),
+            f_d: desired.force.as_ref().map(|v| v.as_slice()),
+            estimates: controller.estimates(),
+        })
     }
 }
 
-fn push_optional(series: &mut Series, row: Option<&[f64]>) {
-    if series.width() > 0 {
-        series.push(row.unwrap_or(&[]));
+/// Why the right-hand side refused a stage.
+enum Stage {
+    Diverged(SimError),
+    Plant(ModelError),
+}
+
+impl fmt::Display for Stage {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Stage::Diverged(e) => write!(f, "{e}"),
+            Stage::Plant(e) => write!(f, "{e}"),
+        }
     }
 }
 
@@ -589,9 +648,10 @@ mod tests {
             .run(&mut Unstable, V3::zeros(), V3::zeros(), 10.0)
             .unwrap_err();
         assert!(
-            matches!(e, SimError::Diverged { t, .. } if t > 0.0 && t < 10.0),
+            matches!(e, SimError::Diverged { t, joint: 2, value, .. } if t > 0.0 && t < 10.0 && value.abs() > 1e3),
             "{e}"
         );
+        assert_eq!(e.to_string().lines().count(), 1, "{e}");
         // Unusable set-ups name the field.
         let mut s = Simulator::new(&m);
         s.control_period = 0.0;
@@ -616,6 +676,38 @@ mod tests {
             .run(&mut fixed(V3::zeros()), V3::zeros(), V3::zeros(), 1.0)
             .unwrap_err();
         assert!(e.to_string().contains("contact surface"), "{e}");
+    }
+
+    #[test]
+    fn stiff_gains_at_a_slow_rate_stop_as_divergence_naming_the_joint() {
+        // `symdyn simulate joint-pd-gravity --kp 1e5`: at 1 kHz the sampled
+        // loop with ω = √(K_P / b_jj) of the order of the sampling rate is
+        // unstable, the state grows every period until a joint passes the
+        // limit, and that (not the singular B of a blown-up state) is the
+        // error.
+        let plant = rpr();
+        let mut c = JointPd::new(
+            &plant,
+            Constant {
+                position: V3::new(0.5, 0.1, 1.0),
+            },
+            V3::repeat(1e5),
+            V3::new(15.0, 60.0, 2.0),
+            GravityCompensation::Measured,
+        );
+        let sim = Simulator::new(&plant);
+        let e = sim.run(&mut c, V3::zeros(), V3::zeros(), 5.0).unwrap_err();
+        let SimError::Diverged {
+            t, joint, value, ..
+        } = e
+        else {
+            panic!("expected divergence, got {e}");
+        };
+        assert!(t > 0.0 && t < 5.0 && (1..=3).contains(&joint), "{e}");
+        assert!(value.abs() > sim.divergence_limit, "{e}");
+        let message = e.to_string();
+        assert_eq!(message.lines().count(), 1, "{message}");
+        assert!(message.contains(&format!("{joint} = ")), "{message}");
     }
 
     #[test]
