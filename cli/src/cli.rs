@@ -38,7 +38,7 @@ pub struct ReportArgs {
     #[arg(long, default_value = "rpr")]
     pub robot: String,
     /// Directory the report is written into.
-    #[arg(long, default_value = "out")]
+    #[arg(long, default_value = "out", value_parser = parse_directory)]
     pub out: PathBuf,
     /// Also write `report.html` (MathJax renders the formulas).
     #[arg(long)]
@@ -54,6 +54,12 @@ pub struct ReportArgs {
     /// Leave out the control scenarios (for a quick look at the model).
     #[arg(long)]
     pub no_scenarios: bool,
+    /// URDF only: the chain's base link (default: the root link).
+    #[arg(long)]
+    pub base_link: Option<String>,
+    /// URDF only: the chain's tip link (default: the only leaf link).
+    #[arg(long)]
+    pub tip_link: Option<String>,
 }
 
 /// Options of `symdyn simulate`.
@@ -85,6 +91,11 @@ pub struct SimulateArgs {
     /// position for operational-space ones.
     #[arg(long, value_parser = parse_vector, allow_hyphen_values = true, value_name = "V,...")]
     pub target: Option<Numbers>,
+    /// The most samples a run with --duration keeps in memory for its check
+    /// and plots (the CSV always gets every sample); a longer run keeps a
+    /// decimated copy and skips the check.
+    #[arg(long, default_value_t = crate::simulate::DEFAULT_MAX_SAMPLES, value_name = "N")]
+    pub max_samples: usize,
 }
 
 /// Options of `symdyn generate`.
@@ -124,6 +135,12 @@ pub struct EvalArgs {
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// URDF only: the chain's base link (default: the root link).
+    #[arg(long)]
+    pub base_link: Option<String>,
+    /// URDF only: the chain's tip link (default: the only leaf link).
+    #[arg(long)]
+    pub tip_link: Option<String>,
 }
 
 /// Parses one finite number: a decimal, `pi`, or a multiple or fraction of
@@ -137,6 +154,9 @@ pub fn parse_number(text: &str) -> Result<f64, String> {
         Some(rest) => (-1.0, rest),
         None => (1.0, s.strip_prefix('+').unwrap_or(s)),
     };
+    if body.starts_with(['-', '+']) {
+        return Err(format!("'{s}' has more than one sign"));
+    }
     let lower = body.to_ascii_lowercase();
     let value = match lower.find("pi") {
         None => lower
@@ -174,6 +194,57 @@ pub fn parse_number(text: &str) -> Result<f64, String> {
     }
 }
 
+/// `v` for a table column: fixed-point with 6 decimals in [1e-4, 1e6),
+/// otherwise scientific with up to 6 significant digits (`2.3e300`, not a
+/// 301-digit number).
+pub fn readable(v: f64) -> String {
+    if in_fixed_range(v) {
+        format!("{v:.6}")
+    } else {
+        scientific(v)
+    }
+}
+
+/// `v` in a message: its shortest exact form in [1e-4, 1e6) (`0.1`, `5`),
+/// otherwise scientific like [`readable`].
+pub fn compact(v: f64) -> String {
+    if in_fixed_range(v) {
+        format!("{v}")
+    } else {
+        scientific(v)
+    }
+}
+
+fn in_fixed_range(v: f64) -> bool {
+    v == 0.0 || !v.is_finite() || (1e-4..1e6).contains(&v.abs())
+}
+
+/// Up to 6 significant digits, trailing zeros of the mantissa dropped.
+fn scientific(v: f64) -> String {
+    let text = format!("{v:.5e}");
+    match text.split_once('e') {
+        Some((mantissa, exponent)) if mantissa.contains('.') => {
+            let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
+            format!("{mantissa}e{exponent}")
+        }
+        _ => text,
+    }
+}
+
+/// A directory to write into: it may not exist yet, but an existing path
+/// must be a directory (`--out /dev/null` is refused here, not by a
+/// "File exists" from deep inside the report).
+pub fn parse_directory(text: &str) -> Result<PathBuf, String> {
+    if text.trim().is_empty() {
+        return Err("empty directory name".into());
+    }
+    let path = PathBuf::from(text);
+    match std::fs::metadata(&path) {
+        Ok(m) if !m.is_dir() => Err(format!("'{text}' exists and is not a directory")),
+        _ => Ok(path),
+    }
+}
+
 /// A comma-separated list of numbers given as one option value.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Numbers(pub Vec<f64>);
@@ -206,7 +277,10 @@ mod tests {
 
     #[test]
     fn malformed_numbers_are_rejected_with_the_text() {
-        for bad in ["", "abc", "pi/0", "pi/x", "3pie", "inf", "NaN", "1e400"] {
+        for bad in [
+            "", "abc", "pi/0", "pi/x", "3pie", "inf", "NaN", "1e400", "--1", "-+1", "+-1", "++1",
+            "--pi",
+        ] {
             let err = parse_number(bad).unwrap_err();
             assert!(err.contains(bad.trim()), "{bad}: {err}");
         }

@@ -9,7 +9,7 @@ use serde::Serialize;
 use symdyn_expr::{Env, eval_many};
 use symdyn_model::{NumericModel, RobotModel, Spec};
 
-use crate::cli::EvalArgs;
+use crate::cli::{EvalArgs, readable};
 use crate::closed_form::{self, ExprMatrix};
 use crate::dof::with_dof;
 use crate::error::CliError;
@@ -30,8 +30,22 @@ pub struct Quantity {
     pub numeric: Vec<f64>,
     /// From the symbolic graph of the spec.
     pub symbolic: Vec<f64>,
-    /// Largest absolute difference between the two.
+    /// Largest absolute difference between the two; infinite (`null` in
+    /// JSON) when an entry is not finite in one of them, since NaN agrees
+    /// with nothing.
     pub max_abs_difference: f64,
+    /// The entries (row-major, 0-based) that are NaN or infinite in the
+    /// symbolic evaluation.
+    pub symbolic_not_finite: Vec<usize>,
+    /// The same for the numeric model.
+    pub numeric_not_finite: Vec<usize>,
+}
+
+impl Quantity {
+    /// Whether both evaluations are finite everywhere.
+    pub fn is_finite(&self) -> bool {
+        self.symbolic_not_finite.is_empty() && self.numeric_not_finite.is_empty()
+    }
 }
 
 /// The whole evaluation.
@@ -51,7 +65,11 @@ pub struct Evaluation {
 
 /// Runs `symdyn eval`.
 pub fn run(args: &EvalArgs) -> Result<(), CliError> {
-    let robot = robots::load(&args.spec)?;
+    let robot = robots::load_chain(
+        &args.spec,
+        args.base_link.as_deref(),
+        args.tip_link.as_deref(),
+    )?;
     let n = robot.spec.dof();
     let q = state_vector("--q", Some(&args.q.0), n)?;
     let qd = state_vector("--qd", args.qd.as_ref().map(|v| v.0.as_slice()), n)?;
@@ -64,7 +82,36 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
     } else {
         print!("{}", table(&evaluation));
     }
-    Ok(())
+    let not_finite: Vec<&str> = evaluation
+        .quantities
+        .iter()
+        .filter(|q| !q.is_finite())
+        .map(|q| q.name)
+        .collect();
+    if not_finite.is_empty() {
+        Ok(())
+    } else {
+        Err(CliError::Model(format!(
+            "not finite at this state (NaN or overflow), so the comparison fails: {}",
+            not_finite.join(", ")
+        )))
+    }
+}
+
+/// |a − b|, with NaN, or an infinity against anything but itself, counted
+/// as the largest disagreement.
+fn difference(a: f64, b: f64) -> f64 {
+    if a.is_finite() && b.is_finite() {
+        (a - b).abs()
+    } else if a == b {
+        0.0
+    } else {
+        f64::INFINITY
+    }
+}
+
+fn not_finite(values: &[f64]) -> Vec<usize> {
+    (0..values.len()).filter(|&i| !values[i].is_finite()).collect()
 }
 
 /// `values` as a state of `n` joints; absent means zero.
@@ -94,13 +141,15 @@ pub fn evaluate(spec: &Spec, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<Evalu
                 .values
                 .iter()
                 .zip(&symbolic)
-                .map(|(a, b)| (a - b).abs())
+                .map(|(a, b)| difference(*a, *b))
                 .fold(0.0, f64::max);
             Quantity {
                 name,
                 description,
                 rows: numeric.rows,
                 cols: numeric.cols,
+                symbolic_not_finite: not_finite(&symbolic),
+                numeric_not_finite: not_finite(&numeric.values),
                 numeric: numeric.values,
                 symbolic,
                 max_abs_difference,
@@ -191,6 +240,18 @@ pub fn table(e: &Evaluation) -> String {
             quantity.description,
             quantity.max_abs_difference
         );
+        for (side, entries) in [
+            ("symbolic", &quantity.symbolic_not_finite),
+            ("numeric", &quantity.numeric_not_finite),
+        ] {
+            if !entries.is_empty() {
+                let at: Vec<String> = entries
+                    .iter()
+                    .map(|i| format!("({}, {})", i / quantity.cols + 1, i % quantity.cols + 1))
+                    .collect();
+                let _ = writeln!(out, "  not finite ({side}): {}", at.join(", "));
+            }
+        }
         let width = 13 * quantity.cols;
         let _ = writeln!(out, "  {:<width$}   numeric", "symbolic");
         for r in 0..quantity.rows {
@@ -209,7 +270,7 @@ pub fn table(e: &Evaluation) -> String {
 fn row(values: &[f64]) -> String {
     values
         .iter()
-        .map(|v| format!("{:>12.6}", v))
+        .map(|v| format!("{:>12}", readable(*v)))
         .collect::<Vec<_>>()
         .join(" ")
 }

@@ -20,7 +20,18 @@ pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
     };
     let options = symdyn_codegen::Options::new(type_name).with_struct();
     let source = symdyn_codegen::generate_source(&robot.spec, &options).map_err(|e| match e {
-        symdyn_codegen::Error::TypeName(_) => CliError::invalid("--name", e.to_string()),
+        // The name comes from --name only if it was given; otherwise from
+        // the robot's own `name`, and the file is what is wrong.
+        symdyn_codegen::Error::TypeName(_) if args.name.is_some() => {
+            CliError::invalid("--name", e.to_string())
+        }
+        symdyn_codegen::Error::TypeName(_) => CliError::Spec {
+            path: args.spec.clone(),
+            message: format!(
+                "the robot's name '{}' gives the type name {e}; rename the robot or pass --name",
+                robot.spec.name
+            ),
+        },
         other => CliError::Spec {
             path: args.spec.clone(),
             message: other.to_string(),

@@ -28,7 +28,11 @@ use crate::scenario;
 /// Runs `symdyn report`.
 pub fn run(args: &ReportArgs) -> Result<(), CliError> {
     let started = Instant::now();
-    let robot = robots::load(&args.robot)?;
+    let robot = robots::load_chain(
+        &args.robot,
+        args.base_link.as_deref(),
+        args.tip_link.as_deref(),
+    )?;
     let ik_target = match args.ik_target.as_ref().map(|t| &t.0) {
         Some(t) if t.len() != 3 => {
             return Err(CliError::invalid(

@@ -73,13 +73,29 @@ pub struct Robot {
 /// Loads `arg`: an existing file or a name ending in `.toml`/`.urdf` is read
 /// as a file; anything else must be a known robot's name.
 pub fn load(arg: &str) -> Result<Robot, CliError> {
+    load_chain(arg, None, None)
+}
+
+/// [`load`], with `base_link` and `tip_link` choosing the chain of a URDF
+/// (an error for a TOML spec or a known robot, which have no links).
+pub fn load_chain(
+    arg: &str,
+    base_link: Option<&str>,
+    tip_link: Option<&str>,
+) -> Result<Robot, CliError> {
     let path = Path::new(arg);
     let is_file_name = matches!(
         path.extension().and_then(|e| e.to_str()),
         Some("toml" | "urdf")
     );
     if is_file_name || path.is_file() {
-        return load_file(path, None, None);
+        return load_file(path, base_link, tip_link);
+    }
+    if base_link.is_some() || tip_link.is_some() {
+        return Err(CliError::invalid(
+            "--base-link/--tip-link",
+            format!("only a URDF file has links to choose; '{arg}' is not a .urdf file"),
+        ));
     }
     let known = KNOWN
         .iter()

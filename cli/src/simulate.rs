@@ -8,18 +8,32 @@
 //! with the defaults the rebuilt run reproduces the registry's log exactly.
 //! The other scenarios' set-up is internal to the control crate, so they
 //! take `--rate` only and say so.
+//!
+//! Memory: a rebuilt run streams every sample to the CSV as it is computed
+//! and keeps at most `--max-samples` samples in memory for the check and the
+//! plots: all of them when the run fits (the check then measures the
+//! full-rate log), a decimated copy otherwise (every 2nd, 4th, ... sample;
+//! the check, which needs every sample, is then not run, and says so). The
+//! registry's runs keep their whole log; their durations are fixed (at most
+//! 20 s, the adaptive ones: 2 000 001 samples at the highest rate).
 
 use std::f64::consts::PI;
+use std::fs::File;
+use std::io::{BufWriter, Write};
 use std::path::Path;
 
 use nalgebra::SVector;
-use symdyn_control::controllers::{GravityCompensation, JointPd};
-use symdyn_control::log::Log;
-use symdyn_control::scenarios::{self, Sampling, Scenario};
+use symdyn_control::controllers::{
+    Controller, GravityCompensation, InverseDynamics, JointPd, PerturbedModel,
+};
+use symdyn_control::log::{CsvWriter, Decimated, Log};
+use symdyn_control::scenarios::{Sampling, Scenario};
+use symdyn_control::simulator::SimError;
 use symdyn_control::trajectory::Constant;
 use symdyn_model::{NumericModel, Spec};
+use symdyn_robots::Rpr;
 
-use crate::cli::{Numbers, SimulateArgs};
+use crate::cli::{Numbers, SimulateArgs, compact};
 use crate::error::CliError;
 use crate::figures;
 use crate::plot;
@@ -31,11 +45,11 @@ type V3 = SVector<f64, 3>;
 pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let entry = scenario::find(&args.scenario)?;
     let overrides = Overrides::from_args(args)?;
-    let outcome = run_with(entry, &overrides)?;
+    let run = run_with(entry, &overrides, args.csv.as_deref())?;
     if let Some(path) = &args.csv {
-        write_csv(path, &outcome.log)?;
-        eprintln!("wrote {}", path.display());
+        eprintln!("wrote {} ({} samples)", path.display(), run.samples);
     }
+    let outcome = &run.outcome;
     if let Some(stem) = &args.plot {
         let base = stem.with_extension("");
         let name = base
@@ -57,13 +71,28 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     println!("set-up: {}", overrides.describe(entry));
     println!(
         "{} samples, t = {} .. {} s",
-        outcome.log.len(),
+        run.samples,
         outcome.log.t.first().copied().unwrap_or(0.0),
         outcome.log.t.last().copied().unwrap_or(0.0)
     );
     if overrides.changes_set_up() {
         println!(
             "check: not run; it is computed for the scenario's own gains and target, which --kp/--kd/--target changed"
+        );
+        return Ok(());
+    }
+    if run.stride > 1 {
+        println!(
+            "check: not run; it needs every sample and the run's {} exceed the {} kept in memory (raise --max-samples to {} to check it); the plots show every {}th sample{}",
+            run.samples,
+            overrides.max_samples,
+            run.samples,
+            run.stride,
+            if args.csv.is_some() {
+                ", the CSV has all of them"
+            } else {
+                ""
+            }
         );
         return Ok(());
     }
@@ -79,15 +108,36 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     }
 }
 
-fn write_csv(path: &Path, log: &Log) -> Result<(), CliError> {
+/// A run as `simulate` did it: the outcome on the log kept in memory, how
+/// many samples the run had and every how many of them the log keeps.
+struct Run {
+    outcome: Outcome,
+    samples: usize,
+    stride: usize,
+}
+
+/// The CSV file, created (with its directory) before the run so that a bad
+/// path fails at once.
+fn create_file(path: &Path) -> Result<BufWriter<File>, CliError> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).map_err(|e| CliError::io(dir, e))?;
     }
-    std::fs::write(path, log.to_csv()).map_err(|e| CliError::io(path, e))
+    let file = File::create(path).map_err(|e| CliError::io(path, e))?;
+    Ok(BufWriter::new(file))
+}
+
+fn create_csv(path: &Path) -> Result<CsvWriter<BufWriter<File>>, CliError> {
+    create_file(path).map(CsvWriter::new)
+}
+
+fn finish_csv(path: &Path, csv: CsvWriter<BufWriter<File>>) -> Result<(), CliError> {
+    csv.finish()
+        .and_then(|mut w| w.flush())
+        .map_err(|e| CliError::io(path, e))
 }
 
 /// What the command line changes in a scenario's set-up.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Overrides {
     /// Simulated duration [s].
     pub duration: Option<f64>,
@@ -99,6 +149,21 @@ pub struct Overrides {
     pub kd: Option<V3>,
     /// Joint target.
     pub target: Option<V3>,
+    /// The most samples kept in memory for the check and the plots.
+    pub max_samples: usize,
+}
+
+impl Default for Overrides {
+    fn default() -> Self {
+        Overrides {
+            duration: None,
+            rate: None,
+            kp: None,
+            kd: None,
+            target: None,
+            max_samples: DEFAULT_MAX_SAMPLES,
+        }
+    }
 }
 
 /// The longest simulated duration accepted [s]: beyond it a run would take
@@ -106,6 +171,11 @@ pub struct Overrides {
 const MAX_DURATION: f64 = 600.0;
 /// Controller rates accepted [Hz].
 const RATE_RANGE: (f64, f64) = (10.0, 100_000.0);
+/// Samples kept in memory by default: ≈ 224 MB for the study's arm (28
+/// values of 8 bytes per sample), a 10 s run at the highest rate.
+pub const DEFAULT_MAX_SAMPLES: usize = 1_000_000;
+/// The fewest samples `--max-samples` accepts (a plot needs a few).
+const MIN_MAX_SAMPLES: usize = 100;
 
 impl Overrides {
     fn from_args(args: &SimulateArgs) -> Result<Overrides, CliError> {
@@ -114,7 +184,10 @@ impl Overrides {
         {
             return Err(CliError::invalid(
                 "--duration",
-                format!("{d} s is out of range; give a duration in (0, {MAX_DURATION}] s"),
+                format!(
+                    "{} s is out of range; give a duration in (0, {MAX_DURATION}] s",
+                    compact(d)
+                ),
             ));
         }
         if let Some(r) = args.rate
@@ -123,8 +196,10 @@ impl Overrides {
             return Err(CliError::invalid(
                 "--rate",
                 format!(
-                    "{r} Hz is out of range; give a rate in [{}, {}] Hz",
-                    RATE_RANGE.0, RATE_RANGE.1
+                    "{} Hz is out of range; give a rate in [{}, {}] Hz",
+                    compact(r),
+                    RATE_RANGE.0,
+                    RATE_RANGE.1
                 ),
             ));
         }
@@ -133,7 +208,11 @@ impl Overrides {
         {
             return Err(CliError::invalid(
                 "--duration",
-                format!("{d} s at {r} Hz is less than two control samples"),
+                format!(
+                    "{} s at {} Hz is less than two control samples",
+                    compact(d),
+                    compact(r)
+                ),
             ));
         }
         let gains = |option: &str, v: &Option<Numbers>| -> Result<Option<V3>, CliError> {
@@ -157,17 +236,30 @@ impl Overrides {
                 ));
             }
         };
+        if args.max_samples < MIN_MAX_SAMPLES {
+            return Err(CliError::invalid(
+                "--max-samples",
+                format!(
+                    "{} is too few; give at least {MIN_MAX_SAMPLES}",
+                    args.max_samples
+                ),
+            ));
+        }
         Ok(Overrides {
             duration: args.duration,
             rate: args.rate,
             kp: gains("--kp", &args.kp)?,
             kd: gains("--kd", &args.kd)?,
             target,
+            max_samples: args.max_samples,
         })
     }
 
     fn is_empty(&self) -> bool {
-        *self == Overrides::default()
+        Overrides {
+            max_samples: DEFAULT_MAX_SAMPLES,
+            ..self.clone()
+        } == Overrides::default()
     }
 
     /// Whether gains or target changed, so the check's predictions (computed
@@ -182,12 +274,12 @@ impl Overrides {
         }
         let mut changes = Vec::new();
         if let Some(d) = self.duration {
-            changes.push(format!("duration {d} s"));
+            changes.push(format!("duration {} s", compact(d)));
         }
         if let Some(r) = self.rate {
-            changes.push(format!("controller rate {r} Hz"));
+            changes.push(format!("controller rate {} Hz", compact(r)));
         }
-        let v = |v: &V3| format!("({}, {}, {})", v[0], v[1], v[2]);
+        let v = |v: &V3| format!("({}, {}, {})", compact(v[0]), compact(v[1]), compact(v[2]));
         if let Some(k) = &self.kp {
             changes.push(format!("K_P = diag{}", v(k)));
         }
@@ -245,44 +337,73 @@ fn pd_gravity(name: &str) -> Option<GravityCompensation> {
     }
 }
 
-/// Runs `entry` with `overrides` applied.
-fn run_with(entry: &Scenario, o: &Overrides) -> Result<Outcome, CliError> {
+/// The inverse-dynamics scenarios' joint target (report section 7).
+fn id_target() -> V3 {
+    V3::new(PI / 6.0, 0.1, -PI / 3.0)
+}
+
+/// Runs `entry` with `overrides` applied, streaming every sample to `csv`.
+fn run_with(entry: &Scenario, o: &Overrides, csv: Option<&Path>) -> Result<Run, CliError> {
     let name = entry.name();
-    let sim_error = |e: symdyn_control::simulator::SimError| CliError::Simulation {
-        scenario: name.to_string(),
-        message: e.to_string(),
+    let sim_error = |e: SimError| match (e, csv) {
+        (SimError::Record { message, .. }, Some(path)) => {
+            CliError::io(path, std::io::Error::other(message))
+        }
+        (e, _) => CliError::Simulation {
+            scenario: name.to_string(),
+            message: e.to_string(),
+        },
     };
     let mut sampling = Sampling::default();
     if let Some(rate) = o.rate {
         sampling.control_period = 1.0 / rate;
     }
     let rebuilt = o.duration.is_some() || o.changes_set_up();
-    let log = if !rebuilt {
-        entry.run_with(&sampling).map_err(sim_error)?
-    } else if let Some(gravity) = pd_gravity(name) {
+    if !rebuilt {
+        // The registry's run keeps its whole (fixed-length) log.
+        let log = entry.run_with(&sampling).map_err(sim_error)?;
+        if let Some(path) = csv {
+            let mut out = create_file(path)?;
+            log.write_csv(&mut out)
+                .and_then(|()| out.flush())
+                .map_err(|e| CliError::io(path, e))?;
+        }
+        return Ok(finish(entry, log, 1));
+    }
+    let plant = NumericModel::<3>::new(&Spec::study_rpr()).map_err(|e| CliError::Model(e.to_string()))?;
+    let streamed = |controller: &mut dyn Controller<3>, duration: f64| -> Result<Run, CliError> {
+        let mut kept = Decimated::new(o.max_samples);
+        let mut writer = csv.map(create_csv).transpose()?;
+        let samples = sampling
+            .simulator(&plant)
+            .run_recorded(
+                controller,
+                V3::zeros(),
+                V3::zeros(),
+                duration,
+                &mut (&mut writer, &mut kept),
+            )
+            .map_err(sim_error)?;
+        if let (Some(path), Some(writer)) = (csv, writer) {
+            finish_csv(path, writer)?;
+        }
+        let stride = kept.stride();
+        let mut run = finish(entry, kept.finish(), stride);
+        run.samples = samples;
+        Ok(run)
+    };
+    if let Some(gravity) = pd_gravity(name) {
         let (target, kp, kd, duration) = pd_defaults();
-        let spec = Spec::study_rpr();
-        let plant = NumericModel::<3>::new(&spec).map_err(|e| CliError::Model(e.to_string()))?;
-        let model = plant.clone();
-        let trajectory = Constant {
-            position: o.target.unwrap_or(target),
-        };
         let mut controller = JointPd::new(
-            &model,
-            trajectory,
+            &Rpr,
+            Constant {
+                position: o.target.unwrap_or(target),
+            },
             o.kp.unwrap_or(kp),
             o.kd.unwrap_or(kd),
             gravity,
         );
-        sampling
-            .simulator(&plant)
-            .run(
-                &mut controller,
-                V3::zeros(),
-                V3::zeros(),
-                o.duration.unwrap_or(duration),
-            )
-            .map_err(sim_error)?
+        streamed(&mut controller, o.duration.unwrap_or(duration))
     } else if let Some((t_settle, factor, duration)) = inverse_dynamics_defaults(name) {
         if o.changes_set_up() {
             return Err(CliError::invalid(
@@ -292,25 +413,44 @@ fn run_with(entry: &Scenario, o: &Overrides) -> Result<Outcome, CliError> {
                 ),
             ));
         }
-        scenarios::inverse_dynamics_with_settling_time(
-            &sampling,
+        let model = PerturbedModel {
+            inner: &Rpr,
+            inertia: factor,
+            coriolis: factor,
+            gravity: factor,
+        };
+        let mut controller = InverseDynamics::critically_damped(
+            &model,
+            Constant {
+                position: id_target(),
+            },
             t_settle,
-            factor,
-            o.duration.unwrap_or(duration),
-        )
-        .map_err(sim_error)?
+        );
+        streamed(&mut controller, o.duration.unwrap_or(duration))
     } else {
-        return Err(CliError::invalid(
+        Err(CliError::invalid(
             "--duration/--kp/--kd/--target",
             format!(
                 "'{name}' takes --rate only; the scenarios with more overrides are: {}",
                 overridable().join(", ")
             ),
-        ));
+        ))
+    }
+}
+
+fn finish(entry: &Scenario, log: Log, stride: usize) -> Run {
+    let check = if stride == 1 {
+        entry.check(&log)
+    } else {
+        Default::default()
     };
-    let check = entry.check(&log);
     let kinds = scenario::joint_kinds(log.q.width());
-    Ok(Outcome { log, check, kinds })
+    let samples = log.len();
+    Run {
+        outcome: Outcome { log, check, kinds },
+        samples,
+        stride,
+    }
 }
 
 /// The scenarios `simulate` takes `--duration` for (and, for joint PD,
@@ -335,7 +475,12 @@ mod tests {
             control_period: 0.01,
             ..Sampling::default()
         };
-        for name in ["joint-pd-no-gravity", "joint-inverse-dynamics-fast"] {
+        for name in [
+            "joint-pd-gravity",
+            "joint-pd-no-gravity",
+            "joint-inverse-dynamics-fast",
+            "joint-inverse-dynamics-perturbed",
+        ] {
             let entry = scenario::find(name).expect("registered");
             let registry = entry.run_with(&sampling).expect("runs");
             // A duration equal to the default takes the rebuilt path.
@@ -344,9 +489,43 @@ mod tests {
                 rate: Some(100.0),
                 ..Overrides::default()
             };
-            let rebuilt = run_with(entry, &o).expect("runs").log;
-            assert_eq!(rebuilt, registry, "{name}");
+            let rebuilt = run_with(entry, &o, None).expect("runs");
+            assert_eq!(rebuilt.stride, 1);
+            assert_eq!(rebuilt.outcome.log, registry, "{name}");
+            assert_eq!(rebuilt.outcome.check, entry.check(&registry), "{name}");
         }
         assert_eq!(overridable().len(), 6, "{:?}", overridable());
+    }
+
+    /// A run longer than the memory bound streams every sample to the CSV
+    /// (the registry's full log, line for line), keeps a decimated copy
+    /// within the bound, and does not run the check on it.
+    #[test]
+    fn a_run_beyond_the_bound_streams_the_csv_and_keeps_a_decimated_copy() {
+        let entry = scenario::find("joint-pd-gravity").expect("registered");
+        let registry = entry
+            .run_with(&Sampling {
+                control_period: 0.01,
+                ..Sampling::default()
+            })
+            .expect("runs");
+        let dir = std::env::temp_dir().join(format!("symdyn-simulate-{}", std::process::id()));
+        let path = dir.join("run.csv");
+        let o = Overrides {
+            duration: Some(5.0),
+            rate: Some(100.0),
+            max_samples: 100,
+            ..Overrides::default()
+        };
+        let run = run_with(entry, &o, Some(&path)).expect("runs");
+        let csv = std::fs::read_to_string(&path).expect("written");
+        std::fs::remove_dir_all(&dir).ok();
+        assert_eq!(csv, registry.to_csv());
+        assert_eq!(run.samples, 501);
+        assert_eq!(run.stride, 8, "501 samples in 100 rows");
+        let log = &run.outcome.log;
+        assert!(log.len() <= 101);
+        assert_eq!(log.t[log.len() - 1], registry.t[500]);
+        assert!(run.outcome.check.quantities.is_empty());
     }
 }

@@ -178,6 +178,15 @@ impl<A: Recorder, B: Recorder> Recorder for (A, B) {
     }
 }
 
+impl<R: Recorder> Recorder for Option<R> {
+    fn record(&mut self, sample: &Sample<'_>) -> io::Result<()> {
+        match self {
+            Some(r) => r.record(sample),
+            None => Ok(()),
+        }
+    }
+}
+
 impl<R: Recorder + ?Sized> Recorder for &mut R {
     fn record(&mut self, sample: &Sample<'_>) -> io::Result<()> {
         (**self).record(sample)

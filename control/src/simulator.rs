@@ -302,7 +302,7 @@ impl<'p, P: RobotModel<N>, const N: usize> Simulator<'p, P, N> {
     /// Like [`Simulator::run`], handing each sample to `recorder` (a
     /// [`crate::log::CsvWriter`], a [`crate::log::Decimated`] log, a pair of
     /// both, ...) instead of keeping it; returns the number of samples.
-    pub fn run_recorded<C: Controller<N>, R: Recorder>(
+    pub fn run_recorded<C: Controller<N> + ?Sized, R: Recorder>(
         &self,
         controller: &mut C,
         q0: SVector<f64, N>,
@@ -412,7 +412,7 @@ impl<'p, P: RobotModel<N>, const N: usize> Simulator<'p, P, N> {
         })
     }
 
-    fn record<C: Controller<N>, R: Recorder>(
+    fn record<C: Controller<N> + ?Sized, R: Recorder>(
         &self,
         recorder: &mut R,
         t: f64,

@@ -42,6 +42,13 @@ pub enum ModelError {
     Unreachable(String),
     /// An input is out of range or not finite.
     InvalidInput(String),
+    /// An algorithm's option is unusable (`name`: the option).
+    InvalidParameter {
+        /// The option, e.g. `"tolerance"`.
+        name: &'static str,
+        /// What is wrong with its value.
+        message: String,
+    },
 }
 
 impl fmt::Display for ModelError {
@@ -74,6 +81,9 @@ impl fmt::Display for ModelError {
             ),
             ModelError::Unreachable(m) => write!(f, "unreachable target: {m}"),
             ModelError::InvalidInput(m) => write!(f, "invalid input: {m}"),
+            ModelError::InvalidParameter { name, message } => {
+                write!(f, "invalid option `{name}`: {message}")
+            }
         }
     }
 }

@@ -4,7 +4,7 @@
 use nalgebra::{Matrix3, Matrix4, SMatrix, SVector, Vector3, Vector6};
 
 use crate::error::ModelError;
-use crate::robot_model::{RobotModel, solve_spd};
+use crate::robot_model::RobotModel;
 use crate::spec::{Convention, Geometry, JointKind, Spec};
 
 /// Options of [`solve_dls`].
@@ -46,17 +46,53 @@ fn task_error(target: &Matrix4<f64>, t: &Matrix4<f64>) -> Vector6<f64> {
     Vector6::new(p.x, p.y, p.z, w.x, w.y, w.z)
 }
 
+/// Damping a rejected step raises λ to at least (a λ of 0, pure
+/// Gauss–Newton, could otherwise never grow).
+const MIN_REJECTED_DAMPING: f64 = 1e-6;
+/// Damping beyond which the error is taken to have stopped decreasing.
+const MAX_DAMPING: f64 = 1e8;
+
+impl IkOptions {
+    /// `Err(InvalidParameter)` naming the first unusable option.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        let bad = |name, message: String| Err(ModelError::InvalidParameter { name, message });
+        if self.max_iterations == 0 {
+            return bad("max_iterations", "must be at least 1".into());
+        }
+        if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
+            return bad(
+                "tolerance",
+                format!("{} must be finite and > 0", self.tolerance),
+            );
+        }
+        if !(self.damping.is_finite() && self.damping >= 0.0) {
+            return bad(
+                "damping",
+                format!("{} must be finite and >= 0", self.damping),
+            );
+        }
+        Ok(())
+    }
+}
+
 /// Damped least squares with adaptive damping: a step that lowers the error
-/// is taken and λ halves; otherwise λ doubles. `Err(NotConverged)` at the
-/// iteration limit, `Err(Unreachable)` when the error stops decreasing above
-/// the tolerance (the target is outside the workspace or behind a local
-/// minimum), `Err(InvalidInput)` for a non-finite target.
+/// is taken and λ halves; otherwise λ doubles (to at least 1e-6, so that a
+/// start at λ = 0, Gauss–Newton, can recover from a singular Jacobian).
+///
+/// Errors, each for its own cause: `InvalidParameter` for an unusable option
+/// (checked first); `InvalidInput` for a non-finite target or start, or a
+/// model whose pose is not finite there; `NotConverged` at the iteration
+/// limit; `Unreachable` when the error stops decreasing above the tolerance
+/// (the target is outside the workspace or behind a local minimum);
+/// `InvalidParameter { name: "tolerance" }` when it stops at the rounding
+/// floor of the pose, so that the tolerance itself is too tight.
 pub fn solve_dls<R: RobotModel<N>, const N: usize>(
     model: &R,
     target: &Matrix4<f64>,
     q0: &SVector<f64, N>,
     options: &IkOptions,
 ) -> Result<SVector<f64, N>, ModelError> {
+    options.validate()?;
     if target.iter().any(|v| !v.is_finite()) || q0.iter().any(|v| !v.is_finite()) {
         return Err(ModelError::InvalidInput(
             "the IK target and start must be finite".into(),
@@ -72,6 +108,13 @@ pub fn solve_dls<R: RobotModel<N>, const N: usize>(
     };
     let mut q = *q0;
     let mut e = error_of(&q);
+    if !e.iter().all(|v| v.is_finite()) {
+        return Err(ModelError::InvalidInput(format!(
+            "the model's pose at the start {q0:?} is not finite"
+        )));
+    }
+    // Relative rounding of the pose: an error this small is as good as zero.
+    let floor = 1e3 * f64::EPSILON * (1.0 + target.fixed_view::<3, 1>(0, 3).norm());
     let mut lambda = options.damping;
     for iteration in 0..options.max_iterations {
         if e.norm() < options.tolerance {
@@ -85,20 +128,25 @@ pub fn solve_dls<R: RobotModel<N>, const N: usize>(
         for k in 0..6 {
             a[(k, k)] += if k < rows { lambda * lambda } else { 1.0 };
         }
-        let step = j.transpose() * solve_spd(a, e)?;
-        let q_new = q + step;
-        let e_new = error_of(&q_new);
-        if e_new.norm() < e.norm() {
-            q = q_new;
-            e = e_new;
-            lambda = (lambda * 0.5).max(1e-12);
-        } else {
-            lambda *= 2.0;
-            if lambda > 1e8 || step.norm() < 1e-15 {
-                return Err(ModelError::Unreachable(format!(
-                    "the pose error stays at {:.3e} after {iteration} iterations: the target is outside the workspace or the start is behind a local minimum",
-                    e.norm()
-                )));
+        // J Jᵀ + λ² I is singular only for λ = 0 at a singular J: a
+        // rejected step, like one that does not lower the error.
+        let step = a.cholesky().map(|c| j.transpose() * c.solve(&e));
+        let accepted = step.and_then(|step| {
+            let q_new = q + step;
+            let e_new = error_of(&q_new);
+            (e_new.norm() < e.norm()).then_some((q_new, e_new))
+        });
+        match accepted {
+            Some((q_new, e_new)) => {
+                q = q_new;
+                e = e_new;
+                lambda = (lambda * 0.5).max(1e-12);
+            }
+            None => {
+                lambda = (lambda * 2.0).max(MIN_REJECTED_DAMPING);
+                if lambda > MAX_DAMPING {
+                    return Err(stalled(e.norm(), floor, iteration, options));
+                }
             }
         }
     }
@@ -109,6 +157,23 @@ pub fn solve_dls<R: RobotModel<N>, const N: usize>(
         iterations: options.max_iterations,
         residual: e.norm(),
     })
+}
+
+/// The error of a search whose error stopped decreasing at `residual`.
+fn stalled(residual: f64, floor: f64, iteration: usize, options: &IkOptions) -> ModelError {
+    if residual <= floor {
+        ModelError::InvalidParameter {
+            name: "tolerance",
+            message: format!(
+                "{:.3e} is below the rounding floor of the pose: the error stopped at {residual:.3e} after {iteration} iterations; use a tolerance of at least {floor:.1e}",
+                options.tolerance
+            ),
+        }
+    } else {
+        ModelError::Unreachable(format!(
+            "the pose error stays at {residual:.3e} after {iteration} iterations: the target is outside the workspace or the start is behind a local minimum"
+        ))
+    }
 }
 
 /// The study arm's lengths, read from a spec of its structure.
