@@ -296,3 +296,157 @@ pub fn rpr_closed_form(
     }
     Ok(solutions)
 }
+
+#[cfg(test)]
+mod option_tests {
+    use super::*;
+    use crate::numeric::NumericModel;
+
+    fn rpr() -> NumericModel<3> {
+        NumericModel::new(&Spec::study_rpr()).unwrap()
+    }
+
+    fn position_only() -> IkOptions {
+        IkOptions {
+            orientation: false,
+            ..IkOptions::default()
+        }
+    }
+
+    #[test]
+    fn unusable_options_are_rejected_up_front_naming_the_option() {
+        let m = rpr();
+        let target = m.fkine(&SVector::<f64, 3>::new(0.3, 0.1, -0.4));
+        let cases = [
+            (
+                "tolerance",
+                IkOptions {
+                    tolerance: 0.0,
+                    ..position_only()
+                },
+            ),
+            (
+                "tolerance",
+                IkOptions {
+                    tolerance: -1.0,
+                    ..position_only()
+                },
+            ),
+            (
+                "tolerance",
+                IkOptions {
+                    tolerance: f64::NAN,
+                    ..position_only()
+                },
+            ),
+            (
+                "tolerance",
+                IkOptions {
+                    tolerance: f64::INFINITY,
+                    ..position_only()
+                },
+            ),
+            (
+                "damping",
+                IkOptions {
+                    damping: f64::NAN,
+                    ..position_only()
+                },
+            ),
+            (
+                "damping",
+                IkOptions {
+                    damping: -0.1,
+                    ..position_only()
+                },
+            ),
+            (
+                "damping",
+                IkOptions {
+                    damping: f64::INFINITY,
+                    ..position_only()
+                },
+            ),
+            (
+                "max_iterations",
+                IkOptions {
+                    max_iterations: 0,
+                    ..position_only()
+                },
+            ),
+        ];
+        for (option, options) in cases {
+            match solve_dls(&m, &target, &SVector::zeros(), &options) {
+                Err(ModelError::InvalidParameter { name, message }) => {
+                    assert_eq!(name, option, "{options:?}: {message}");
+                }
+                other => panic!("{options:?}: {other:?}"),
+            }
+        }
+    }
+
+    #[test]
+    fn zero_damping_is_gauss_newton_and_still_converges() {
+        // From q = 0 the arm's position Jacobian is singular (q3 = 0 puts
+        // joint 3's lever along joint 1's radius): λ = 0 must grow past it.
+        let m = rpr();
+        let goal = SVector::<f64, 3>::new(0.3, 0.1, -0.4);
+        let target = m.fkine(&goal);
+        let options = IkOptions {
+            damping: 0.0,
+            ..position_only()
+        };
+        for start in [SVector::zeros(), SVector::<f64, 3>::new(0.2, 0.0, -0.2)] {
+            let q = solve_dls(&m, &target, &start, &options).expect("converges");
+            let reached = m.fkine(&q);
+            let gap = (reached.fixed_view::<3, 1>(0, 3) - target.fixed_view::<3, 1>(0, 3)).norm();
+            assert!(gap < options.tolerance, "from {start:?}: {gap:e}");
+        }
+    }
+
+    #[test]
+    fn a_tolerance_below_rounding_blames_the_tolerance_not_the_target() {
+        // Reachable targets: the error falls to rounding (~1e-16 m) and
+        // stops there (or, by luck, at exactly 0); 1e-300 can never be met
+        // otherwise, and the error must say that the tolerance is the cause.
+        let m = rpr();
+        let options = IkOptions {
+            tolerance: 1e-300,
+            ..position_only()
+        };
+        let mut blamed = 0;
+        for k in 0..20 {
+            let x = k as f64 * 0.1;
+            let goal = SVector::<f64, 3>::new(x.sin(), 0.05 + 0.01 * x, 0.3 + x.cos());
+            let target = m.fkine(&goal);
+            match solve_dls(&m, &target, &SVector::zeros(), &options) {
+                Ok(q) => {
+                    let reached = m.fkine(&q);
+                    assert_eq!(
+                        reached.fixed_view::<3, 1>(0, 3),
+                        target.fixed_view::<3, 1>(0, 3)
+                    );
+                }
+                Err(ModelError::InvalidParameter { name, message }) => {
+                    assert_eq!(name, "tolerance", "{message}");
+                    assert!(message.contains("rounding"), "{message}");
+                    blamed += 1;
+                }
+                other => panic!("{goal:?}: {other:?}"),
+            }
+        }
+        assert!(blamed > 0, "no search stopped at the rounding floor");
+        // An unreachable target (2 m away; the arm reaches ≤ 0.64 m radius)
+        // is still Unreachable.
+        let mut far = m.fkine(&SVector::zeros());
+        far[(0, 3)] = 2.0;
+        let e = solve_dls(&m, &far, &SVector::zeros(), &position_only()).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                ModelError::Unreachable(_) | ModelError::NotConverged { .. }
+            ),
+            "{e}"
+        );
+    }
+}
