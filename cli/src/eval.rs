@@ -111,7 +111,9 @@ fn difference(a: f64, b: f64) -> f64 {
 }
 
 fn not_finite(values: &[f64]) -> Vec<usize> {
-    (0..values.len()).filter(|&i| !values[i].is_finite()).collect()
+    (0..values.len())
+        .filter(|&i| !values[i].is_finite())
+        .collect()
 }
 
 /// `values` as a state of `n` joints; absent means zero.

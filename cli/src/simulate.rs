@@ -370,7 +370,8 @@ fn run_with(entry: &Scenario, o: &Overrides, csv: Option<&Path>) -> Result<Run, 
         }
         return Ok(finish(entry, log, 1));
     }
-    let plant = NumericModel::<3>::new(&Spec::study_rpr()).map_err(|e| CliError::Model(e.to_string()))?;
+    let plant =
+        NumericModel::<3>::new(&Spec::study_rpr()).map_err(|e| CliError::Model(e.to_string()))?;
     let streamed = |controller: &mut dyn Controller<3>, duration: f64| -> Result<Run, CliError> {
         let mut kept = Decimated::new(o.max_samples);
         let mut writer = csv.map(create_csv).transpose()?;

@@ -33,7 +33,11 @@ fn eval_counts_nan_and_overflow_as_disagreement_and_names_them() {
         tau.ends_with("max |symbolic - numeric| = inf"),
         "NaN must not compare as equal: {tau}"
     );
-    assert!(run.stdout.contains("not finite (numeric)"), "{}", run.stdout);
+    assert!(
+        run.stdout.contains("not finite (numeric)"),
+        "{}",
+        run.stdout
+    );
     // The JSON says the same: no number for the difference, the entries listed.
     let run = symdyn(&["eval", "rpr", "--q", "0,0,0", "--qd", "1e200,0,0", "--json"]);
     assert_eq!(run.code, Some(1));
@@ -95,7 +99,9 @@ fn a_robot_named_self_blames_the_file_not_the_option() {
     let run = symdyn_in(&dir, &["generate", "self.toml"]);
     let err = run.user_error();
     assert!(
-        err.contains("self.toml") && err.contains("'self'") && !err.contains("invalid value for --name"),
+        err.contains("self.toml")
+            && err.contains("'self'")
+            && !err.contains("invalid value for --name"),
         "{err}"
     );
     // With --name the option is what is wrong, and a good one fixes it.
@@ -140,17 +146,37 @@ fn every_urdf_reading_command_takes_base_and_tip_links() {
     // From l1 to l3 the chain is one joint.
     let run = symdyn_in(
         &dir,
-        &["eval", "forked.urdf", "--q", "0.3", "--base-link", "l1", "--tip-link", "l3"],
+        &[
+            "eval",
+            "forked.urdf",
+            "--q",
+            "0.3",
+            "--base-link",
+            "l1",
+            "--tip-link",
+            "l3",
+        ],
     );
     run.ok();
     // A robot without links says so for eval and report alike.
     for args in [
         &["eval", "rpr", "--q", "0,0,0", "--tip-link", "l3"][..],
-        &["report", "--robot", "rpr", "--base-link", "l1", "--out", "r"][..],
+        &[
+            "report",
+            "--robot",
+            "rpr",
+            "--base-link",
+            "l1",
+            "--out",
+            "r",
+        ][..],
     ] {
         let run = symdyn_in(&dir, args);
         let err = run.user_error();
-        assert!(err.contains("only a URDF file has links"), "{args:?}: {err}");
+        assert!(
+            err.contains("only a URDF file has links"),
+            "{args:?}: {err}"
+        );
     }
 }
 
@@ -198,7 +224,14 @@ fn a_run_beyond_the_memory_bound_streams_every_sample_and_skips_the_check() {
     // Within the bound the same run is checked on its full-rate log.
     let run = symdyn_in(
         &dir,
-        &["simulate", "joint-pd-gravity", "--duration", "5", "--rate", "1000"],
+        &[
+            "simulate",
+            "joint-pd-gravity",
+            "--duration",
+            "5",
+            "--rate",
+            "1000",
+        ],
     );
     assert!(run.ok().contains("check passed"), "{}", run.stdout);
     let run = symdyn(&["simulate", "joint-pd-gravity", "--max-samples", "3"]);

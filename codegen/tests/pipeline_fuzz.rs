@@ -30,7 +30,7 @@ use symdyn_model::{
 const CASE_TIME_BOUND: Duration = Duration::from_secs(120);
 
 /// Floating-point values a hostile file can hold, ordinary ones most often.
-fn value() -> impl Strategy<Value = f64> {
+fn value() -> impl Strategy<Value = f64> + Clone {
     prop_oneof![
         6 => -2.0..2.0f64,
         1 => prop::sample::select(vec![
@@ -50,7 +50,7 @@ fn value() -> impl Strategy<Value = f64> {
     ]
 }
 
-fn positive() -> impl Strategy<Value = f64> {
+fn positive() -> impl Strategy<Value = f64> + Clone {
     prop_oneof![4 => 0.01..5.0f64, 1 => value()]
 }
 
@@ -251,8 +251,10 @@ fn check(spec: &Spec, regressor: bool) -> Result<Outcome, TestCaseError> {
                 message.contains(&first.to_string()),
                 "the rejection '{message}' is not the validator's first error '{first}'"
             );
-            prop_assert!(!message.contains('\n') || spec.joints.iter().any(has_newline_name),
-                "a multi-line rejection: {message}");
+            prop_assert!(
+                !message.contains('\n') || spec.joints.iter().any(has_newline_name),
+                "a multi-line rejection: {message}"
+            );
             let place = match first.location() {
                 Location::Robot => "robot".to_string(),
                 Location::Base => "base".to_string(),
@@ -266,7 +268,12 @@ fn check(spec: &Spec, regressor: bool) -> Result<Outcome, TestCaseError> {
             );
         }
         (Outcome::Invalid(message), Ok(())) => {
-            prop_assert!(false, "rejected a valid spec: {message}");
+            // Finite numbers whose products overflow (found by this test:
+            // a DH length of f64::MAX panicked in the emitter).
+            prop_assert!(
+                message.contains("overflows f64"),
+                "rejected a valid spec: {message}"
+            );
         }
         (Outcome::Emitted | Outcome::Undefined, Err(e)) => {
             prop_assert!(false, "accepted a spec the validator rejects: {e}");
@@ -280,8 +287,19 @@ fn has_newline_name(j: &Joint) -> bool {
     j.name.as_deref().is_some_and(|n| n.contains('\n'))
 }
 
-/// Runs `cases` hostile specs; returns (emitted, rejected) counts.
+/// Runs `cases` hostile specs; returns (emitted, rejected) counts. The
+/// runner gets a thread with a 64 MB stack: proptest's shrinking of these
+/// nested strategies overflowed the 2 MB of a test thread.
 fn hostile(cases: u32) -> (usize, usize) {
+    std::thread::Builder::new()
+        .stack_size(64 << 20)
+        .spawn(move || hostile_on_this_thread(cases))
+        .expect("spawn the runner")
+        .join()
+        .unwrap_or_else(|e| std::panic::resume_unwind(e))
+}
+
+fn hostile_on_this_thread(cases: u32) -> (usize, usize) {
     let mut runner = TestRunner::new(Config {
         cases,
         failure_persistence: None,
@@ -289,14 +307,17 @@ fn hostile(cases: u32) -> (usize, usize) {
     });
     let counts = std::cell::Cell::new((0, 0));
     runner
-        .run(&(spec(), prop::bool::weighted(0.25)), |(spec, regressor)| {
-            let (emitted, rejected) = counts.get();
-            match check(&spec, regressor)? {
-                Outcome::Emitted | Outcome::Undefined => counts.set((emitted + 1, rejected)),
-                Outcome::Invalid(_) => counts.set((emitted, rejected + 1)),
-            }
-            Ok(())
-        })
+        .run(
+            &(spec(), prop::bool::weighted(0.25)),
+            |(spec, regressor)| {
+                let (emitted, rejected) = counts.get();
+                match check(&spec, regressor)? {
+                    Outcome::Emitted | Outcome::Undefined => counts.set((emitted + 1, rejected)),
+                    Outcome::Invalid(_) => counts.set((emitted, rejected + 1)),
+                }
+                Ok(())
+            },
+        )
         .unwrap_or_else(|e| panic!("{e}"));
     counts.get()
 }
@@ -328,10 +349,16 @@ fn bad_value() -> impl Strategy<Value = f64> {
 
 fn mutation() -> impl Strategy<Value = Mutation> {
     prop_oneof![
-        (0..3usize, prop::sample::select(vec![f64::NAN, f64::INFINITY, -1.0, 0.0]))
+        (
+            0..3usize,
+            prop::sample::select(vec![f64::NAN, f64::INFINITY, -1.0, 0.0])
+        )
             .prop_map(|(j, v)| Mutation::Mass(j, v)),
         (0..3usize, 0..3usize, bad_value()).prop_map(|(j, k, v)| Mutation::Com(j, k, v)),
-        (0..3usize, prop::sample::select(vec![f64::NAN, -1.0, f64::INFINITY]))
+        (
+            0..3usize,
+            prop::sample::select(vec![f64::NAN, -1.0, f64::INFINITY])
+        )
             .prop_map(|(j, v)| Mutation::Inertia(j, v)),
         (0..3usize, bad_value()).prop_map(|(j, v)| Mutation::Length(j, v)),
         (0..3usize, bad_value()).prop_map(|(k, v)| Mutation::Gravity(k, v)),
@@ -402,9 +429,34 @@ fn a_single_mutation_of_a_valid_spec_is_rejected_naming_it() {
         .unwrap_or_else(|e| panic!("{e}"));
 }
 
+/// Found by this suite (issue 15): a DH length of `f64::MAX` passes
+/// validation, and its square overflowed to an infinite constant for which
+/// the emitter has no literal, so `generate` panicked inside proc-macro2.
+/// Fixed in `codegen/src/lower.rs`: the overflow is an error.
+#[test]
+fn regression_a_huge_length_overflows_into_an_error_not_a_panic() {
+    let mut spec = Spec::new("a");
+    spec.joints = vec![Joint::dh(
+        JointKind::Revolute,
+        Angle::ZERO,
+        0.0,
+        f64::MAX,
+        Angle::ZERO,
+        Link::solid_box(0.01, [0.0; 3], [0.02; 3]),
+    )];
+    assert!(spec.validate().is_ok(), "the validator accepts it");
+    match run_pipeline(&spec, false) {
+        Ok(Outcome::Invalid(message)) => assert!(message.contains("overflows f64"), "{message}"),
+        other => panic!("{other:?}"),
+    }
+}
+
 #[test]
 #[ignore = "long run: 1 000 000 cases; see the README"]
 fn hostile_specs_long_run() {
     let (emitted, rejected) = hostile(1_000_000);
-    assert!(emitted >= 10_000 && rejected >= 100_000, "{emitted} emitted, {rejected} rejected");
+    assert!(
+        emitted >= 10_000 && rejected >= 100_000,
+        "{emitted} emitted, {rejected} rejected"
+    );
 }
