@@ -75,6 +75,9 @@ fn robot<M, G, const N: usize, const P: usize>(
     let mut differences = agreement::differences(generated, &numeric, &states);
     let regressor = agreement::regressor_difference::<_, N, P>(generated, &numeric, &states);
     differences.push(("regressor", regressor));
+    differences.extend(agreement::derivative_differences(
+        generated, &numeric, &states,
+    ));
     agreement::check(name, &differences).unwrap_or_else(|e| panic!("{e}"));
     let n = &numeric;
     let st = &states;
@@ -95,9 +98,17 @@ fn robot<M, G, const N: usize, const P: usize>(
         .jacobian(&s.q));
     pair!(c, name, st, "jacobian_dot", generated, n, |m, s| m
         .jacobian_dot(&s.q, &s.qd));
-    pair!(c, name, st, "forward_dynamics", generated, n, |m, s| {
-        rows::forward_dynamics(m, &s.q, &s.qd, &s.tau)
-    });
+    // Trait methods on the generated robot; on the numeric model its own
+    // methods (ABA; M⁻¹ by CRBA and Cholesky; RNE on dual numbers), which
+    // method resolution prefers to the trait's defaults.
+    pair!(c, name, st, "forward_dynamics", generated, n, |m, s| m
+        .forward_dynamics(&s.q, &s.qd, &s.tau));
+    pair!(c, name, st, "minverse", generated, n, |m, s| m
+        .mass_matrix_inverse(&s.q));
+    pair!(c, name, st, "rnea_derivatives", generated, n, |m, s| m
+        .inverse_dynamics_derivatives(&s.q, &s.qd, &s.qdd));
+    pair!(c, name, st, "aba_derivatives", generated, n, |m, s| m
+        .forward_dynamics_derivatives(&s.q, &s.qd, &s.tau));
     pair!(c, name, st, "regressor", generated, n, |m, s| {
         RegressorModel::<N, P>::regressor(m, &s.q, &s.qd, &s.qdd)
     });

@@ -32,7 +32,7 @@ fn quantities<const N: usize>() -> [(&'static str, Quantity<N>); 10] {
         ("jacobian_dot", |m, s| dense(m.jacobian_dot(&s.q, &s.qd))),
         ("forward_dynamics", |m, s| {
             // A non-positive-definite B is a disagreement, not a pass.
-            rows::forward_dynamics(m, &s.q, &s.qd, &s.tau)
+            m.forward_dynamics(&s.q, &s.qd, &s.tau)
                 .map_or_else(|_| DMatrix::from_element(N, 1, f64::NAN), dense)
         }),
     ]
@@ -55,6 +55,49 @@ pub fn differences<G: RobotModel<N>, const N: usize>(
             (*name, worst)
         })
         .collect()
+}
+
+/// The largest relative differences of M⁻¹, `(∂τ/∂q, ∂τ/∂q̇)` and
+/// `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ)` over `states`, by benchmark quantity name:
+/// the generated functions against the numeric model's own (Cholesky of
+/// CRBA; RNE on dual numbers; ABA), not the trait's finite-difference
+/// defaults.
+pub fn derivative_differences<G: RobotModel<N>, const N: usize>(
+    generated: &G,
+    numeric: &NumericModel<N>,
+    states: &[State<N>],
+) -> Vec<(&'static str, f64)> {
+    let worst = |f: &dyn Fn(&State<N>) -> f64| states.iter().map(f).fold(0.0, f64::max);
+    let stack = |ms: &[SMatrix<f64, N, N>]| {
+        DMatrix::from_iterator(N, N * ms.len(), ms.iter().flat_map(|m| m.iter().copied()))
+    };
+    vec![
+        (
+            "minverse",
+            worst(&|s| {
+                relative(
+                    &dense(generated.mass_matrix_inverse(&s.q)),
+                    &dense(numeric.mass_matrix_inverse(&s.q)),
+                )
+            }),
+        ),
+        (
+            "rnea_derivatives",
+            worst(&|s| {
+                let (a, b) = generated.inverse_dynamics_derivatives(&s.q, &s.qd, &s.qdd);
+                let (c, d) = numeric.inverse_dynamics_derivatives(&s.q, &s.qd, &s.qdd);
+                relative(&stack(&[a, b]), &stack(&[c, d]))
+            }),
+        ),
+        (
+            "aba_derivatives",
+            worst(&|s| {
+                let (a, b, c) = generated.forward_dynamics_derivatives(&s.q, &s.qd, &s.tau);
+                let (d, e, f) = numeric.forward_dynamics_derivatives(&s.q, &s.qd, &s.tau);
+                relative(&stack(&[a, b, c]), &stack(&[d, e, f]))
+            }),
+        ),
+    ]
 }
 
 /// The regressor's largest relative difference over `states`.

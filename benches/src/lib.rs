@@ -4,8 +4,8 @@
 //! - [`states`]: seeded random states, a different one every timed call;
 //! - [`robots`]: the benchmarked robots' spec files and numeric models;
 //! - [`general_arms`]: the seeded random 6- and 7-DoF arms' generator;
-//! - [`rows`]: the rows that are formulas over trait methods (`nle`,
-//!   forward dynamics), the same on both sides;
+//! - [`rows`]: the row that is a formula over a trait method (`nle`), the
+//!   same on both sides;
 //! - [`agreement`]: generated vs numeric on the same states, before timing;
 //! - [`references`]: published operation counts (and Pinocchio's given times);
 //! - [`criterion_results`]: criterion's medians read back for the tables;

@@ -22,7 +22,12 @@ where
         "regressor",
         regressor_difference::<_, N, P>(generated, &model, &states[..32]),
     ));
-    assert_eq!(d.len(), 11);
+    d.extend(agreement::derivative_differences(
+        generated,
+        &model,
+        &states[..32],
+    ));
+    assert_eq!(d.len(), 14);
     agreement::check(file, &d).unwrap();
 }
 

@@ -24,9 +24,15 @@ fn every_row<R: RobotModel<N>, const N: usize>(model: &R, s: &State<N>) -> f64 {
     sum += model.fkine(&s.q).sum();
     sum += model.jacobian(&s.q).sum();
     sum += model.jacobian_dot(&s.q, &s.qd).sum();
-    sum += rows::forward_dynamics(model, &s.q, &s.qd, &s.tau)
+    sum += model
+        .forward_dynamics(&s.q, &s.qd, &s.tau)
         .unwrap_or_else(|_| SVector::zeros())
         .sum();
+    sum += model.mass_matrix_inverse(&s.q).sum();
+    let (dq, dqd) = model.inverse_dynamics_derivatives(&s.q, &s.qd, &s.qdd);
+    sum += dq.sum() + dqd.sum();
+    let (dq, dqd, dtau) = model.forward_dynamics_derivatives(&s.q, &s.qd, &s.tau);
+    sum += dq.sum() + dqd.sum() + dtau.sum();
     sum
 }
 
@@ -57,6 +63,19 @@ where
     assert_eq!(
         count, 0,
         "{file}: the numeric model allocated {count} times"
+    );
+    // The numeric model's own M⁻¹ and derivatives, which the benchmark
+    // times (the trait's defaults are covered above).
+    let count = allocations_of(|| {
+        for s in &states[..8] {
+            std::hint::black_box(model.mass_matrix_inverse(&s.q));
+            std::hint::black_box(model.inverse_dynamics_derivatives(&s.q, &s.qd, &s.qdd));
+            std::hint::black_box(model.forward_dynamics_derivatives(&s.q, &s.qd, &s.tau));
+        }
+    });
+    assert_eq!(
+        count, 0,
+        "{file}: the numeric model's derivatives allocated {count} times"
     );
     let count = allocations_of_rows::<_, N, P>(generated, &states[..8]);
     assert_eq!(

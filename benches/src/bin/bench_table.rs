@@ -32,7 +32,7 @@ use symdyn_robots::{General6, General7, Panda, Puma560, Rpr, Stanford};
 
 /// Benchmark quantity ids, their labels, and Pinocchio's name for the same
 /// quantity where the harness times it.
-const QUANTITIES: [(&str, &str, Option<&str>); 11] = [
+const QUANTITIES: [(&str, &str, Option<&str>); 14] = [
     ("rnea", "τ(q, q̇, q̈)", Some("rnea")),
     ("crba", "B(q)", Some("crba")),
     ("gravity", "g(q)", Some("gravity")),
@@ -42,19 +42,15 @@ const QUANTITIES: [(&str, &str, Option<&str>); 11] = [
     ("fkine", "fkine", Some("fkine")),
     ("jacobian", "J(q)", Some("jacobian")),
     ("jacobian_dot", "J̇(q, q̇)", None),
-    ("forward_dynamics", "q̈ (B, n, Cholesky)", Some("aba")),
+    ("forward_dynamics", "q̈(q, q̇, τ)", Some("aba")),
+    ("minverse", "B⁻¹(q)", Some("minverse")),
+    ("rnea_derivatives", "∂τ/∂q, ∂τ/∂q̇", Some("rnea_derivatives")),
+    ("aba_derivatives", "∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ", Some("aba_derivatives")),
     ("regressor", "Y(q, q̇, q̈)", None),
 ];
 
-/// Pinocchio rows symdyn has no benchmark of yet (issue 12's functions).
-const PINOCCHIO_ONLY: [(&str, &str); 3] = [
-    ("minverse", "M⁻¹(q)"),
-    ("rnea_derivatives", "∂τ/∂q, ∂τ/∂q̇"),
-    ("aba_derivatives", "∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ"),
-];
-
-/// The generated function each timed quantity calls, by its `*_OPS` count
-/// (`None`: the row is more than one generated function).
+/// The operation count of the generated function each timed quantity calls
+/// (its `*_OPS` constant; `jacobian_dot` and the rest one function each).
 macro_rules! op_counts {
     ($($robot:ty => $id:literal),* $(,)?) => {
         vec![$(($id, [
@@ -62,11 +58,16 @@ macro_rules! op_counts {
             ("crba", <$robot>::MASS_MATRIX_OPS),
             ("gravity", <$robot>::GRAVITY_OPS),
             ("coriolis", <$robot>::CORIOLIS_OPS),
+            ("coriolis_torque", <$robot>::CORIOLIS_TORQUE_OPS),
             // n = inverse_dynamics(q, q̇, 0): the same code as τ.
             ("nle", <$robot>::INVERSE_DYNAMICS_OPS),
             ("fkine", <$robot>::FKINE_OPS),
             ("jacobian", <$robot>::JACOBIAN_OPS),
             ("jacobian_dot", <$robot>::JACOBIAN_DOT_OPS),
+            ("forward_dynamics", <$robot>::FORWARD_DYNAMICS_OPS),
+            ("minverse", <$robot>::MASS_MATRIX_INVERSE_OPS),
+            ("rnea_derivatives", <$robot>::INVERSE_DYNAMICS_DERIVATIVES_OPS),
+            ("aba_derivatives", <$robot>::FORWARD_DYNAMICS_DERIVATIVES_OPS),
             ("regressor", <$robot>::REGRESSOR_OPS),
         ])),*]
     };
@@ -248,11 +249,10 @@ fn run() -> Result<(), String> {
         "| robot | quantity | generated release | generated native | limit | Pinocchio native | Pinocchio generic | speed-up release | speed-up native | target |"
     );
     println!("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|");
-    let rows = QUANTITIES
+    let rows: Vec<_> = QUANTITIES
         .iter()
         .filter_map(|(q, label, p)| p.map(|p| (*q, *label, p)))
-        .chain(PINOCCHIO_ONLY.iter().map(|(q, label)| (*q, *label, *q)));
-    let rows: Vec<_> = rows.collect();
+        .collect();
     for (robot, _) in ROBOTS {
         for (quantity, label, pin_name) in &rows {
             let pin_of = |build: &str| {

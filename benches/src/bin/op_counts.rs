@@ -46,11 +46,16 @@ fn main() {
         "mass_matrix (B)" => MASS_MATRIX_OPS,
         "mass_matrix_dot" => MASS_MATRIX_DOT_OPS,
         "coriolis (C)" => CORIOLIS_OPS,
+        "coriolis_torque (C q̇)" => CORIOLIS_TORQUE_OPS,
         "gravity (g)" => GRAVITY_OPS,
         "inverse_dynamics (τ)" => INVERSE_DYNAMICS_OPS,
         "friction" => FRICTION_OPS,
         "kinetic_energy" => KINETIC_ENERGY_OPS,
         "potential_energy" => POTENTIAL_ENERGY_OPS,
+        "forward_dynamics (q̈)" => FORWARD_DYNAMICS_OPS,
+        "mass_matrix_inverse (B⁻¹)" => MASS_MATRIX_INVERSE_OPS,
+        "inverse_dynamics_derivatives (∂τ)" => INVERSE_DYNAMICS_DERIVATIVES_OPS,
+        "forward_dynamics_derivatives (∂q̈)" => FORWARD_DYNAMICS_DERIVATIVES_OPS,
         "regressor (Y)" => REGRESSOR_OPS,
     );
     let dof = [
