@@ -15,12 +15,12 @@ use std::hint::black_box;
 use criterion::Criterion;
 use criterion::measurement::Measurement;
 use symdyn_benches::agreement;
-use symdyn_benches::cpu_time::ThreadCpuTime;
 use symdyn_benches::robots::numeric;
 use symdyn_benches::rows;
 use symdyn_benches::states::{Cycle, SEED, State, states};
 use symdyn_model::{NumericModel, RegressorModel, RobotModel};
-use symdyn_robots::{Panda, Puma560, Rpr, Stanford};
+use symdyn_robots::{General6, General7, Panda, Puma560, Rpr, Stanford};
+use symdyn_testkit::ThreadCpuTime;
 
 /// Times `f` on the next state each iteration.
 fn time<M: Measurement + 'static, const N: usize, T>(
@@ -75,6 +75,9 @@ fn robot<M, G, const N: usize, const P: usize>(
     let mut differences = agreement::differences(generated, &numeric, &states);
     let regressor = agreement::regressor_difference::<_, N, P>(generated, &numeric, &states);
     differences.push(("regressor", regressor));
+    differences.extend(agreement::derivative_differences(
+        generated, &numeric, &states,
+    ));
     agreement::check(name, &differences).unwrap_or_else(|e| panic!("{e}"));
     let n = &numeric;
     let st = &states;
@@ -95,9 +98,17 @@ fn robot<M, G, const N: usize, const P: usize>(
         .jacobian(&s.q));
     pair!(c, name, st, "jacobian_dot", generated, n, |m, s| m
         .jacobian_dot(&s.q, &s.qd));
-    pair!(c, name, st, "forward_dynamics", generated, n, |m, s| {
-        rows::forward_dynamics(m, &s.q, &s.qd, &s.tau)
-    });
+    // Trait methods on the generated robot; on the numeric model its own
+    // methods (ABA; M⁻¹ by CRBA and Cholesky; RNE on dual numbers), which
+    // method resolution prefers to the trait's defaults.
+    pair!(c, name, st, "forward_dynamics", generated, n, |m, s| m
+        .forward_dynamics(&s.q, &s.qd, &s.tau));
+    pair!(c, name, st, "minverse", generated, n, |m, s| m
+        .mass_matrix_inverse(&s.q));
+    pair!(c, name, st, "rnea_derivatives", generated, n, |m, s| m
+        .inverse_dynamics_derivatives(&s.q, &s.qd, &s.qdd));
+    pair!(c, name, st, "aba_derivatives", generated, n, |m, s| m
+        .forward_dynamics_derivatives(&s.q, &s.qd, &s.tau));
     pair!(c, name, st, "regressor", generated, n, |m, s| {
         RegressorModel::<N, P>::regressor(m, &s.q, &s.qd, &s.qdd)
     });
@@ -108,6 +119,8 @@ fn benches<M: Measurement + 'static>(mut c: Criterion<M>) {
     robot::<_, _, 6, 60>(&mut c, "puma560", "puma560", &Puma560);
     robot::<_, _, 6, 60>(&mut c, "stanford", "stanford", &Stanford);
     robot::<_, _, 7, 70>(&mut c, "panda", "panda", &Panda);
+    robot::<_, _, 6, 60>(&mut c, "general6", "general6", &General6);
+    robot::<_, _, 7, 70>(&mut c, "general7", "general7", &General7);
     c.final_summary();
 }
 

@@ -1,45 +1,16 @@
 //! The numeric reference and the generated code are allocation-free on
 //! every benchmarked row, so neither side of a ratio pays for the heap.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
 use nalgebra::SVector;
 use symdyn_benches::robots::numeric;
 use symdyn_benches::rows;
 use symdyn_benches::states::{SEED, State, states};
 use symdyn_model::{NumericModel, RegressorModel, RobotModel};
-use symdyn_robots::{Panda, Puma560, Rpr, Stanford};
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-/// Counts this thread's allocations, then defers to the system allocator.
-struct Counting;
-
-// SAFETY: every call is forwarded unchanged to `System`; the counter is a
-// const-initialised thread-local `Cell`, which does not allocate.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|a| a.set(a.get() + 1));
-        // SAFETY: the caller upholds `GlobalAlloc::alloc`'s contract.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: `ptr` came from `System.alloc` with this layout.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
+use symdyn_robots::{General6, General7, Panda, Puma560, Rpr, Stanford};
+use symdyn_testkit::{CountingAllocator, allocations_in as allocations_of};
 
 #[global_allocator]
-static GLOBAL: Counting = Counting;
-
-fn allocations_of(f: impl FnOnce()) -> usize {
-    let before = ALLOCATIONS.with(Cell::get);
-    f();
-    ALLOCATIONS.with(Cell::get) - before
-}
+static GLOBAL: CountingAllocator = CountingAllocator;
 
 /// Every benchmarked call of `model` on `s`, as the benchmark makes it.
 fn every_row<R: RobotModel<N>, const N: usize>(model: &R, s: &State<N>) -> f64 {
@@ -53,9 +24,15 @@ fn every_row<R: RobotModel<N>, const N: usize>(model: &R, s: &State<N>) -> f64 {
     sum += model.fkine(&s.q).sum();
     sum += model.jacobian(&s.q).sum();
     sum += model.jacobian_dot(&s.q, &s.qd).sum();
-    sum += rows::forward_dynamics(model, &s.q, &s.qd, &s.tau)
+    sum += model
+        .forward_dynamics(&s.q, &s.qd, &s.tau)
         .unwrap_or_else(|_| SVector::zeros())
         .sum();
+    sum += model.mass_matrix_inverse(&s.q).sum();
+    let (dq, dqd) = model.inverse_dynamics_derivatives(&s.q, &s.qd, &s.qdd);
+    sum += dq.sum() + dqd.sum();
+    let (dq, dqd, dtau) = model.forward_dynamics_derivatives(&s.q, &s.qd, &s.tau);
+    sum += dq.sum() + dqd.sum() + dtau.sum();
     sum
 }
 
@@ -87,6 +64,19 @@ where
         count, 0,
         "{file}: the numeric model allocated {count} times"
     );
+    // The numeric model's own M⁻¹ and derivatives, which the benchmark
+    // times (the trait's defaults are covered above).
+    let count = allocations_of(|| {
+        for s in &states[..8] {
+            std::hint::black_box(model.mass_matrix_inverse(&s.q));
+            std::hint::black_box(model.inverse_dynamics_derivatives(&s.q, &s.qd, &s.qdd));
+            std::hint::black_box(model.forward_dynamics_derivatives(&s.q, &s.qd, &s.tau));
+        }
+    });
+    assert_eq!(
+        count, 0,
+        "{file}: the numeric model's derivatives allocated {count} times"
+    );
     let count = allocations_of_rows::<_, N, P>(generated, &states[..8]);
     assert_eq!(
         count, 0,
@@ -105,4 +95,6 @@ fn no_benchmarked_call_allocates() {
     check::<_, 6, 60>("puma560", &Puma560);
     check::<_, 6, 60>("stanford", &Stanford);
     check::<_, 7, 70>("panda", &Panda);
+    check::<_, 6, 60>("general6", &General6);
+    check::<_, 7, 70>("general7", &General7);
 }

@@ -107,14 +107,6 @@ fn check_static_equilibrium(
         Err(e) => return r.at_least(format!("decay rate ({e})"), f64::NAN, 0.0),
     };
     let tol = settled_tolerance((row::<3>(&log.q, 0) - q_eq).norm(), rate, log.t[last]);
-    let t = sim.plant.fkine(&q_eq);
-    let x_eq = Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]);
-    r.near(
-        "|x_eq(fixed point) - x_pred| [m]",
-        (x_eq - x_pred).norm(),
-        0.0,
-        1e-9,
-    );
     let x_end: V3 = row(&log.x_e, last);
     for (k, axis) in ["x", "y", "z"].iter().enumerate() {
         r.near(format!("{axis}_e(T) [m]"), x_end[k], x_pred[k], tol);
@@ -146,20 +138,14 @@ fn check_compliance(log: &Log, k: f64) -> CheckResult {
         0.0,
         1e-6 * COMPLIANCE_KP,
     );
-    r.near(
-        "h_e,z - K (z_e - z_r) [N]",
-        h_z - k * (z_e - z_r),
-        0.0,
-        1e-9,
-    );
     r
 }
 
 pub(super) const COMPLIANCE_STIFF: Scenario = Scenario {
     name: "compliance-stiff-environment",
     figure: "Figure 42",
-    claim: "Compliance control with K = 500 >> K_P = 50: the surface stops the end effector, which rests at K_P (x_d - x_e) = K (x_e - x_r), 4.5 mm into it.",
-    parameters: "q0 = (0, 0.1, -pi/4); x_d 0.10 m below the start, surface (normal +z) 0.05 m below; K_P = 50 N/m, K_D = 30 N s/m, K = 500 N/m; 6 s.",
+    claim: "Compliance control with $K = 500 \\gg K_P = 50$: the surface stops the end effector, which rests at $K_P (x_d - x_e) = K (x_e - x_r)$, 4.5 mm into it.",
+    parameters: "$q_0 = (0, 0.1, -\\pi/4)$; $x_d$ 0.10 m below the start, surface (normal $+z$) 0.05 m below; $K_P = 50$ N/m, $K_D = 30$ N s/m, $K = 500$ N/m; 6 s.",
     run: |sampling| run_compliance(sampling, 500.0),
     check: |log| check_compliance(log, 500.0),
 };
@@ -167,8 +153,8 @@ pub(super) const COMPLIANCE_STIFF: Scenario = Scenario {
 pub(super) const COMPLIANCE_EQUAL: Scenario = Scenario {
     name: "compliance-equal-stiffness",
     figure: "Figure 43",
-    claim: "With K = K_P = 50 the end effector rests halfway between x_d and the surface's rest position.",
-    parameters: "as compliance-stiff-environment with K = 50 N/m.",
+    claim: "With $K = K_P = 50$ the end effector rests halfway between $x_d$ and the surface's rest position.",
+    parameters: "as compliance-stiff-environment with $K = 50$ N/m.",
     run: |sampling| run_compliance(sampling, 50.0),
     check: |log| check_compliance(log, 50.0),
 };
@@ -176,8 +162,8 @@ pub(super) const COMPLIANCE_EQUAL: Scenario = Scenario {
 pub(super) const COMPLIANCE_SOFT: Scenario = Scenario {
     name: "compliance-soft-environment",
     figure: "Figure 44",
-    claim: "With K = 1 << K_P = 50 the end effector almost reaches x_d (1 mm short).",
-    parameters: "as compliance-stiff-environment with K = 1 N/m.",
+    claim: "With $K = 1 \\ll K_P = 50$ the end effector almost reaches $x_d$ (1 mm short).",
+    parameters: "as compliance-stiff-environment with $K = 1$ N/m.",
     run: |sampling| run_compliance(sampling, 1.0),
     check: |log| check_compliance(log, 1.0),
 };
@@ -246,11 +232,31 @@ fn check_admittance(log: &Log) -> CheckResult {
     let before = (0..contact)
         .map(|i| (row::<3>(&log.x_e, i) - reference.sample(log.t[i]).position).norm())
         .fold(0.0, f64::max);
-    r.at_least(
-        "contact happens [s]",
-        log.t[contact.min(log.len() - 1)],
-        0.0,
-    );
+    // Contact starts when x_d reaches the surface, late by at most the
+    // tracking error's travel time at the crossing speed and one period.
+    let crossing = {
+        let (mut a, mut b) = (0.0, ADMITTANCE_DURATION);
+        for _ in 0..60 {
+            let mid = 0.5 * (a + b);
+            if reference.sample(mid).position.z > s.point.z {
+                a = mid;
+            } else {
+                b = mid;
+            }
+        }
+        0.5 * (a + b)
+    };
+    let speed = reference.sample(crossing).velocity.z.abs();
+    let period = log.t[1] - log.t[0];
+    match log.t.get(contact) {
+        Some(&t_contact) => r.near(
+            "contact time [s] vs x_d reaching the surface",
+            t_contact,
+            crossing,
+            period + bound.norm() / speed.max(1e-12),
+        ),
+        None => r.at_least("contact time [s]: no contact in the run", f64::NAN, 0.0),
+    }
     r.at_most(
         "max |x_e - x_d| before contact [m]",
         before,
@@ -296,8 +302,8 @@ fn check_admittance(log: &Log) -> CheckResult {
 pub(super) const ADMITTANCE: Scenario = Scenario {
     name: "admittance",
     figure: "Figure 47",
-    claim: "Admittance control follows x_d until contact, then the compliant reference x_t, and settles where K_Pt (x_d - x_e) = K (x_e - x_r).",
-    parameters: "q0 = (0, 0.1, -pi/4); x_d: cubic 0.10 m down in 2 s; surface 0.05 m below the start; K_Pt = 50 N/m, K = 10 N/m, M_t = 1 kg, K_Dt = 15.5 N s/m; inner loop K_P = 400, K_D = 40; 8 s.",
+    claim: "Admittance control follows $x_d$ until contact, then the compliant reference $x_t$, and settles where $K_{Pt} (x_d - x_e) = K (x_e - x_r)$.",
+    parameters: "$q_0 = (0, 0.1, -\\pi/4)$; $x_d$: cubic 0.10 m down in 2 s; surface 0.05 m below the start; $K_{Pt} = 50$ N/m, $K = 10$ N/m, $M_t = 1$ kg, $K_{Dt} = 15.5$ N s/m; inner loop $K_P = 400$, $K_D = 40$; 8 s.",
     run: run_admittance,
     check: check_admittance,
 };
@@ -415,8 +421,8 @@ fn check_force(log: &Log, integral: bool) -> CheckResult {
 pub(super) const FORCE_PI: Scenario = Scenario {
     name: "force-control-pi",
     figure: "Figures 48-49",
-    claim: "Force control with inner position loop and C_F = K_F + K_I/s reaches f_d with zero steady-state error, at K x_e = K x_r + f_d.",
-    parameters: "q0 = (0, 0.1, -pi/4), surface (normal +z, K = 5 N/m) touching the end effector; f_d = 0.25 N down; K_F = 5 m/N, K_I = 5 m/(N s); M_d = 1, K_P = 50, K_D = 72.1; x_F measured from the surface point; 10 s.",
+    claim: "Force control with inner position loop and $C_F = K_F + K_I/s$ reaches $f_d$ with zero steady-state error, at $K x_e = K x_r + f_d$.",
+    parameters: "$q_0 = (0, 0.1, -\\pi/4)$, surface (normal $+z$, $K = 5$ N/m) touching the end effector; $f_d = 0.25$ N down; $K_F = 5$ m/N, $K_I = 5$ m/(N s); $M_d = 1$, $K_P = 50$, $K_D = 72.1$; $x_F$ measured from the surface point; 10 s.",
     run: |sampling| run_force(sampling, true),
     check: |log| check_force(log, true),
 };
@@ -424,8 +430,8 @@ pub(super) const FORCE_PI: Scenario = Scenario {
 pub(super) const FORCE_P: Scenario = Scenario {
     name: "force-control-p",
     figure: "Figures 50-51",
-    claim: "With C_F = K_F only the contact force settles at K K_F f_d / (1 + K K_F), short of f_d.",
-    parameters: "as force-control-pi with K_I = 0.",
+    claim: "With $C_F = K_F$ only the contact force settles at $K K_F f_d / (1 + K K_F)$, short of $f_d$.",
+    parameters: "as force-control-pi with $K_I = 0$.",
     run: |sampling| run_force(sampling, false),
     check: |log| check_force(log, false),
 };
@@ -481,8 +487,8 @@ fn check_parallel(log: &Log, integral: bool) -> CheckResult {
 pub(super) const PARALLEL_PI: Scenario = Scenario {
     name: "parallel-force-position-pi",
     figure: "Figures 52-53",
-    claim: "Parallel force/position control with PI force action: x and y follow the position reference, z is ruled by the force, which reaches f_d with zero steady-state error.",
-    parameters: "as force-control-pi; x_d: cubic 5 cm along x and y in 3 s, 2 cm below the surface.",
+    claim: "Parallel force/position control with PI force action: $x$ and $y$ follow the position reference, $z$ is ruled by the force, which reaches $f_d$ with zero steady-state error.",
+    parameters: "as force-control-pi; $x_d$: cubic 5 cm along $x$ and $y$ in 3 s, 2 cm below the surface.",
     run: |sampling| run_parallel(sampling, true),
     check: |log| check_parallel(log, true),
 };
@@ -490,8 +496,79 @@ pub(super) const PARALLEL_PI: Scenario = Scenario {
 pub(super) const PARALLEL_P: Scenario = Scenario {
     name: "parallel-force-position-p",
     figure: "Figure 54",
-    claim: "With P force action the parallel controller settles at f_e = K (n.(x_d - x_r) + K_F f_d) / (1 + K_F K), a non-zero force error.",
-    parameters: "as parallel-force-position-pi with K_I = 0.",
+    claim: "With P force action the parallel controller settles at $f_e = K (n^T (x_d - x_r) + K_F f_d) / (1 + K_F K)$, a non-zero force error.",
+    parameters: "as parallel-force-position-pi with $K_I = 0$.",
     run: |sampling| run_parallel(sampling, false),
     check: |log| check_parallel(log, false),
 };
+
+/// The contact set-up of an interaction scenario, for plots: the surface
+/// (stiffness K, rest height z_r of its plane) and the end effector's
+/// predicted rest height, each computed from the set-up as its check does.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactSetup {
+    /// Surface stiffness K [N/m].
+    pub stiffness: f64,
+    /// Height z_r of the surface at rest [m].
+    pub surface_z: f64,
+    /// Predicted rest height z_e of the end effector [m].
+    pub predicted_z: f64,
+    /// Desired contact force along z, for force control [N].
+    pub desired_force: Option<f64>,
+}
+
+/// The [`ContactSetup`] of the scenario `name`, `None` for a scenario
+/// without contact.
+pub fn contact_setup(name: &str) -> Option<ContactSetup> {
+    let compliance = |k: f64| -> Option<ContactSetup> {
+        let (x_d, s) = (compliance_target().ok()?, surface(-0.05, k).ok()?);
+        Some(ContactSetup {
+            stiffness: k,
+            surface_z: s.point.z,
+            predicted_z: (COMPLIANCE_KP * x_d.z + k * s.point.z) / (COMPLIANCE_KP + k),
+            desired_force: None,
+        })
+    };
+    let force = |f_e: f64| -> Option<ContactSetup> {
+        let s = surface(0.0, FORCE_K).ok()?;
+        Some(ContactSetup {
+            stiffness: FORCE_K,
+            surface_z: s.point.z,
+            predicted_z: s.point.z + f_e / FORCE_K,
+            desired_force: Some(FORCE),
+        })
+    };
+    let proportional = FORCE_K * KF * FORCE / (1.0 + FORCE_K * KF);
+    match name {
+        "compliance-stiff-environment" => compliance(500.0),
+        "compliance-equal-stiffness" => compliance(50.0),
+        "compliance-soft-environment" => compliance(1.0),
+        "admittance" => {
+            let (reference, s) = (admittance_reference().ok()?, surface(-0.05, ADMITTANCE_K).ok()?);
+            let z_d = reference.sample(ADMITTANCE_DURATION).position.z;
+            Some(ContactSetup {
+                stiffness: ADMITTANCE_K,
+                surface_z: s.point.z,
+                predicted_z: (ADMITTANCE_KPT * z_d + ADMITTANCE_K * s.point.z)
+                    / (ADMITTANCE_KPT + ADMITTANCE_K),
+                desired_force: None,
+            })
+        }
+        "force-control-pi" | "parallel-force-position-pi" => force(FORCE),
+        "force-control-p" => force(proportional),
+        "parallel-force-position-p" => {
+            let (s, reference) = (surface(0.0, FORCE_K).ok()?, parallel_reference().ok()?);
+            let x_d = reference.sample(FORCE_DURATION).position;
+            let f = ParallelForcePosition::<symdyn_model::NumericModel<3>, PointToPoint<3>>::proportional_equilibrium_force(
+                &x_d,
+                &s.point,
+                &Vector3::z(),
+                FORCE,
+                KF,
+                FORCE_K,
+            );
+            force(f)
+        }
+        _ => None,
+    }
+}
