@@ -128,10 +128,7 @@ fn main() {
     let c = Criterion::default();
     match std::env::var("SYMDYN_BENCH_CLOCK").as_deref() {
         Ok("wall") => benches(c.configure_from_args()),
-        Ok("cpu") | Err(_) => benches(
-            c.with_measurement(ThreadCpuTime::default())
-                .configure_from_args(),
-        ),
+        Ok("cpu") | Err(_) => benches(c.with_measurement(ThreadCpuTime).configure_from_args()),
         Ok(other) => panic!("SYMDYN_BENCH_CLOCK must be `cpu` (default) or `wall`, not `{other}`"),
     }
 }

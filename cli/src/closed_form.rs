@@ -7,7 +7,7 @@
 //! the study writes them: `d_b` for the base height, `d_i` for joint `i`'s
 //! one length, or `a_i` and `d_i` when it has both).
 
-use nalgebra::{DMatrix, Matrix3, SMatrix, SVector, Vector3};
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use num_traits::Zero;
 use symdyn_expr::Expr;
 use symdyn_model::chain::{Chain, ChainLink, Pose};
@@ -46,16 +46,6 @@ impl ExprMatrix {
         self.entries[r * self.cols + c]
     }
 
-    fn of_dynamic(m: &DMatrix<Expr>) -> ExprMatrix {
-        ExprMatrix {
-            rows: m.nrows(),
-            cols: m.ncols(),
-            entries: (0..m.nrows())
-                .flat_map(|r| (0..m.ncols()).map(move |c| m[(r, c)]))
-                .collect(),
-        }
-    }
-
     fn scalar(e: Expr) -> ExprMatrix {
         ExprMatrix {
             rows: 1,
@@ -75,7 +65,11 @@ impl ExprMatrix {
             .map(|e| {
                 let n = node_count(e);
                 largest = largest.max(n);
-                if n <= MAX_SIMPLIFY_NODES { e.simplify() } else { e }
+                if n <= MAX_SIMPLIFY_NODES {
+                    e.simplify()
+                } else {
+                    e
+                }
             })
             .collect();
         (ExprMatrix { entries, ..self }, largest)
@@ -180,7 +174,8 @@ pub fn derive<const N: usize>(spec: &Spec, symbols: Symbols) -> Result<ClosedFor
     let p_e = simplified(ExprMatrix::of(&kin.end_effector.translation));
 
     let j = jacobian::point_jacobian(&chain, &kin, N - 1, &kin.end_effector.translation);
-    let analytic = euler::analytic_jacobian_unchecked(EulerKind::Zyz, &kin.end_effector.rotation, &j);
+    let analytic =
+        euler::analytic_jacobian_unchecked(EulerKind::Zyz, &kin.end_effector.rotation, &j);
     let b = symbolic::mass_matrix_by_columns(&chain, &q);
     let c = coriolis::coriolis_matrix(&chain, &q, &qd);
     let g = rne::rne(&chain, &q, &zero, &zero, true);
@@ -302,7 +297,7 @@ fn symbolize_links<const N: usize>(
     let g = spec.gravity;
     let nonzero = g.iter().filter(|v| **v != 0.0).count();
     chain.gravity = Vector3::from_fn(|r, _| match (g[r], nonzero) {
-        (v, _) if v == 0.0 => Expr::zero(),
+        (0.0, _) => Expr::zero(),
         (v, 1) => symbol("g0".into(), v.abs(), symbols) * v.signum(),
         (v, _) => symbol(format!("g_{}", axes[r]), v, symbols),
     });
@@ -431,13 +426,20 @@ mod tests {
             let names: Vec<&str> = forms.lengths.iter().map(|(n, _)| n.as_str()).collect();
             match symbols {
                 Symbols::None => assert!(names.is_empty()),
-                Symbols::Lengths => assert_eq!(names, ["d_b", "d1", "d2", "d3"], "the study's names"),
+                Symbols::Lengths => {
+                    assert_eq!(names, ["d_b", "d1", "d2", "d3"], "the study's names")
+                }
                 Symbols::Study => {
                     for name in ["d_b", "d1", "m1", "m3", "I_3yy", "g0"] {
                         assert!(names.contains(&name), "{name} in {names:?}");
                     }
                     // Exact algebra: no float constant is left in B or C.
-                    for e in forms.mass_matrix.entries.iter().chain(&forms.coriolis.entries) {
+                    for e in forms
+                        .mass_matrix
+                        .entries
+                        .iter()
+                        .chain(&forms.coriolis.entries)
+                    {
                         let text = symdyn_expr::latex(*e);
                         assert!(!text.contains('.'), "a float in {text}");
                     }

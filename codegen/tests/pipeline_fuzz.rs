@@ -182,6 +182,7 @@ fn spec() -> impl Strategy<Value = Spec> {
                 tool,
                 joints,
                 allow_nonphysical,
+                reductions: Vec::new(),
             },
         )
 }
@@ -214,6 +215,7 @@ fn run_pipeline(spec: &Spec, regressor: bool) -> Result<Outcome, String> {
                 },
                 Err(Error::Invalid(message)) => Ok(Outcome::Invalid(message)),
                 Err(Error::Undefined) => Ok(Outcome::Undefined),
+                Err(e @ Error::NonFinite { .. }) => Ok(Outcome::Invalid(e.to_string())),
                 Err(Error::TypeName(n)) => Err(format!("the fixed type name was refused: {n}")),
             };
             let _ = send.send(outcome);
