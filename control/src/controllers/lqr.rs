@@ -2,7 +2,9 @@
 //! u* = g(q*) + τ_f(0) (the model's inverse dynamics at rest).
 //!
 //! Design (once, at construction): linearise ẋ = f(x, u), x = (q, q̇), u = τ,
-//! about (q*, 0, u*) from the model's analytical derivatives,
+//! about (q*, 0, u*) from the model's derivatives
+//! ([`RobotModel::forward_dynamics_derivatives`]: analytical for the numeric
+//! model and the generated robots),
 //! `A = [[0, 1], [∂q̈/∂q, ∂q̈/∂q̇]]`, `B = [[0], [∂q̈/∂τ]] = [[0], [B(q*)⁻¹]]`;
 //! discretise at the control period T by the zero-order hold,
 //! `exp([[A, B], [0, 0]] T) = [[A_d, B_d], [0, 1]]` (Franklin, Powell &
@@ -15,32 +17,9 @@
 //! continuous-equivalent rate σ = −ln ρ / T.
 
 use nalgebra::{Complex, DMatrix, SMatrix, SVector};
-use symdyn_model::{NumericModel, RobotModel};
+use symdyn_model::RobotModel;
 
 use super::{ControlError, Controller, Desired, Measurement};
-
-/// The derivatives of the forward dynamics a linearisation needs:
-/// `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ)` at `(q, q̇, τ)`.
-pub trait DynamicsJacobians<const N: usize> {
-    /// `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ)` of `q̈ = FD(q, q̇, τ)`.
-    fn dynamics_jacobians(
-        &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        tau: &SVector<f64, N>,
-    ) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>, SMatrix<f64, N, N>);
-}
-
-impl<const N: usize> DynamicsJacobians<N> for NumericModel<N> {
-    fn dynamics_jacobians(
-        &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        tau: &SVector<f64, N>,
-    ) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
-        self.forward_dynamics_derivatives(q, qd, tau)
-    }
-}
 
 /// Diagonal LQR weights: `Q = diag(position, velocity)`, `R = diag(torque)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -209,7 +188,7 @@ impl<const N: usize> Lqr<N> {
     /// `period` (see the module doc). `Err` on unusable weights or period, a
     /// non-finite linearisation, or a Riccati equation without a stabilising
     /// solution.
-    pub fn design<M: RobotModel<N> + DynamicsJacobians<N>>(
+    pub fn design<M: RobotModel<N>>(
         model: &M,
         set_point: SVector<f64, N>,
         weights: &LqrWeights<N>,
@@ -234,7 +213,7 @@ impl<const N: usize> Lqr<N> {
         }
         let rest = SVector::<f64, N>::zeros();
         let u_star = model.inverse_dynamics(&set_point, &rest, &rest);
-        let (d_q, d_qd, d_tau) = model.dynamics_jacobians(&set_point, &rest, &u_star);
+        let (d_q, d_qd, d_tau) = model.forward_dynamics_derivatives(&set_point, &rest, &u_star);
         let n2 = 2 * N;
         let mut a = DMatrix::<f64>::zeros(n2, n2);
         let mut b = DMatrix::<f64>::zeros(n2, N);

@@ -23,7 +23,7 @@ pub use compliance::Compliance;
 pub use force::{ForceControl, ForceLaw};
 pub use inverse_dynamics::{InverseDynamics, PerturbedModel};
 pub use joint_pd::{GravityCompensation, JointPd};
-pub use lqr::{DynamicsJacobians, Lqr, LqrWeights};
+pub use lqr::{Lqr, LqrWeights};
 pub use op_space_id::OpSpaceInverseDynamics;
 pub use op_space_pd::OpSpacePd;
 pub use parallel::ParallelForcePosition;

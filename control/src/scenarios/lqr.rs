@@ -6,9 +6,10 @@
 use nalgebra::{Complex, DMatrix, DVector, SVector};
 use std::f64::consts::PI;
 use symdyn_model::RobotModel;
+use symdyn_robots::Rpr;
 
 use super::{CheckResult, Sampling, Scenario, row, rpr};
-use crate::controllers::lqr::{DynamicsJacobians, Lqr, LqrWeights, zero_order_hold};
+use crate::controllers::lqr::{Lqr, LqrWeights, zero_order_hold};
 use crate::log::Log;
 use crate::simulator::SimError;
 
@@ -37,9 +38,10 @@ fn impulse() -> V3 {
 
 const DURATION: f64 = 4.0;
 
+/// The controller, designed on the generated model (its analytical
+/// derivatives); the plant and the check's re-linearisation are numeric.
 fn design(period: f64) -> Result<Lqr<3>, String> {
-    let model = rpr().map_err(|e| e.to_string())?;
-    Lqr::design(&model, set_point(), &weights(), period).map_err(|e| e.to_string())
+    Lqr::design(&Rpr, set_point(), &weights(), period).map_err(|e| e.to_string())
 }
 
 fn run(sampling: &Sampling) -> Result<Log, SimError> {
@@ -98,7 +100,7 @@ fn log_slope(t: &[f64], e: &[f64], from: usize, to: usize) -> f64 {
 fn local_rate(lqr: &Lqr<3>, q: &V3, qd: &V3) -> Result<f64, String> {
     let model = rpr().map_err(|e| e.to_string())?;
     let tau = lqr.u_star - lqr.k_q * (q - lqr.set_point) - lqr.k_v * qd;
-    let (d_q, d_qd, d_tau) = model.dynamics_jacobians(q, qd, &tau);
+    let (d_q, d_qd, d_tau) = model.forward_dynamics_derivatives(q, qd, &tau);
     let mut a = DMatrix::<f64>::zeros(6, 6);
     let mut b = DMatrix::<f64>::zeros(6, 3);
     for i in 0..3 {
@@ -218,7 +220,7 @@ pub(super) const IMPULSE: Scenario = Scenario {
     name: "lqr-impulse",
     figure: "LQR (issue 12)",
     claim: "A discrete LQR designed on the ZOH-discretised linearisation about q* returns the arm to q* after an impulsive torque, with the error envelope decaying at the rate -ln(rho)/T that the closed-loop eigenvalues predict.",
-    parameters: "q* = (pi/6, 0.1, pi/3), impulse p = (0.5, 1.5, 0.05) N m s / N s at t = 0 (q(0) = q*, qd(0) = B(q*)^-1 p); Q = diag(1e4, 1e4, 1e4, 10, 10, 1), R = 1; designed at the control period; 4 s, RK4.",
+    parameters: "q* = (pi/6, 0.1, pi/3), impulse p = (0.5, 1.5, 0.05) N m s / N s at t = 0 (q(0) = q*, qd(0) = B(q*)^-1 p); Q = diag(1e4, 1e4, 1e4, 10, 10, 1), R = 1; designed at the control period on the generated Rpr; 4 s, RK4.",
     run,
     check,
 };
