@@ -64,7 +64,7 @@ fn bench<const N: usize>(c: &mut Criterion<ThreadCpuTime>, name: &str, spec: &Sp
                 let (q, qd, qdd) = (black_box(&q), black_box(&qd), black_box(&qdd));
                 let mut out = [[[0.0; N]; N]; 2];
                 for (w, seeded) in out.iter_mut().enumerate() {
-                    for j in 0..N {
+                    for (j, column) in seeded.iter_mut().enumerate() {
                         let lift = |x: &SVector<f64, N>, k: usize| {
                             SVector::<Dual<1>, N>::from_fn(|i, _| {
                                 if k == w && i == j {
@@ -75,7 +75,7 @@ fn bench<const N: usize>(c: &mut Criterion<ThreadCpuTime>, name: &str, spec: &Sp
                             })
                         };
                         let tau = rne::rne(&dual1, &lift(q, 0), &lift(qd, 1), &lift(qdd, 2), true);
-                        for (c, t) in seeded[j].iter_mut().zip(tau.iter()) {
+                        for (c, t) in column.iter_mut().zip(tau.iter()) {
                             *c = t.eps[0];
                         }
                     }
