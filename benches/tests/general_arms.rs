@@ -33,7 +33,11 @@ fn the_arms_are_general_and_physical() {
             let off_diagonal = (0..3)
                 .flat_map(|i| (0..3).filter(move |&j| j != i).map(move |j| r[i][j].abs()))
                 .fold(0.0, f64::max);
-            assert!(off_diagonal > 0.1, "{} {name} is not rotated: {r:?}", arm.stem);
+            assert!(
+                off_diagonal > 0.1,
+                "{} {name} is not rotated: {r:?}",
+                arm.stem
+            );
         }
         for (i, joint) in spec.joints.iter().enumerate() {
             let Geometry::Dh { alpha, .. } = joint.geometry else {
@@ -41,10 +45,20 @@ fn the_arms_are_general_and_physical() {
             };
             let alpha = alpha.value();
             let nearest = (alpha / half_pi).round() * half_pi;
-            assert!((alpha - nearest).abs() >= 0.2, "{} joint {}: twist {alpha}", arm.stem, i + 1);
+            assert!(
+                (alpha - nearest).abs() >= 0.2,
+                "{} joint {}: twist {alpha}",
+                arm.stem,
+                i + 1
+            );
             let m = joint.link.inertia;
             let tensor = [m[0][0], m[1][1], m[2][2], m[0][1], m[0][2], m[1][2]];
-            assert!(tensor[3..].iter().all(|p| p.abs() > 1e-6), "{} joint {}: {tensor:?}", arm.stem, i + 1);
+            assert!(
+                tensor[3..].iter().all(|p| p.abs() > 1e-6),
+                "{} joint {}: {tensor:?}",
+                arm.stem,
+                i + 1
+            );
             assert!(physical(tensor), "{} joint {}", arm.stem, i + 1);
         }
     }

@@ -52,6 +52,9 @@ pub enum Let {
     Value(String, Code),
     /// `let (sin, cos) = sin_cos(arg);`
     SinCos(String, String, Code),
+    /// `let ([sin…], [cos…]) = sin_cos_array([arg…]);`: the joint angles'
+    /// sines and cosines in one vectorised call (`_` for an unused one).
+    SinCosArray(Vec<(String, String, Code)>),
 }
 
 /// A function body: statements, then the values the function returns.
@@ -129,6 +132,14 @@ impl Body {
                                 ..Ops::default()
                             }
                     }
+                    // One lane per angle: counted as that many `sin_cos`.
+                    Let::SinCosArray(lanes) => lanes.iter().fold(Ops::default(), |acc, l| {
+                        acc + l.2.op_count()
+                            + Ops {
+                                trig: 1,
+                                ..Ops::default()
+                            }
+                    }),
                 };
         }
         for o in &self.outputs {
@@ -142,11 +153,12 @@ impl Body {
     /// cannot be emitted.
     pub fn first_non_finite(&self) -> Option<String> {
         for l in &self.lets {
-            let (name, value) = match l {
-                Let::Value(name, value) | Let::SinCos(name, _, value) => (name, value),
+            let values: Vec<(&String, &Code)> = match l {
+                Let::Value(name, value) | Let::SinCos(name, _, value) => vec![(name, value)],
+                Let::SinCosArray(lanes) => lanes.iter().map(|l| (&l.0, &l.2)).collect(),
             };
-            if !value.is_finite() {
-                return Some(name.clone());
+            if let Some((name, _)) = values.iter().find(|(_, v)| !v.is_finite()) {
+                return Some((*name).clone());
             }
         }
         self.outputs
@@ -167,6 +179,14 @@ impl Body {
                 let (s, c) = (ident(s), ident(c));
                 let arg = arg.tokens();
                 quote! { let (#s, #c) = ::symdyn::math::sin_cos(#arg); }
+            }
+            Let::SinCosArray(lanes) => {
+                let s = lanes.iter().map(|l| ident(&l.0));
+                let c = lanes.iter().map(|l| ident(&l.1));
+                let args = lanes.iter().map(|l| l.2.tokens());
+                quote! {
+                    let ([#(#s),*], [#(#c),*]) = ::symdyn::math::sin_cos_array([#(#args),*]);
+                }
             }
         });
         quote! { #(#lets)* }

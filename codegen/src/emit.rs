@@ -409,6 +409,7 @@ fn used_locals(body: &Body) -> BTreeSet<String> {
     for l in &body.lets {
         match l {
             Let::Value(_, c) | Let::SinCos(_, _, c) => walk(c, &mut used),
+            Let::SinCosArray(lanes) => lanes.iter().for_each(|l| walk(&l.2, &mut used)),
         }
     }
     for o in &body.outputs {

@@ -100,6 +100,7 @@ pub fn lower_schedule(schedule: &Schedule, output_names: &[String], names: &mut 
             }
         }
     }
+    let mut top = joint_trigonometry(top);
     top.extend(lets);
     let mut lets = top;
     // Inlined outputs get a `let` named after their entry.
@@ -118,6 +119,50 @@ pub fn lower_schedule(schedule: &Schedule, output_names: &[String], names: &mut 
         }
     }
     Body { lets, outputs }
+}
+
+/// The joint angles' sines and cosines (`top`: `sin_cos`, lone `sin` or
+/// `cos` of an input) as one `sin_cos_array` call when there are two angles
+/// or more, lanes in joint order; `_` names a result nothing uses.
+fn joint_trigonometry(top: Vec<Let>) -> Vec<Let> {
+    let mut lanes: BTreeMap<(usize, String), (String, String)> = BTreeMap::new();
+    let key = |arg: &Code| match arg {
+        Code::Var(v) => v
+            .strip_prefix('q')
+            .and_then(|k| k.parse::<usize>().ok())
+            .map(|k| (k, v.clone())),
+        _ => None,
+    };
+    let unused = || ("_".to_owned(), "_".to_owned());
+    for l in &top {
+        match l {
+            Let::SinCos(s, c, arg) if key(arg).is_some() => {
+                lanes.insert(key(arg).unwrap_or_default(), (s.clone(), c.clone()));
+            }
+            Let::Value(s, Code::Sin(arg)) if key(arg).is_some() => {
+                lanes
+                    .entry(key(arg).unwrap_or_default())
+                    .or_insert_with(unused)
+                    .0 = s.clone();
+            }
+            Let::Value(c, Code::Cos(arg)) if key(arg).is_some() => {
+                lanes
+                    .entry(key(arg).unwrap_or_default())
+                    .or_insert_with(unused)
+                    .1 = c.clone();
+            }
+            _ => return top,
+        }
+    }
+    if lanes.len() < 2 {
+        return top;
+    }
+    vec![Let::SinCosArray(
+        lanes
+            .into_iter()
+            .map(|((_, v), (s, c))| (s, c, Code::Var(v)))
+            .collect(),
+    )]
 }
 
 /// `1` for `q1`, `23` for `q2 + q3` (`2_11` when an index has two digits),
@@ -288,6 +333,13 @@ mod tests {
                     vars.insert(s.clone(), sv);
                     vars.insert(c.clone(), cv);
                 }
+                Let::SinCosArray(lanes) => {
+                    for (s, c, a) in lanes {
+                        let (sv, cv) = eval(a, &vars).sin_cos();
+                        vars.insert(s.clone(), sv);
+                        vars.insert(c.clone(), cv);
+                    }
+                }
             }
         }
         b.outputs.iter().map(|o| eval(o, &vars)).collect()
@@ -330,6 +382,27 @@ mod tests {
             "{}",
             show(&b)
         );
+    }
+
+    #[test]
+    fn several_joint_angles_share_one_sin_cos_array_call() {
+        reset();
+        let (q1, q2, q3) = (Expr::sym("q1"), Expr::sym("q2"), Expr::sym("q3"));
+        let outputs = [q3.sin() * q1.cos() + q1.sin(), q2 * q3.sin()];
+        let b = body(&outputs);
+        let text = show(&b);
+        assert!(
+            text.starts_with(
+                "let ([s1 , s3] , [c1 , _]) = :: symdyn :: math :: sin_cos_array ([q1 , q3]) ;"
+            ),
+            "{text}"
+        );
+        assert_eq!(b.op_count().trig, 2);
+        let env = Env::new().with("q1", 0.7).with("q2", -0.4).with("q3", 2.1);
+        let expected = symdyn_expr::eval_many(&outputs, &env).unwrap();
+        for (got, want) in run(&b, &env).iter().zip(&expected) {
+            assert!((got - want).abs() < 1e-12, "{got} vs {want}");
+        }
     }
 
     #[test]

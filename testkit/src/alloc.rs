@@ -107,6 +107,9 @@ mod tests {
         // Spawning allocates here (the thread's handle), the vector there.
         let here = allocations() - before;
         let spawned_only = allocations_in(|| std::thread::spawn(|| ()).join().unwrap());
-        assert_eq!(here, spawned_only, "the other thread's vector is not counted here");
+        assert_eq!(
+            here, spawned_only,
+            "the other thread's vector is not counted here"
+        );
     }
 }

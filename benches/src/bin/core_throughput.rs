@@ -91,8 +91,14 @@ fn main() {
     println!("scalar f64 throughput of this core (thread CPU time, best of {RUNS} runs)\n");
     println!("| operation | ns per operation | operations per ns |");
     println!("|---|---:|---:|");
-    println!("| mul (8 independent chains) | {mul:.3} | {:.2} |", 1.0 / mul);
-    println!("| add (8 independent chains) | {add:.3} | {:.2} |", 1.0 / add);
+    println!(
+        "| mul (8 independent chains) | {mul:.3} | {:.2} |",
+        1.0 / mul
+    );
+    println!(
+        "| add (8 independent chains) | {add:.3} | {:.2} |",
+        1.0 / add
+    );
     println!(
         "| `symdyn::math::sin_cos` (independent arguments) | {trig:.2} | {:.3} |",
         1.0 / trig

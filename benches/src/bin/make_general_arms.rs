@@ -47,7 +47,9 @@ fn references<const N: usize>(arm: &Arm, text: &str) -> Result<Value, String> {
             });
             let qd = SVector::<f64, N>::from_fn(|_, _| rng.random_range(-2.0..2.0));
             let qdd = SVector::<f64, N>::from_fn(|_, _| rng.random_range(-5.0..5.0));
-            let dynamic = |m: nalgebra::SMatrix<f64, N, N>| rows(DMatrix::from_iterator(N, N, m.iter().copied()));
+            let dynamic = |m: nalgebra::SMatrix<f64, N, N>| {
+                rows(DMatrix::from_iterator(N, N, m.iter().copied()))
+            };
             json!({
                 "q": vector(&q),
                 "qd": vector(&qd),
@@ -95,7 +97,10 @@ fn run() -> Result<(), String> {
             7 => references::<7>(arm, &text)?,
             n => return Err(format!("{}: no reference writer for {n} joints", arm.stem)),
         };
-        write(&root.join("robots").join(format!("{}.toml", arm.stem)), &text)?;
+        write(
+            &root.join("robots").join(format!("{}.toml", arm.stem)),
+            &text,
+        )?;
         let json = serde_json::to_string_pretty(&reference).map_err(|e| e.to_string())?;
         write(
             &root

@@ -6,9 +6,7 @@ use crate::common::States;
 use crate::common::spec;
 use symdyn::Euler;
 use symdyn::model::Spec;
-use symdyn_robots::{
-    General6, General7, Panda, Pendulum, Puma560, Puma560Rigid, Rpr, Stanford,
-};
+use symdyn_robots::{General6, General7, Panda, Pendulum, Puma560, Puma560Rigid, Rpr, Stanford};
 use symdyn_testkit::{CountingAllocator, allocations_in as allocations};
 
 #[global_allocator]

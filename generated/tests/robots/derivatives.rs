@@ -7,7 +7,7 @@
 use crate::common::{States, assert_close, numeric, spec};
 use nalgebra::{SMatrix, SVector};
 use symdyn::model::{RobotModel, Spec};
-use symdyn_robots::{Panda, Pendulum, Puma560, Puma560Rigid, Rpr, Stanford};
+use symdyn_robots::{General6, General7, Panda, Pendulum, Puma560, Puma560Rigid, Rpr, Stanford};
 
 const STATES: usize = 8;
 /// Central differences with step `H` are accurate to about `H²`·(third derivative).
@@ -87,7 +87,7 @@ macro_rules! derivatives {
                 assert_close(&ftau, &inverse, 1e-12, &at("∂q̈/∂τ = B⁻¹"));
 
                 // The trait forwards to the generated code, and the numeric
-                // model's default agrees (its derivatives by differences).
+                // model's dual-number derivatives agree.
                 let robot = <$robot>::default();
                 assert_close(
                     &RobotModel::<$n>::forward_dynamics(&robot, &q, &qd, &tau).unwrap(),
@@ -96,8 +96,12 @@ macro_rules! derivatives {
                     &at("trait forward dynamics"),
                 );
                 let (mq, mqd) = model.inverse_dynamics_derivatives(&q, &qd, &qdd);
-                assert_close(&mq, &dq, FD_TOL, &at("numeric ∂τ/∂q"));
-                assert_close(&mqd, &dqd, FD_TOL, &at("numeric ∂τ/∂q̇"));
+                assert_close(&mq, &dq, 1e-9, &at("numeric ∂τ/∂q"));
+                assert_close(&mqd, &dqd, 1e-9, &at("numeric ∂τ/∂q̇"));
+                let (nq, nqd, ntau) = model.forward_dynamics_derivatives(&q, &qd, &tau);
+                assert_close(&nq, &fq, 1e-9, &at("numeric ∂q̈/∂q"));
+                assert_close(&nqd, &fqd, 1e-9, &at("numeric ∂q̈/∂q̇"));
+                assert_close(&ntau, &ftau, 1e-9, &at("numeric ∂q̈/∂τ"));
                 assert_close(
                     &RobotModel::<$n>::coriolis_torque(&robot, &q, &qd),
                     &(model.coriolis(&q, &qd) * qd),
@@ -120,3 +124,5 @@ derivatives!(
 );
 derivatives!(stanford_derivatives, Stanford, 6, spec("stanford"));
 derivatives!(panda_derivatives, Panda, 7, spec("panda"));
+derivatives!(general6_derivatives, General6, 6, spec("general6"));
+derivatives!(general7_derivatives, General7, 7, spec("general7"));

@@ -7,9 +7,7 @@ use nalgebra::{SMatrix, SVector};
 use symdyn::Euler;
 use symdyn::analytic::euler_angles;
 use symdyn::model::Spec;
-use symdyn_robots::{
-    General6, General7, Panda, Pendulum, Puma560, Puma560Rigid, Rpr, Stanford,
-};
+use symdyn_robots::{General6, General7, Panda, Pendulum, Puma560, Puma560Rigid, Rpr, Stanford};
 
 const STATES: usize = 100;
 /// Central differences with step `H` are accurate to about `H²`·(third derivative).

@@ -3,9 +3,7 @@
 
 use crate::common::{States, assert_close, assert_close_scalar, numeric, spec};
 use symdyn::model::{RegressorModel, RobotModel, Spec};
-use symdyn_robots::{
-    General6, General7, Panda, Pendulum, Puma560, Puma560Rigid, Rpr, Stanford,
-};
+use symdyn_robots::{General6, General7, Panda, Pendulum, Puma560, Puma560Rigid, Rpr, Stanford};
 
 /// Relative tolerance against the numeric model.
 const TOL: f64 = 1e-9;
