@@ -16,8 +16,12 @@ mod errors;
 mod expand;
 mod fallback;
 mod file;
+#[cfg(test)]
+mod fuzz;
 mod parse;
+mod rows;
 mod spans;
+mod symbol;
 mod transform;
 
 use proc_macro::TokenStream;
