@@ -274,8 +274,12 @@ mod tests {
             std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/rpr.toml"))
                 .unwrap()
                 .replacen("a = 0.40", "a = 1e155", 1);
-        let spec = symdyn_model::toml_spec::from_str(&toml).unwrap();
-        let result = std::panic::catch_unwind(|| generate(&spec, &Options::new("Rpr")));
-        assert!(matches!(result, Ok(Err(_))), "1e155 must be an error");
+        match symdyn_model::toml_spec::from_str(&toml) {
+            Err(e) => assert!(e.to_string().contains("overflows f64"), "{e}"),
+            Ok(spec) => {
+                let result = std::panic::catch_unwind(|| generate(&spec, &Options::new("Rpr")));
+                assert!(matches!(result, Ok(Err(_))), "1e155 must be an error");
+            }
+        }
     }
 }

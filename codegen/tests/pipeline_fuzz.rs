@@ -431,10 +431,11 @@ fn a_single_mutation_of_a_valid_spec_is_rejected_naming_it() {
         .unwrap_or_else(|e| panic!("{e}"));
 }
 
-/// Found by this suite (issue 15): a DH length of `f64::MAX` passes
+/// Found by this suite (issue 15): a DH length of `f64::MAX` passed
 /// validation, and its square overflowed to an infinite constant for which
 /// the emitter has no literal, so `generate` panicked inside proc-macro2.
-/// Fixed in `codegen/src/lower.rs`: the overflow is an error.
+/// Fixed in `codegen/src/emit.rs` (`Body::first_non_finite`): the overflow is
+/// an error naming the function and the local.
 #[test]
 fn regression_a_huge_length_overflows_into_an_error_not_a_panic() {
     let mut spec = Spec::new("a");
@@ -446,7 +447,8 @@ fn regression_a_huge_length_overflows_into_an_error_not_a_panic() {
         Angle::ZERO,
         Link::solid_box(0.01, [0.0; 3], [0.02; 3]),
     )];
-    assert!(spec.validate().is_ok(), "the validator accepts it");
+    // Validation now rejects it first; either way it must be an error
+    // saying so (the emitter's own backstop has a unit test in `lib.rs`).
     match run_pipeline(&spec, false) {
         Ok(Outcome::Invalid(message)) => assert!(message.contains("overflows f64"), "{message}"),
         other => panic!("{other:?}"),
