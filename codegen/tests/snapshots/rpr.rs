@@ -257,16 +257,15 @@ impl Rpr {
         let ([s1, s3], [c1, c3]) = ::symdyn::math::sin_cos_array([q1, q3]);
         let f1_14 = 0.4 * c1;
         let f1_24 = 0.4 * s1;
-        let t1 = c1;
         let f1_12 = -s1;
-        let f2_23 = -t1;
+        let f2_23 = -c1;
         let f2_34 = q2 + 0.44999999999999996;
         let f3_11 = -(c1 * s3);
         let f3_21 = -(s1 * s3);
         let f3_12 = -(c1 * c3);
         let f3_22 = -(s1 * c3);
         let f3_32 = -s3;
-        let f3_23 = -t1;
+        let f3_23 = -c1;
         let f3_14 = 0.4 * c1 - 0.24 * c1 * s3;
         let f3_24 = 0.4 * s1 - 0.24 * s1 * s3;
         let f3_34 = q2 + 0.24 * c3 + 0.44999999999999996;
@@ -348,19 +347,18 @@ impl Rpr {
     > {
         let [q1, _, q3] = q.data.0[0];
         let ([s1, s3], [c1, c3]) = ::symdyn::math::sin_cos_array([q1, q3]);
-        let t1 = c1;
         let r11 = -(c1 * s3);
         let r21 = -(s1 * s3);
         let r12 = -(c1 * c3);
         let r22 = -(s1 * c3);
         let r32 = -s3;
-        let r23 = -t1;
+        let r23 = -c1;
         let j11 = 0.24 * s1 * s3 - 0.4 * s1;
         let j21 = 0.4 * c1 - 0.24 * c1 * s3;
         let j13 = -(0.24 * c1 * c3);
         let j23 = -(0.24 * s1 * c3);
         let j33 = -(0.24 * s3);
-        let j53 = -t1;
+        let j53 = -c1;
         let r = ::symdyn::from_columns([
             [r11, r21, c3],
             [r12, r22, r32],
@@ -394,8 +392,7 @@ impl Rpr {
         let t2 = s1 * s3;
         let t3 = c1 * c3;
         let t4 = s1 * c3;
-        let t5 = c1;
-        let t6 = 0.4 * s1 - 0.24 * s1 * s3;
+        let t5 = 0.4 * s1 - 0.24 * s1 * s3;
         let j21 = 0.4 * c1 - 0.24 * c1 * s3;
         let jd53 = qd1 * s1;
         let jd43 = qd1 * c1;
@@ -404,14 +401,14 @@ impl Rpr {
         let r12 = -t3;
         let r22 = -t4;
         let r32 = -s3;
-        let r23 = -t5;
-        let j11 = -t6;
+        let r23 = -c1;
+        let j11 = -t5;
         let j13 = -(0.24 * c1 * c3);
         let j23 = -(0.24 * s1 * c3);
         let j33 = -(0.24 * (t1 * c1 + t2 * s1));
-        let j53 = -t5;
+        let j53 = -c1;
         let jd11 = 0.24 * qd3 * t4 - qd1 * j21;
-        let jd21 = -(0.24 * qd3 * t3 + qd1 * t6);
+        let jd21 = -(0.24 * qd3 * t3 + qd1 * t5);
         let jd13 = 0.24 * (qd3 * t1 + jd53 * c3);
         let jd23 = 0.24 * (qd3 * t2 - jd43 * c3);
         let jd33 = -(0.24 * qd3 * (t3 * c1 + t4 * s1));
