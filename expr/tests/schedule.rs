@@ -341,6 +341,9 @@ fn schedules_have_no_renaming_temporaries_empty_sums_or_unfolded_constants() {
         // `−a + b` is computed as −(a − b): read twice, it is a negated
         // read of the temporary `a − b`, not a temporary of its own.
         vec![(b - a) * c, (b - a) * d, a - b],
+        // `−c` (the product −1·c) read twice: each reader negates `c`
+        // itself (the emitted `let t1 = c1; … −t1` of the past).
+        vec![-c, -c, (-c).atan2(d)],
         // Float coefficients that meet in a reused, factored sum.
         vec![
             a * 0.45 + b * 0.45,
