@@ -292,3 +292,39 @@ fn scaled(a: f64, v: Operand) -> Operand {
         v => Operand::Op(Box::new(Op::Product(vec![Operand::Const(a), v]))),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::table::{Row, am, check};
+    use crate::OpCount;
+
+    #[test]
+    fn temporaries_only_for_shared_values_and_sin_cos_pairs() {
+        let rows: [Row; 4] = [
+            (
+                "sin and cos of one argument: one call",
+                |[a, ..]| vec![a.sin(), a.cos()],
+                OpCount {
+                    trig: 1,
+                    ..OpCount::ZERO
+                },
+            ),
+            (
+                "−c read twice needs no temporary",
+                |[_, _, c, d]| vec![-c, -c, (-c).atan2(d)],
+                OpCount {
+                    atan2: 1,
+                    ..OpCount::ZERO
+                },
+            ),
+            (
+                "a·b read twice: one temporary",
+                |[a, b, c, _]| vec![a * b, a * b * c],
+                am(0, 2),
+            ),
+            ("a − a is the constant 0", |[a, ..]| vec![a - a], am(0, 0)),
+        ];
+        let steps: Vec<usize> = check(&rows).iter().map(|s| s.steps.len()).collect();
+        assert_eq!(steps, [1, 0, 1, 0]);
+    }
+}

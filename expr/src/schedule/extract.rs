@@ -162,3 +162,33 @@ impl Lowering<'_> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::table::{Row, am, check};
+
+    #[test]
+    fn shared_partial_sums_and_products_are_computed_once() {
+        let rows: [Row; 3] = [
+            // (a + b + c) once: 2 additions, then one each.
+            (
+                "a+b+c+d and a+b+c+2d",
+                |[a, b, c, d]| vec![a + b + c + d, a + b + c + d * 2.0],
+                am(4, 1),
+            ),
+            // (a·b·c) once: 2 multiplications, then one each.
+            (
+                "abcd and abc·(d+1)",
+                |[a, b, c, d]| vec![a * b * c * d, a * b * c * (d + 1.0)],
+                am(1, 4),
+            ),
+            // Up to a common scale: 2(a + b + c) + d reads a + b + c.
+            (
+                "a+b+c+d and 2a+2b+2c+3d",
+                |[a, b, c, d]| vec![a + b + c + d, a * 2.0 + b * 2.0 + c * 2.0 + d * 3.0],
+                am(4, 2),
+            ),
+        ];
+        check(&rows);
+    }
+}

@@ -64,3 +64,30 @@ impl Lowering<'_> {
         out
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::table::{Row, am, check};
+
+    #[test]
+    fn equal_coefficients_come_out_of_a_sum() {
+        let rows: [Row; 3] = [
+            (
+                "2a + 2b + c = 2(a + b) + c",
+                |[a, b, c, _]| vec![a * 2.0 + b * 2.0 + c],
+                am(2, 1),
+            ),
+            (
+                "3a − 3b + 2c + 2d = 3(a − b) + 2(c + d)",
+                |[a, b, c, d]| vec![a * 3.0 - b * 3.0 + c * 2.0 + d * 2.0],
+                am(3, 2),
+            ),
+            (
+                "2a + 3b: nothing to factor",
+                |[a, b, ..]| vec![a * 2.0 + b * 3.0],
+                am(1, 2),
+            ),
+        ];
+        check(&rows);
+    }
+}

@@ -114,3 +114,40 @@ impl Lowering<'_> {
         s
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::table::{Row, am, check};
+    use crate::{Expr, OpCount};
+
+    #[test]
+    fn symbol_free_parts_fold_into_coefficients() {
+        let rows: [Row; 4] = [
+            (
+                "√2/2·a is one multiplication",
+                |[a, ..]| vec![Expr::int(2).sqrt() / 2.0 * a],
+                am(0, 1),
+            ),
+            (
+                "π/3 + a is one addition",
+                |[a, ..]| vec![Expr::pi() / 3.0 + a],
+                am(1, 0),
+            ),
+            (
+                "sin(π/7)·a: no call at run time",
+                |[a, ..]| vec![(Expr::pi() / 7.0).sin() * a],
+                am(0, 1),
+            ),
+            (
+                "√3·a + √3·b + c: one folded factor",
+                |[a, b, c, _]| vec![Expr::int(3).sqrt() * a + Expr::int(3).sqrt() * b + c],
+                OpCount {
+                    add: 2,
+                    mul: 1,
+                    ..OpCount::ZERO
+                },
+            ),
+        ];
+        check(&rows);
+    }
+}

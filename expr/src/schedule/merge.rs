@@ -3,6 +3,7 @@
 
 use rustc_hash::FxHashMap;
 
+use crate::OpCount;
 use crate::node::Id;
 use crate::num::Num;
 
@@ -10,15 +11,14 @@ use super::lower::{Form, Lowering};
 
 impl Lowering<'_> {
     /// `0.34·x + 0.09·(x − 0.032·y)` → `0.43·x − 0.00288·y`: a scaled sum read
-    /// only once is merged into its parent sum when that costs fewer
-    /// operations (its terms meet like terms of the parent). Returns whether
-    /// any form changed.
+    /// only once is merged into its parent sum when that is cheaper by
+    /// [`OpCount::cost`] (its terms meet like terms of the parent). Returns
+    /// whether any form changed.
     pub(super) fn merge_single_use_sums(
         &mut self,
         order: &[Id],
         uses: &FxHashMap<Id, usize>,
     ) -> bool {
-        let nonunit = |k: Num| isize::from(!k.abs().is_one() && !k.is_zero());
         let mut changed = false;
         for &id in order {
             let Form::Sum(mut c, mut parts) = self.forms[&id].clone() else {
@@ -28,7 +28,7 @@ impl Lowering<'_> {
             let mut i = 0;
             while i < parts.len() {
                 let (k, t) = parts[i];
-                let inner = match self.forms.get(&t) {
+                let (ct, tparts) = match self.forms.get(&t) {
                     Some(Form::Sum(ct, tparts))
                         if !k.abs().is_one() && uses.get(&t) == Some(&1) =>
                     {
@@ -39,47 +39,13 @@ impl Lowering<'_> {
                         continue;
                     }
                 };
-                let (ct, tparts) = inner;
-                // Nested: k·(…) is one multiplication and one addition in the
-                // parent, plus the inner sum's own operations.
-                let nested = 1
-                    + tparts.len() as isize
-                    + isize::from(ct != 0.0)
-                    + tparts.iter().map(|p| nonunit(p.0)).sum::<isize>();
-                let position: FxHashMap<Id, usize> = parts
-                    .iter()
-                    .enumerate()
-                    .filter(|(j, _)| *j != i)
-                    .map(|(j, p)| (p.1, j))
-                    .collect();
-                let mut merged = isize::from(ct != 0.0 && c == 0.0);
-                for &(ki, u) in &tparts {
-                    let new = k * ki;
-                    match position.get(&u) {
-                        Some(&j) => {
-                            let combined = parts[j].0 + new;
-                            // A cancelled term also saves its addition.
-                            merged += nonunit(combined)
-                                - nonunit(parts[j].0)
-                                - isize::from(combined.is_zero());
-                        }
-                        None => merged += 1 + nonunit(new),
-                    }
-                }
-                if merged >= nested {
+                let nested = sum_ops(c, &parts) + sum_ops(ct, &tparts);
+                let (c_merged, parts_merged) = merged(c, &parts, i, ct, &tparts);
+                if sum_ops(c_merged, &parts_merged).cost() >= nested.cost() {
                     i += 1;
                     continue;
                 }
-                c += k.to_f64() * ct;
-                parts.remove(i);
-                for (ki, u) in tparts {
-                    let new = k * ki;
-                    match parts.iter_mut().find(|p| p.1 == u) {
-                        Some(p) => p.0 = p.0 + new,
-                        None => parts.push((new, u)),
-                    }
-                }
-                parts.retain(|p| !p.0.is_zero());
+                (c, parts) = (c_merged, parts_merged);
                 rewritten = true;
             }
             if rewritten {
@@ -88,5 +54,70 @@ impl Lowering<'_> {
             }
         }
         changed
+    }
+}
+
+/// What `c + Σ kᵢ·xᵢ` costs as one sum: an addition per term after the
+/// first (a nonzero constant is a term), a multiplication per coefficient
+/// other than ±1.
+fn sum_ops(c: f64, parts: &[(Num, Id)]) -> OpCount {
+    let terms = parts.len() + usize::from(c != 0.0);
+    let scaled = parts.iter().filter(|p| !p.0.abs().is_one()).count();
+    OpCount {
+        add: u32::try_from(terms.saturating_sub(1)).unwrap_or(u32::MAX),
+        mul: u32::try_from(scaled).unwrap_or(u32::MAX),
+        ..OpCount::ZERO
+    }
+}
+
+/// `c + Σ parts` with its term `i = k·(ct + Σ tparts)` expanded and like
+/// terms combined (cancelled ones dropped).
+fn merged(
+    c: f64,
+    parts: &[(Num, Id)],
+    i: usize,
+    ct: f64,
+    tparts: &[(Num, Id)],
+) -> (f64, Vec<(Num, Id)>) {
+    let k = parts[i].0;
+    let mut out: Vec<(Num, Id)> = parts.to_vec();
+    out.remove(i);
+    for &(ki, u) in tparts {
+        let new = k * ki;
+        match out.iter_mut().find(|p| p.1 == u) {
+            Some(p) => p.0 = p.0 + new,
+            None => out.push((new, u)),
+        }
+    }
+    out.retain(|p| !p.0.is_zero());
+    (c + k.to_f64() * ct, out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::table::{Row, am, check};
+
+    #[test]
+    fn a_scaled_sum_read_once_merges_when_cheaper() {
+        let rows: [Row; 2] = [
+            // 0.34a + 0.09(a − 0.032b) = 0.43a − 0.00288b: 2 mul + 1 add
+            // instead of 3 mul + 2 add.
+            (
+                "merged",
+                |[a, b, ..]| vec![a * 0.34 + (a - b * 0.032) * 0.09],
+                am(1, 2),
+            ),
+            // Read twice, the inner sum stays a temporary: 1 mul + 1 add for
+            // it, 2 mul + 1 add for the parent.
+            (
+                "kept",
+                |[a, b, ..]| {
+                    let inner = a - b * 0.032;
+                    vec![a * 0.34 + inner * 0.09, inner]
+                },
+                am(2, 3),
+            ),
+        ];
+        check(&rows);
     }
 }

@@ -257,3 +257,50 @@ impl Op {
         })
     }
 }
+
+/// The passes' table tests: each row a construction, what the pass should
+/// make of it (hand-counted), and a check that the schedule still computes
+/// the same values.
+#[cfg(test)]
+pub(crate) mod table {
+    use super::{OpCount, Schedule};
+    use crate::{Env, Expr, eval_many, reset};
+
+    /// One row: a name, the outputs (built in a fresh graph from the symbols
+    /// `a`, `b`, `c`, `d`) and the expected count.
+    pub(crate) type Row = (&'static str, fn([Expr; 4]) -> Vec<Expr>, OpCount);
+
+    /// `OpCount` with only additions and multiplications.
+    pub(crate) const fn am(add: u32, mul: u32) -> OpCount {
+        OpCount {
+            add,
+            mul,
+            ..OpCount::ZERO
+        }
+    }
+
+    /// Schedules every row, compares its count and its values.
+    pub(crate) fn check(rows: &[Row]) -> Vec<Schedule> {
+        let env = Env::new()
+            .with("a", 0.3)
+            .with("b", -1.7)
+            .with("c", 2.9)
+            .with("d", 0.45);
+        rows.iter()
+            .map(|(name, build, expected)| {
+                reset();
+                let outputs = build(["a", "b", "c", "d"].map(Expr::sym));
+                let schedule = Schedule::new(&outputs).unwrap();
+                assert_eq!(schedule.op_count(), *expected, "{name}: {schedule:#?}");
+                let direct = eval_many(&outputs, &env).unwrap();
+                for (x, y) in direct.iter().zip(schedule.eval(&env).unwrap()) {
+                    assert!(
+                        (x - y).abs() <= 1e-12 * x.abs().max(1.0),
+                        "{name}: {x} vs {y}"
+                    );
+                }
+                schedule
+            })
+            .collect()
+    }
+}

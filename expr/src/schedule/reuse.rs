@@ -127,3 +127,30 @@ impl Lowering<'_> {
         (c, out)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::table::{Row, am, check};
+
+    #[test]
+    fn a_node_containing_a_needed_one_reads_it() {
+        let rows: [Row; 3] = [
+            (
+                "a+b+c and a+b+c+d",
+                |[a, b, c, d]| vec![a + b + c, a + b + c + d],
+                am(3, 0),
+            ),
+            (
+                "a+b and 2a+2b+c",
+                |[a, b, c, _]| vec![a + b, a * 2.0 + b * 2.0 + c],
+                am(2, 1),
+            ),
+            (
+                "ab and a²b² = (ab)²",
+                |[a, b, ..]| vec![a * b, a * a * b * b],
+                am(0, 2),
+            ),
+        ];
+        check(&rows);
+    }
+}
