@@ -6,11 +6,11 @@ use std::fmt::Write;
 
 use nalgebra::SVector;
 use serde::Serialize;
+use symdyn_codegen::table::Shape;
 use symdyn_expr::{Env, eval_many};
 use symdyn_model::{NumericModel, RobotModel, Spec};
 
-use crate::cli::EvalArgs;
-use crate::closed_form::{self, ExprMatrix};
+use crate::cli::{EvalArgs, readable};
 use crate::dof::with_dof;
 use crate::error::CliError;
 use crate::robots;
@@ -30,8 +30,22 @@ pub struct Quantity {
     pub numeric: Vec<f64>,
     /// From the symbolic graph of the spec.
     pub symbolic: Vec<f64>,
-    /// Largest absolute difference between the two.
+    /// Largest absolute difference between the two; infinite (`null` in
+    /// JSON) when an entry is not finite in one of them, since NaN agrees
+    /// with nothing.
     pub max_abs_difference: f64,
+    /// The entries (row-major, 0-based) that are NaN or infinite in the
+    /// symbolic evaluation.
+    pub symbolic_not_finite: Vec<usize>,
+    /// The same for the numeric model.
+    pub numeric_not_finite: Vec<usize>,
+}
+
+impl Quantity {
+    /// Whether both evaluations are finite everywhere.
+    pub fn is_finite(&self) -> bool {
+        self.symbolic_not_finite.is_empty() && self.numeric_not_finite.is_empty()
+    }
 }
 
 /// The whole evaluation.
@@ -51,7 +65,7 @@ pub struct Evaluation {
 
 /// Runs `symdyn eval`.
 pub fn run(args: &EvalArgs) -> Result<(), CliError> {
-    let robot = robots::load(&args.spec)?;
+    let robot = robots::load_with(&args.spec, &args.chain)?;
     let n = robot.spec.dof();
     let q = state_vector("--q", Some(&args.q.0), n)?;
     let qd = state_vector("--qd", args.qd.as_ref().map(|v| v.0.as_slice()), n)?;
@@ -64,7 +78,38 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
     } else {
         print!("{}", table(&evaluation));
     }
-    Ok(())
+    let not_finite: Vec<&str> = evaluation
+        .quantities
+        .iter()
+        .filter(|q| !q.is_finite())
+        .map(|q| q.name)
+        .collect();
+    if not_finite.is_empty() {
+        Ok(())
+    } else {
+        Err(CliError::Model(format!(
+            "not finite at this state (NaN or overflow), so the comparison fails: {}",
+            not_finite.join(", ")
+        )))
+    }
+}
+
+/// |a − b|, with NaN, or an infinity against anything but itself, counted
+/// as the largest disagreement.
+fn difference(a: f64, b: f64) -> f64 {
+    if a.is_finite() && b.is_finite() {
+        (a - b).abs()
+    } else if a == b {
+        0.0
+    } else {
+        f64::INFINITY
+    }
+}
+
+fn not_finite(values: &[f64]) -> Vec<usize> {
+    (0..values.len())
+        .filter(|&i| !values[i].is_finite())
+        .collect()
 }
 
 /// `values` as a state of `n` joints; absent means zero.
@@ -94,13 +139,15 @@ pub fn evaluate(spec: &Spec, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<Evalu
                 .values
                 .iter()
                 .zip(&symbolic)
-                .map(|(a, b)| (a - b).abs())
+                .map(|(a, b)| difference(*a, *b))
                 .fold(0.0, f64::max);
             Quantity {
                 name,
                 description,
                 rows: numeric.rows,
                 cols: numeric.cols,
+                symbolic_not_finite: not_finite(&symbolic),
+                numeric_not_finite: not_finite(&numeric.values),
                 numeric: numeric.values,
                 symbolic,
                 max_abs_difference,
@@ -191,6 +238,18 @@ pub fn table(e: &Evaluation) -> String {
             quantity.description,
             quantity.max_abs_difference
         );
+        for (side, entries) in [
+            ("symbolic", &quantity.symbolic_not_finite),
+            ("numeric", &quantity.numeric_not_finite),
+        ] {
+            if !entries.is_empty() {
+                let at: Vec<String> = entries
+                    .iter()
+                    .map(|i| format!("({}, {})", i / quantity.cols + 1, i % quantity.cols + 1))
+                    .collect();
+                let _ = writeln!(out, "  not finite ({side}): {}", at.join(", "));
+            }
+        }
         let width = 13 * quantity.cols;
         let _ = writeln!(out, "  {:<width$}   numeric", "symbolic");
         for r in 0..quantity.rows {
@@ -209,27 +268,50 @@ pub fn table(e: &Evaluation) -> String {
 fn row(values: &[f64]) -> String {
     values
         .iter()
-        .map(|v| format!("{:>12.6}", v))
+        .map(|v| format!("{:>12}", readable(*v)))
         .collect::<Vec<_>>()
         .join(" ")
 }
 
-/// The same quantities from the symbolic graph of the spec (the generic
-/// algorithms run on `Expr`, as code generation does), evaluated at the state.
+/// The same quantities from the expressions the generated code computes
+/// (`symdyn_codegen::compiled`: the derivation's cheapest form per entry),
+/// evaluated at the state.
 fn symbolic(spec: &Spec, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<Vec<Vec<f64>>, CliError> {
-    symdyn_expr::reset();
-    let graph = with_dof!(spec.dof(), N => closed_form::graph::<N>(spec)?, _ => {
-        return Err(CliError::Model(format!("{} joints are not supported", spec.dof())))
-    });
+    let compiled = symdyn_codegen::compiled(spec).map_err(|e| CliError::Model(e.to_string()))?;
+    let n = spec.dof();
     let mut env = Env::new();
     for (i, ((q, qd), qdd)) in q.iter().zip(qd).zip(qdd).enumerate() {
         env.set(&format!("q{}", i + 1), *q);
         env.set(&format!("qd{}", i + 1), *qd);
         env.set(&format!("qdd{}", i + 1), *qdd);
     }
-    let eval = |m: &ExprMatrix| {
-        eval_many(&m.entries, &env)
-            .map_err(|e| CliError::Model(format!("evaluating the symbolic model: {e}")))
+    // Row-major values of one function's matrix, from its emitted layout.
+    let values = |name: &str| -> Result<Vec<f64>, CliError> {
+        let function = compiled
+            .iter()
+            .find(|c| c.name == name)
+            .ok_or_else(|| CliError::Model(format!("no generated `{name}`")))?;
+        let v = eval_many(&function.outputs, &env)
+            .map_err(|e| CliError::Model(format!("evaluating the generated `{name}`: {e}")))?;
+        let row_major = |rows: usize, cols: usize, at: &dyn Fn(usize, usize) -> f64| {
+            (0..rows)
+                .flat_map(|r| (0..cols).map(move |c| (r, c)))
+                .map(|(r, c)| at(r, c))
+                .collect::<Vec<f64>>()
+        };
+        Ok(match function.shape {
+            Shape::Pose => row_major(4, 4, &|r, c| match r {
+                3 => f64::from(u8::from(c == 3)),
+                _ => v[3 * c + r],
+            }),
+            Shape::Jacobian => row_major(6, n, &|r, c| v[6 * c + r]),
+            Shape::Square => row_major(n, n, &|r, c| v[n * c + r]),
+            Shape::Symmetric => row_major(n, n, &|r, c| {
+                let (i, j) = (r.min(c), r.max(c));
+                v[i * n - i * (i + 1) / 2 + j]
+            }),
+            _ => v,
+        })
     };
     // Friction is not polynomial; the generated code adds it the same way.
     let friction = spec.joints.iter().zip(qd).map(|(j, &v)| {
@@ -243,16 +325,16 @@ fn symbolic(spec: &Spec, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<Vec<Vec<f
                 0.0
             }
     });
-    let mut tau = eval(&graph.inverse_dynamics)?;
+    let mut tau = values("inverse_dynamics")?;
     for (t, f) in tau.iter_mut().zip(friction) {
         *t += f;
     }
     Ok(vec![
-        eval(&graph.fkine)?,
-        eval(&graph.jacobian)?,
-        eval(&graph.mass_matrix)?,
-        eval(&graph.coriolis)?,
-        eval(&graph.gravity)?,
+        values("fkine")?,
+        values("jacobian")?,
+        values("mass_matrix")?,
+        values("coriolis")?,
+        values("gravity")?,
         tau,
     ])
 }

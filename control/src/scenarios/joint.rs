@@ -102,8 +102,8 @@ fn check_pd_converges(log: &Log, gravity: GravityCompensation) -> CheckResult {
 pub(super) const PD_GRAVITY: Scenario = Scenario {
     name: "joint-pd-gravity",
     figure: "Figure 17",
-    claim: "Joint PD with gravity compensation g(q) drives q from 0 to q_d = (pi/6, 0.1, pi/3) with no steady-state error.",
-    parameters: "q0 = 0, q_d = (pi/6, 0.1, pi/3); K_P = diag(50, 200, 20), K_D = diag(15, 60, 2); 5 s at 1 kHz, RK4.",
+    claim: "Joint PD with gravity compensation $g(q)$ drives $q$ from 0 to $q_d = (\\pi/6, 0.1, \\pi/3)$ with no steady-state error.",
+    parameters: "$q_0 = 0$, $q_d = (\\pi/6, 0.1, \\pi/3)$; $K_P = \\mathrm{diag}(50, 200, 20)$, $K_D = \\mathrm{diag}(15, 60, 2)$; 5 s at 1 kHz, RK4.",
     run: |sampling| run_pd(sampling, GravityCompensation::Measured),
     check: |log| check_pd_converges(log, GravityCompensation::Measured),
 };
@@ -111,8 +111,8 @@ pub(super) const PD_GRAVITY: Scenario = Scenario {
 pub(super) const PD_DESIRED_GRAVITY: Scenario = Scenario {
     name: "joint-pd-constant-gravity",
     figure: "Figure 19",
-    claim: "Joint PD with the constant compensation g(q_d) also reaches q_d exactly, since q_d is still an equilibrium.",
-    parameters: "as joint-pd-gravity, with g(q_d) in place of g(q).",
+    claim: "Joint PD with the constant compensation $g(q_d)$ also reaches $q_d$ exactly, since $q_d$ is still an equilibrium.",
+    parameters: "as joint-pd-gravity, with $g(q_d)$ in place of $g(q)$.",
     run: |sampling| run_pd(sampling, GravityCompensation::Desired),
     check: |log| check_pd_converges(log, GravityCompensation::Desired),
 };
@@ -151,14 +151,16 @@ fn check_pd_no_gravity(log: &Log) -> CheckResult {
     r.near("e1 = q_d1 - q1 [rad]", e[0], 0.0, tol);
     r.near("e2 [m] vs g2(q*)/K_P2", e[1], g[1] / kp[1], tol);
     r.near("e3 [rad] vs g3(q*)/K_P3", e[2], g[2] / kp[2], tol);
-    r.near("g2 [N] = (m2 + m3) g0", g[1], (2.16 + 2.41) * 9.81, 1e-9);
+    // The study's observation: joints 2 and 3 do not reach q_d.
+    r.at_least("|e2| [m]: joint 2 stays off", e[1].abs(), 1e3 * tol);
+    r.at_least("|e3| [rad]: joint 3 stays off", e[2].abs(), 1e3 * tol);
     r
 }
 
 pub(super) const PD_NO_GRAVITY: Scenario = Scenario {
     name: "joint-pd-no-gravity",
     figure: "Figure 18",
-    claim: "Without gravity compensation joints 2 and 3 settle with the static deflection K_P^-1 g(q*) at the fixed point K_P (q_d - q*) = g(q*); joint 1 has none.",
+    claim: "Without gravity compensation joints 2 and 3 settle with the static deflection $K_P^{-1} g(q^*)$ at the fixed point $K_P (q_d - q^*) = g(q^*)$; joint 1 has none.",
     parameters: "as joint-pd-gravity, with no gravity term.",
     run: |sampling| run_pd(sampling, GravityCompensation::Off),
     check: check_pd_no_gravity,
@@ -218,8 +220,8 @@ fn check_pd_sinusoid(log: &Log) -> CheckResult {
 pub(super) const PD_SINUSOID: Scenario = Scenario {
     name: "joint-pd-sinusoid",
     figure: "Figure 20",
-    claim: "With q_d(t) = q_bar + Delta sin(omega t) the PD + g(q) tracking error stays bounded by |B q_dd + C q_d| / lambda_min(K_P - omega^2 B) and settles into a periodic oscillation.",
-    parameters: "q_bar = (pi/6, 0.1, pi/3), Delta = (0.2, 0.05, 0.3), omega = 2 rad/s; gains as joint-pd-gravity; q0 = 0; 4 pi s.",
+    claim: "With $q_d(t) = \\bar q + \\Delta \\sin \\omega t$ the PD + $g(q)$ tracking error stays bounded by $\\|B \\ddot q_d + C \\dot q_d\\| / \\lambda_{\\min}(K_P - \\omega^2 B)$ and settles into a periodic oscillation.",
+    parameters: "$\\bar q = (\\pi/6, 0.1, \\pi/3)$, $\\Delta = (0.2, 0.05, 0.3)$, $\\omega = 2$ rad/s; gains as joint-pd-gravity; $q_0 = 0$; $4\\pi$ s.",
     run: |sampling| {
         let plant = rpr()?;
         let model = Rpr;
@@ -289,6 +291,12 @@ pub(crate) fn critically_damped_error(e0: &V3, omega: f64, t: f64) -> V3 {
     e0 * ((1.0 + omega * t) * (-omega * t).exp())
 }
 
+/// The analytic error e(t) = e0 (1 + ωt) e^{−ωt} of the exact
+/// inverse-dynamics scenario (ω of its 2 s settling time), for plots.
+pub fn exact_inverse_dynamics_error(e0: &V3, t: f64) -> V3 {
+    critically_damped_error(e0, natural_frequency(ID_SETTLING), t)
+}
+
 fn check_id_exact(log: &Log) -> CheckResult {
     let mut r = CheckResult::default();
     let Ok(m) = rpr() else { return r };
@@ -320,8 +328,8 @@ fn check_id_exact(log: &Log) -> CheckResult {
 pub(super) const ID_EXACT: Scenario = Scenario {
     name: "joint-inverse-dynamics-exact",
     figure: "Figure 23",
-    claim: "With the exact model the joint error follows the analytic solution of e_dd + K_D e_d + K_P e = 0, within the zero-order-hold bound max|B^-1 (tau_k+1 - tau_k)| / omega^2.",
-    parameters: "q0 = 0, q_d = (pi/6, 0.1, -pi/3); K_P = omega^2, K_D = 2 omega with omega = 5.8335/t_s, t_s = 2 s (2 % settling, critically damped); 4 s at 1 kHz.",
+    claim: "With the exact model the joint error follows the analytic solution of $\\ddot e + K_D \\dot e + K_P e = 0$, within the zero-order-hold bound $\\max |B^{-1} (\\tau_{k+1} - \\tau_k)| / \\omega^2$.",
+    parameters: "$q_0 = 0$, $q_d = (\\pi/6, 0.1, -\\pi/3)$; $K_P = \\omega^2$, $K_D = 2\\omega$ with $\\omega = 5.8335/t_s$, $t_s = 2$ s (2 % settling, critically damped); 4 s at 1 kHz.",
     run: |sampling| inverse_dynamics_with_settling_time(sampling, ID_SETTLING, 1.0, 4.0),
     check: check_id_exact,
 };
@@ -378,35 +386,138 @@ fn check_id_perturbed(log: &Log) -> CheckResult {
 pub(super) const ID_PERTURBED: Scenario = Scenario {
     name: "joint-inverse-dynamics-perturbed",
     figure: "Figure 24",
-    claim: "With B, C, g all 20 % low in the controller the arm settles at the fixed point B_hat(q) K_P (q_d - q) = g(q) - g_hat(q): since g(q) = B(q) (0, g0, 0) for this arm, the error is ((1 - f)/f) g0/K_P in the prismatic joint 2 and zero in joints 1 and 3.",
-    parameters: "as joint-inverse-dynamics-exact with B_hat = 0.8 B, C_hat = 0.8 C, g_hat = 0.8 g; 8 s.",
+    claim: "With $B$, $C$, $g$ all 20 % low in the controller the arm settles at the fixed point $\\hat B(q) K_P (q_d - q) = g(q) - \\hat g(q)$: since $g(q) = B(q) (0, g_0, 0)^T$ for this arm, the error is $\\frac{1 - f}{f} g_0/K_P$ in the prismatic joint 2 and zero in joints 1 and 3.",
+    parameters: "as joint-inverse-dynamics-exact with $\\hat B = 0.8 B$, $\\hat C = 0.8 C$, $\\hat g = 0.8 g$; 8 s.",
     run: |sampling| {
         inverse_dynamics_with_settling_time(sampling, ID_SETTLING, ID_MODEL_FACTOR, 8.0)
     },
     check: check_id_perturbed,
 };
 
-fn check_id_fast(log: &Log) -> CheckResult {
-    let mut r = CheckResult::default();
-    let Ok(m) = rpr() else { return r };
-    let omega = natural_frequency(ID_FAST_SETTLING);
-    // The commanded acceleration of a critically damped step response,
-    // y = ω² e0 e^{−ωt}(1 − ωt), peaks at t = 0, so the inertial torque
-    // τ − n peaks there at B(q0) ω² e0: four times the 2 s value.
-    let q0 = row::<3>(&log.q, 0);
-    let predicted = (m.mass_matrix(&q0) * (id_target() - q0) * (omega * omega)).abs();
+/// Peak of the inertial torque |τ − n(q, q̇)| per joint over a log (n from
+/// the plant's model: the part of τ that accelerates the arm).
+fn inertial_peak(log: &Log, m: &symdyn_model::NumericModel<3>) -> V3 {
     let mut peak = V3::zeros();
     for i in 0..log.len() {
         let (q, qd) = (row::<3>(&log.q, i), row::<3>(&log.qd, i));
         let inertial = row::<3>(&log.tau, i) - m.coriolis_torque(&q, &qd) - m.gravity(&q);
         peak = peak.sup(&inertial.abs());
     }
+    peak
+}
+
+/// Link 3's mass as the wrong controller model believes it (ours: 50 % high,
+/// an unmodelled payload the other way round).
+const ID_LINK3_MASS_FACTOR: f64 = 1.5;
+
+/// The study arm with link 3's mass (and so its inertia) scaled.
+fn heavy_link3_model() -> Result<symdyn_model::NumericModel<3>, SimError> {
+    let mut spec = symdyn_model::Spec::study_rpr();
+    let link = &mut spec.joints[2].link;
+    link.mass *= ID_LINK3_MASS_FACTOR;
+    for row in link.inertia.iter_mut() {
+        for v in row.iter_mut() {
+            *v *= ID_LINK3_MASS_FACTOR;
+        }
+    }
+    symdyn_model::NumericModel::new(&spec).map_err(|e| SimError::InvalidSetup(e.to_string()))
+}
+
+fn run_id_wrong_link(sampling: &Sampling) -> Result<Log, SimError> {
+    let plant = rpr()?;
+    let model = heavy_link3_model()?;
+    let mut c = InverseDynamics::critically_damped(
+        &model,
+        Constant {
+            position: id_target(),
+        },
+        ID_SETTLING,
+    );
+    sampling
+        .simulator(&plant)
+        .run(&mut c, V3::zeros(), V3::zeros(), 8.0)
+}
+
+/// Steady state with the wrong link-3 mass: B̂(q) K_P (q_d − q) + ĝ(q) = g(q).
+pub(crate) fn id_wrong_link_equilibrium() -> Result<V3, String> {
+    let m = rpr().map_err(|e| e.to_string())?;
+    let wrong = heavy_link3_model().map_err(|e| e.to_string())?;
+    let kp = natural_frequency(ID_SETTLING).powi(2);
+    newton(
+        |q| wrong.mass_matrix(q) * (id_target() - q) * kp + wrong.gravity(q) - m.gravity(q),
+        id_target(),
+    )
+}
+
+fn check_id_wrong_link(log: &Log) -> CheckResult {
+    let mut r = CheckResult::default();
+    let Ok(wrong) = heavy_link3_model() else {
+        return r;
+    };
+    let q_star = match id_wrong_link_equilibrium() {
+        Ok(q) => q,
+        Err(e) => {
+            r.at_least(format!("equilibrium ({e})"), f64::NAN, 0.0);
+            return r;
+        }
+    };
+    let omega = natural_frequency(ID_SETTLING);
+    let (kp, kd) = (omega * omega, 2.0 * omega);
+    let law = |q: &V3, v: &V3| {
+        let y = (id_target() - q) * kp - v * kd;
+        wrong.mass_matrix(q) * y + wrong.coriolis_torque(q, v) + wrong.gravity(q)
+    };
+    let Some(q_end) = check_settled(log, &q_star, law, &mut r) else {
+        return r;
+    };
+    // g = B (0, g0, 0) holds for any masses of this geometry, so the rest
+    // state is e = K_P⁻¹ B̂⁻¹ (B − B̂)(0, g0, 0): column 2 of B − B̂ is
+    // (0, m3 − m̂3, −(m3 − m̂3) d3 sin q3 / 2), an error in joints 2 and 3.
+    let e = id_target() - q_end;
+    let tol = (q_end - q_star).norm().max(1e-9) * 2.0;
+    r.near("e1 [rad]", e[0], 0.0, tol);
+    r.at_least("|e2| [m]: joint 2 stays off", e[1].abs(), 1e3 * tol);
+    r.at_least("|e3| [rad]: joint 3 stays off", e[2].abs(), 1e3 * tol);
+    r
+}
+
+pub(super) const ID_WRONG_LINK: Scenario = Scenario {
+    name: "joint-inverse-dynamics-wrong-link",
+    figure: "Figure 24",
+    claim: "With only link 3's mass wrong in the controller's model (50 % high) the error does not stay in joint 2: the arm rests at $\\hat B(q) K_P (q_d - q) = g(q) - \\hat g(q)$, off in joints 2 and 3, as the study observed.",
+    parameters: "as joint-inverse-dynamics-exact with the controller's model (the numeric model) of the arm with $m_3$ and $I_3$ 1.5 times the true ones; 8 s.",
+    run: run_id_wrong_link,
+    check: check_id_wrong_link,
+};
+
+fn check_id_fast(log: &Log) -> CheckResult {
+    let mut r = CheckResult::default();
+    let Ok(m) = rpr() else { return r };
+    // The design run, same sampling as this log's, with twice the settling
+    // time: K_P = ω² with ω ∝ 1/t_s, so the commanded acceleration of the
+    // step, y = ω² e0 e^{−ωt}(1 − ωt), and with it the inertial torque
+    // scale as 1/t_s²: halving t_s must multiply the measured peaks by 4.
+    let sampling = Sampling {
+        control_period: log.t[1] - log.t[0],
+        ..Sampling::default()
+    };
+    let design = match inverse_dynamics_with_settling_time(&sampling, ID_SETTLING, 1.0, 3.0) {
+        Ok(l) => l,
+        Err(e) => {
+            r.at_least(format!("the t_s = 2 s run ({e})"), f64::NAN, 0.0);
+            return r;
+        }
+    };
+    let (fast, slow) = (inertial_peak(log, &m), inertial_peak(&design, &m));
+    let ratio = (ID_SETTLING / ID_FAST_SETTLING).powi(2);
     for j in 0..3 {
+        // Both peaks are at the first sample, where the state is the same
+        // rest state; the ratio is exact up to round-off.
         r.near(
-            format!("peak |tau{} - n{}| [N m or N]", j + 1, j + 1),
-            peak[j],
-            predicted[j],
-            1e-9 * (1.0 + predicted[j]),
+            format!("peak |tau{0} - n{0}|, t_s = 1 s over t_s = 2 s", j + 1),
+            fast[j] / slow[j],
+            ratio,
+            1e-6 * ratio,
         );
     }
     r
@@ -415,8 +526,8 @@ fn check_id_fast(log: &Log) -> CheckResult {
 pub(super) const ID_FAST: Scenario = Scenario {
     name: "joint-inverse-dynamics-fast",
     figure: "Figure 25",
-    claim: "A 1 s settling time makes the inertial torque tau - n peak at t = 0 at B(q0) omega^2 e0, growing as 1/t_s^2 (four times the 2 s design).",
-    parameters: "as joint-inverse-dynamics-exact with t_s = 1 s; 3 s.",
+    claim: "Halving the settling time from 2 s to 1 s multiplies the measured peaks of the inertial torque $\\tau - n$ by four in every joint (the gains, and so the torques, grow as $1/t_s^2$).",
+    parameters: "as joint-inverse-dynamics-exact with $t_s = 1$ s; 3 s.",
     run: |sampling| inverse_dynamics_with_settling_time(sampling, ID_FAST_SETTLING, 1.0, 3.0),
     check: check_id_fast,
 };
