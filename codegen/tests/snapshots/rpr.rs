@@ -292,7 +292,7 @@ impl Rpr {
             ]),
         ]
     }
-    /// Geometric Jacobian `J(q)` of the end effector in the world frame, rows `[v; ω]` (linear velocity of the end-effector origin, then angular velocity): `[v; ω] = J q̇`. Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    /// Geometric Jacobian `J(q)` of the end effector in the world frame, rows `[v; ω]` (linear velocity of the end-effector origin, then angular velocity): `[v; ω] = J q̇`. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
     #[inline]
     #[must_use]
     pub fn jacobian(
@@ -313,7 +313,7 @@ impl Rpr {
             [j13, j23, j33, s1, j53, 0.0],
         ])
     }
-    /// Time derivative `J̇(q, q̇)` of the geometric Jacobian (world frame, rows `[v; ω]`): the end-effector acceleration is `J q̈ + J̇ q̇`. Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    /// Time derivative `J̇(q, q̇)` of the geometric Jacobian (world frame, rows `[v; ω]`): the end-effector acceleration is `J q̈ + J̇ q̇`. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of the time derivative Σ_k ∂/∂q_k · q̇_k.
     #[inline]
     #[must_use]
     pub fn jacobian_dot(
@@ -339,7 +339,7 @@ impl Rpr {
             [jd13, jd23, jd33, jd43, jd53, 0.0],
         ])
     }
-    /// Analytical Jacobian `J_A(q) = diag(I, T(φ)⁻¹) J(q)` for the Euler angles `φ` of the end-effector rotation (world frame, rows `[ṗ; φ̇]`), or the representation singularity. `T(φ)⁻¹` is applied by `symdyn::analytic` from the rotation's entries (no trigonometry; one square root, two divisions), which `ANALYTIC_JACOBIAN_OPS` does not count. Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    /// Analytical Jacobian `J_A(q) = diag(I, T(φ)⁻¹) J(q)` for the Euler angles `φ` of the end-effector rotation (world frame, rows `[ṗ; φ̇]`), or the representation singularity. `T(φ)⁻¹` is applied by `symdyn::analytic` from the rotation's entries (no trigonometry; one square root, two divisions), which `ANALYTIC_JACOBIAN_OPS` does not count. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
     #[inline]
     #[must_use]
     pub fn analytic_jacobian(
@@ -439,7 +439,7 @@ impl Rpr {
             euler,
         )
     }
-    /// Joint-space inertia matrix `B(q)` (symmetric positive definite; drive armature on the diagonal): `T = ½ q̇ᵀ B q̇`. Each symmetric pair is computed once. Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    /// Joint-space inertia matrix `B(q)` (symmetric positive definite; drive armature on the diagonal): `T = ½ q̇ᵀ B q̇`. Each symmetric pair is computed once. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of the Newton–Euler recursion, column j = RNE(q, 0, e_j) without gravity.
     #[inline]
     #[must_use]
     pub fn mass_matrix(
@@ -455,7 +455,7 @@ impl Rpr {
             [0.0, b23, 0.046774083333333334],
         ])
     }
-    /// Time derivative `Ḃ(q, q̇)` of the inertia matrix (symmetric; `Ḃ − 2C` is skew-symmetric). Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    /// Time derivative `Ḃ(q, q̇)` of the inertia matrix (symmetric; `Ḃ − 2C` is skew-symmetric). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of C + Cᵀ.
     #[inline]
     #[must_use]
     pub fn mass_matrix_dot(
@@ -470,7 +470,7 @@ impl Rpr {
         let bd23 = -(0.2892 * qd3 * c3);
         ::symdyn::from_columns([[bd11, 0.0, 0.0], [0.0, 0.0, bd23], [0.0, bd23, 0.0]])
     }
-    /// Coriolis and centrifugal matrix `C(q, q̇)` of the Christoffel symbols `c_ijk = ½(∂b_ij/∂q_k + ∂b_ik/∂q_j − ∂b_jk/∂q_i)`, `C_ij = Σ_k c_ijk q̇_k`, so `Ḃ − 2C` is skew-symmetric. Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    /// Coriolis and centrifugal matrix `C(q, q̇)` of the Christoffel symbols `c_ijk = ½(∂b_ij/∂q_k + ∂b_ik/∂q_j − ∂b_jk/∂q_i)`, `C_ij = Σ_k c_ijk q̇_k`, so `Ḃ − 2C` is skew-symmetric. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of ½ ∂/∂q̇ of the Newton–Euler velocity torque RNE(q, q̇, 0).
     #[inline]
     #[must_use]
     pub fn coriolis(
@@ -488,7 +488,7 @@ impl Rpr {
         let c23 = -(0.2892 * qd3 * c3);
         ::symdyn::from_columns([[c11, 0.0, c31], [0.0, 0.0, 0.0], [c13, c23, 0.0]])
     }
-    /// Coriolis and centrifugal torques `C(q, q̇) q̇` from the Newton–Euler recursion `RNE(q, q̇, 0)` without gravity or friction (cheaper than forming `C`). Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    /// Coriolis and centrifugal torques `C(q, q̇) q̇` from the Newton–Euler recursion `RNE(q, q̇, 0)` without gravity or friction (cheaper than forming `C`). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
     #[inline]
     #[must_use]
     pub fn coriolis_torque(
@@ -505,7 +505,7 @@ impl Rpr {
         let h3 = 0.11568 * t2 - 0.04576991666666667 * t2 * s3;
         ::symdyn::vector([h1, h2, h3])
     }
-    /// Gravity torques `g(q) = ∂U/∂q` (the robot's gravity vector in the world frame). Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    /// Gravity torques `g(q) = ∂U/∂q` (the robot's gravity vector in the world frame). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
     #[inline]
     #[must_use]
     pub fn gravity(
@@ -523,7 +523,7 @@ impl Rpr {
     ) -> ::symdyn::nalgebra::SVector<f64, 3> {
         ::symdyn::vector([0.0, 0.0, 0.0])
     }
-    /// Inverse dynamics `τ = B(q) q̈ + C(q, q̇) q̇ + g(q) (+ friction)` from the symbolic recursive Newton–Euler algorithm (linear in the number of joints; drive armature and friction included). Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    /// Inverse dynamics `τ = B(q) q̈ + C(q, q̇) q̇ + g(q) (+ friction)` from the symbolic recursive Newton–Euler algorithm (linear in the number of joints; drive armature and friction included). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
     #[inline]
     #[must_use]
     pub fn inverse_dynamics(
@@ -546,7 +546,7 @@ impl Rpr {
             - 0.04576991666666667 * t3 * s3 - s3 * (0.2892 * qdd2 + 2.8370520000000004);
         ::symdyn::vector([tau1, tau2, tau3])
     }
-    /// Kinetic energy `T(q, q̇) = ½ q̇ᵀ B(q) q̇`. Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    /// Kinetic energy `T(q, q̇) = ½ q̇ᵀ B(q) q̇`. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of ½ q̇ᵀ RNE(q, 0, q̇).
     #[inline]
     #[must_use]
     pub fn kinetic_energy(
@@ -571,7 +571,7 @@ impl Rpr {
             + 2.8370520000000004 * ::symdyn::math::cos(q3) + 22.1734449;
         potential
     }
-    /// Forward dynamics: the `q̈` with `inverse_dynamics(q, q̇, q̈) = τ` (friction included exactly as there), `q̈ = B⁻¹ (τ − τ_f − C q̇ − g)` by an unrolled LDLᵀ factorisation of `B` (no pivoting: `B` is positive definite), straight-line and allocation-free. Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    /// Forward dynamics: the `q̈` with `inverse_dynamics(q, q̇, q̈) = τ` (friction included exactly as there), `q̈ = B⁻¹ (τ − τ_f − C q̇ − g)` by an unrolled LDLᵀ factorisation of `B` (no pivoting: `B` is positive definite), straight-line and allocation-free. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
     #[inline]
     #[must_use]
     pub fn forward_dynamics(
@@ -602,7 +602,7 @@ impl Rpr {
             - t3 * (0.04576991666666667 * t6 + 0.018301234135667397 * t7);
         ::symdyn::vector([qdd1, qdd2, qdd3])
     }
-    /// Inverse inertia matrix `B⁻¹(q) = L⁻ᵀ D⁻¹ L⁻¹` from the unrolled LDLᵀ factorisation of `B` (symmetric; each pair computed once). Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    /// Inverse inertia matrix `B⁻¹(q) = L⁻ᵀ D⁻¹ L⁻¹` from the unrolled LDLᵀ factorisation of `B` (symmetric; each pair computed once). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
     #[inline]
     #[must_use]
     pub fn mass_matrix_inverse(
@@ -619,7 +619,7 @@ impl Rpr {
         let bi33 = -(1.0 / t2);
         ::symdyn::from_columns([[bi11, 0.0, 0.0], [0.0, bi22, bi23], [0.0, bi23, bi33]])
     }
-    /// Partial derivatives `(∂τ/∂q, ∂τ/∂q̇)` of [`Self::inverse_dynamics`] (`∂τ/∂q̈ = B`): the Newton–Euler graph differentiated, scheduled together so shared terms are computed once; viscous friction on the diagonal of `∂τ/∂q̇` (Coulomb friction is constant in `q̇` away from rest). Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    /// Partial derivatives `(∂τ/∂q, ∂τ/∂q̇)` of [`Self::inverse_dynamics`] (`∂τ/∂q̈ = B`): the Newton–Euler graph differentiated, scheduled together so shared terms are computed once; viscous friction on the diagonal of `∂τ/∂q̇` (Coulomb friction is constant in `q̇` away from rest). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
     #[inline]
     #[must_use]
     pub fn inverse_dynamics_derivatives(
@@ -662,7 +662,7 @@ impl Rpr {
             ]),
         )
     }
-    /// Partial derivatives `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = B⁻¹)` of [`Self::forward_dynamics`]: `∂q̈/∂x = −B⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)` (differentiating `B q̈ + C q̇ + g + τ_f = τ`), the forward dynamics, `B⁻¹` and the differentiated Newton–Euler graph in one schedule. Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    /// Partial derivatives `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = B⁻¹)` of [`Self::forward_dynamics`]: `∂q̈/∂x = −B⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)` (differentiating `B q̈ + C q̇ + g + τ_f = τ`), the forward dynamics, `B⁻¹` and the differentiated Newton–Euler graph in one schedule. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
     #[inline]
     #[must_use]
     pub fn forward_dynamics_derivatives(
@@ -749,7 +749,7 @@ impl Rpr {
             ]),
         )
     }
-    /// Dynamic regressor `Y(q, q̇, q̈)`: `τ = Y π` with [`Self::PARAMETERS`] (friction excluded), N × 10N. Emitted form: its expanded, trigonometry-collected form (s² + c² = 1).
+    /// Dynamic regressor `Y(q, q̇, q̈)`: `τ = Y π` with [`Self::PARAMETERS`] (friction excluded), N × 10N. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
     #[inline]
     #[must_use]
     pub fn regressor(
