@@ -17,7 +17,7 @@ const SOURCES: [&str; 3] = [
        #[inertial(mass = 2.16, com = [0, -0.15, 0], inertia = cylinder(0.05, 0.3, y))]
        #[inertial(mass = 2.41, com = [-0.12, 0, 0], inertia = [0.01, 0.02, 0.02, 0, 0, 0])]
        pub struct Rpr;"#,
-    r#"#[robot(convention = modified, tool = translate(0, 0, 0.1) * rot_z(-PI/4), skip(regressor), name = "two")]
+    r#"#[robot(convention = modified, tool = translate(0, 0, 0.1) * rot_z(-PI/4), skip(regressor), name = "two", allow_nonphysical)]
        #[dh(theta = q1, d = 0.3, a = 0, alpha = 0, armature = 0.5, coulomb = [0.2, -0.3])]
        #[dh(theta = 0, d = q2, a = 0.1, alpha = -PI/2, velocity = 1, effort = 2)]
        #[inertial(mass = 1, com = [0, 0, 0.1], inertia = sphere(0.1))]
