@@ -50,9 +50,11 @@ scenario_tests! {
     joint_pd_sinusoid => "joint-pd-sinusoid",
     joint_inverse_dynamics_exact => "joint-inverse-dynamics-exact",
     joint_inverse_dynamics_perturbed => "joint-inverse-dynamics-perturbed",
+    joint_inverse_dynamics_wrong_link => "joint-inverse-dynamics-wrong-link",
     joint_inverse_dynamics_fast => "joint-inverse-dynamics-fast",
     adaptive_sinusoid => "adaptive-sinusoid",
     adaptive_square_wave => "adaptive-square-wave",
+    adaptive_two_frequencies => "adaptive-two-frequencies",
     op_space_pd_gravity => "op-space-pd-gravity",
     op_space_pd_no_gravity => "op-space-pd-no-gravity",
     op_space_inverse_dynamics => "op-space-inverse-dynamics",
@@ -64,4 +66,5 @@ scenario_tests! {
     force_control_p => "force-control-p",
     parallel_force_position_pi => "parallel-force-position-pi",
     parallel_force_position_p => "parallel-force-position-p",
+    lqr_impulse => "lqr-impulse",
 }
