@@ -75,7 +75,11 @@ impl ExprMatrix {
             .map(|e| {
                 let n = node_count(e);
                 largest = largest.max(n);
-                if n <= MAX_SIMPLIFY_NODES { e.simplify() } else { e }
+                if n <= MAX_SIMPLIFY_NODES {
+                    e.simplify()
+                } else {
+                    e
+                }
             })
             .collect();
         (ExprMatrix { entries, ..self }, largest)
@@ -180,7 +184,8 @@ pub fn derive<const N: usize>(spec: &Spec, symbols: Symbols) -> Result<ClosedFor
     let p_e = simplified(ExprMatrix::of(&kin.end_effector.translation));
 
     let j = jacobian::point_jacobian(&chain, &kin, N - 1, &kin.end_effector.translation);
-    let analytic = euler::analytic_jacobian_unchecked(EulerKind::Zyz, &kin.end_effector.rotation, &j);
+    let analytic =
+        euler::analytic_jacobian_unchecked(EulerKind::Zyz, &kin.end_effector.rotation, &j);
     let b = symbolic::mass_matrix_by_columns(&chain, &q);
     let c = coriolis::coriolis_matrix(&chain, &q, &qd);
     let g = rne::rne(&chain, &q, &zero, &zero, true);
@@ -342,10 +347,15 @@ fn symbolize_links<const N: usize>(
     }
     let g = spec.gravity;
     let nonzero = g.iter().filter(|v| **v != 0.0).count();
-    chain.gravity = Vector3::from_fn(|r, _| match (g[r], nonzero) {
-        (v, _) if v == 0.0 => Expr::zero(),
-        (v, 1) => symbol("g0".into(), v.abs(), symbols) * v.signum(),
-        (v, _) => symbol(format!("g_{}", axes[r]), v, symbols),
+    chain.gravity = Vector3::from_fn(|r, _| {
+        let v = g[r];
+        if v == 0.0 {
+            Expr::zero()
+        } else if nonzero == 1 {
+            symbol("g0".into(), v.abs(), symbols) * v.signum()
+        } else {
+            symbol(format!("g_{}", axes[r]), v, symbols)
+        }
     });
 }
 
@@ -472,13 +482,20 @@ mod tests {
             let names: Vec<&str> = forms.lengths.iter().map(|(n, _)| n.as_str()).collect();
             match symbols {
                 Symbols::None => assert!(names.is_empty()),
-                Symbols::Lengths => assert_eq!(names, ["d_b", "d1", "d2", "d3"], "the study's names"),
+                Symbols::Lengths => {
+                    assert_eq!(names, ["d_b", "d1", "d2", "d3"], "the study's names")
+                }
                 Symbols::Study => {
                     for name in ["d_b", "d1", "m1", "m3", "I_3yy", "g0"] {
                         assert!(names.contains(&name), "{name} in {names:?}");
                     }
                     // Exact algebra: no float constant is left in B or C.
-                    for e in forms.mass_matrix.entries.iter().chain(&forms.coriolis.entries) {
+                    for e in forms
+                        .mass_matrix
+                        .entries
+                        .iter()
+                        .chain(&forms.coriolis.entries)
+                    {
                         let text = symdyn_expr::latex(*e);
                         assert!(!text.contains('.'), "a float in {text}");
                     }

@@ -203,7 +203,11 @@ impl Document {
                     let _ = writeln!(out, "<p>{}</p>", html::inline(text));
                 }
                 Block::Math(latex) => {
-                    let _ = writeln!(out, "<div class=\"math\">{}</div>", html::formula(latex, true));
+                    let _ = writeln!(
+                        out,
+                        "<div class=\"math\">{}</div>",
+                        html::formula(latex, true)
+                    );
                 }
                 Block::Table { header, rows } => {
                     out.push_str("<table>\n<tr>");
@@ -317,13 +321,28 @@ mod tests {
         d.paragraph(format!("Link {}.", text(hostile)));
         d.table(vec!["name".into()], vec![vec![text(hostile)]]);
         let html = d.to_html(hostile);
-        assert!(!html.contains("<script") && !html.contains("href=\"javascript"), "{html}");
-        assert!(!html.contains("<math") && !html.contains("<code>"), "{html}");
-        assert!(html.contains("&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt;"), "{html}");
+        assert!(
+            !html.contains("<script") && !html.contains("href=\"javascript"),
+            "{html}"
+        );
+        assert!(
+            !html.contains("<math") && !html.contains("<code>"),
+            "{html}"
+        );
+        assert!(
+            html.contains("&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt;"),
+            "{html}"
+        );
         let md = d.to_markdown();
         // Every `<` is escaped, and no link opens.
-        assert!(!md.replace("\\<", "").contains('<') && !md.contains("](javascript"), "{md}");
-        assert!(md.contains("\\<script\\>") && md.contains("\\*x\\*"), "{md}");
+        assert!(
+            !md.replace("\\<", "").contains('<') && !md.contains("](javascript"),
+            "{md}"
+        );
+        assert!(
+            md.contains("\\<script\\>") && md.contains("\\*x\\*"),
+            "{md}"
+        );
     }
 
     #[test]

@@ -156,7 +156,12 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
             .map(|j| {
                 let mut series = vec![Series {
                     label: format!("e{} measured", j + 1),
-                    values: log.q_d.component(j).zip(log.q.component(j)).map(|(d, a)| d - a).collect(),
+                    values: log
+                        .q_d
+                        .component(j)
+                        .zip(log.q.component(j))
+                        .map(|(d, a)| d - a)
+                        .collect(),
                     stroke: Stroke::Solid,
                     colour: j,
                 }];
@@ -168,7 +173,11 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
                         colour: j,
                     });
                 }
-                panel(format!("e{} = q{}d - q{}", j + 1, j + 1, j + 1), joint_unit(j, "rad", "m"), series)
+                panel(
+                    format!("e{} = q{}d - q{}", j + 1, j + 1, j + 1),
+                    joint_unit(j, "rad", "m"),
+                    series,
+                )
             })
             .collect();
         out.push(named(
@@ -189,7 +198,12 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
     if log.x_d.width() > 0 && log.x_e.width() >= 3 {
         let panels = (0..3)
             .map(|j| {
-                let values = log.x_d.component(j).zip(log.x_e.component(j)).map(|(d, a)| d - a).collect();
+                let values = log
+                    .x_d
+                    .component(j)
+                    .zip(log.x_e.component(j))
+                    .map(|(d, a)| d - a)
+                    .collect();
                 panel(
                     format!("{} error", axes[j]),
                     "m",
@@ -340,7 +354,11 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
     }
     // The study's figures 49 and 51: K z_e against K z_r + f_d, equal at a
     // zero steady-state force error.
-    if let (Some(c), Some(f_d), true) = (contact, contact.and_then(|c| c.desired_force), log.x_e.width() >= 3) {
+    if let (Some(c), Some(f_d), true) = (
+        contact,
+        contact.and_then(|c| c.desired_force),
+        log.x_e.width() >= 3,
+    ) {
         let series = vec![
             Series {
                 label: "K z_e".into(),
@@ -464,7 +482,8 @@ fn force_transient(title: &str, log: &Log) -> Option<NamedFigure> {
     if end - begin < 3 {
         return None;
     }
-    let window = |s: &LogSeries| -> Vec<f64> { s.component(2).skip(begin).take(end - begin).collect() };
+    let window =
+        |s: &LogSeries| -> Vec<f64> { s.component(2).skip(begin).take(end - begin).collect() };
     let mut series = vec![Series {
         label: "fz contact".into(),
         values: window(&log.h_e),
@@ -508,8 +527,11 @@ fn is_flat(p: &Panel) -> bool {
             .values
             .iter()
             .filter(|v| v.is_finite())
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| (lo.min(v), hi.max(v)));
-        !(hi - lo > 1e-9 * (1.0 + lo.abs().max(hi.abs())))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+                (lo.min(v), hi.max(v))
+            });
+        // No finite value (lo > hi) counts as flat too.
+        lo > hi || hi - lo <= 1e-9 * (1.0 + lo.abs().max(hi.abs()))
     })
 }
 
@@ -533,7 +555,11 @@ fn named(
     // vertical contact, θ ≡ π/2 of the study arm): left out, unless every
     // panel is, so a figure always has one.
     let informative: Vec<Panel> = panels.iter().filter(|p| !is_flat(p)).cloned().collect();
-    let panels = if informative.is_empty() { panels } else { informative };
+    let panels = if informative.is_empty() {
+        panels
+    } else {
+        informative
+    };
     NamedFigure {
         has_reference: panels
             .iter()
@@ -590,7 +616,13 @@ mod tests {
         // orientation or force figure, and the joint plots have no dashes.
         assert_eq!(
             keys,
-            ["positions", "velocities", "torques", "position_errors", "position"]
+            [
+                "positions",
+                "velocities",
+                "torques",
+                "position_errors",
+                "position"
+            ]
         );
         assert!(!figs[0].has_reference && figs[4].has_reference);
         let units: Vec<&str> = figs[0]

@@ -164,9 +164,15 @@ mod tests {
 
     #[test]
     fn formulas_become_mathml() {
-        let m = mathml("B(q) = \\begin{pmatrix} a & b \\\\ b & c \\end{pmatrix}", true)
-            .expect("converts");
-        assert!(m.starts_with("<math") && m.contains("display=\"block\""), "{m}");
+        let m = mathml(
+            "B(q) = \\begin{pmatrix} a & b \\\\ b & c \\end{pmatrix}",
+            true,
+        )
+        .expect("converts");
+        assert!(
+            m.starts_with("<math") && m.contains("display=\"block\""),
+            "{m}"
+        );
         assert!(m.contains("<mtable") && !m.contains('$'), "{m}");
     }
 

@@ -209,7 +209,8 @@ fn draw_panel<DB: DrawingBackend>(
         .y_label_area_size(78)
         .build_cartesian_2d(t_range, y_range)?;
     let y_step = (y_range_of(panel).end - y_range_of(panel).start) / 6.0;
-    let t_step = (time.last().copied().unwrap_or(1.0) - time.first().copied().unwrap_or(0.0)) / 10.0;
+    let t_step =
+        (time.last().copied().unwrap_or(1.0) - time.first().copied().unwrap_or(0.0)) / 10.0;
     let y_format = move |v: &f64| tick_label(*v, y_step);
     let t_format = move |v: &f64| tick_label(*v, t_step);
     let mut mesh = chart.configure_mesh();
@@ -283,7 +284,11 @@ fn tick_label(v: f64, step: f64) -> String {
     } else {
         text
     };
-    if text.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+    if text
+        .trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
         "0".to_string()
     } else {
         text

@@ -15,8 +15,8 @@ use crate::cli::ReportArgs;
 use crate::closed_form::{self, ClosedForms, Symbols};
 use crate::comparison;
 use crate::document::{self, Block, Document};
-use crate::energy;
 use crate::dof::with_dof;
+use crate::energy;
 use crate::error::CliError;
 use crate::figures;
 use crate::ik;
@@ -60,7 +60,10 @@ pub fn run(args: &ReportArgs) -> Result<(), CliError> {
     }
 
     let mut doc = Document::default();
-    doc.heading(1, format!("Robot study: {}", document::text(&robot.spec.name)));
+    doc.heading(
+        1,
+        format!("Robot study: {}", document::text(&robot.spec.name)),
+    );
     doc.paragraph(format!(
         "Written by symdyn {} from the robot description {}. The sections follow the study they reproduce (its numbering, 1 to 14), with the study's errors corrected where it has them (its errata are cited by number). Every formula is computed from the robot description by symbolic algebra (the same algorithms that the generated code and the numeric model run on numbers); every number is computed, none is copied from the study. Joint variables are $q_i$, their rates $\\dot q_i$; SI units, angles in radians.",
         env!("CARGO_PKG_VERSION"),
@@ -96,7 +99,9 @@ pub fn run(args: &ReportArgs) -> Result<(), CliError> {
     theory::operational_space(&mut doc, &robot.spec, study_arm)?;
     let failures = if args.no_scenarios {
         doc.heading(2, "6–14 Control");
-        doc.paragraph("The control experiments are left out of this report (it was asked for without them).");
+        doc.paragraph(
+            "The control experiments are left out of this report (it was asked for without them).",
+        );
         Vec::new()
     } else {
         scenarios_section(&mut doc, &robot.spec, &args.out)?
@@ -180,7 +185,13 @@ fn robot_section(doc: &mut Document, spec: &Spec, forms: &ClosedForms) {
     if !rows.is_empty() {
         doc.table(
             [
-                "frames", "joint", "type", "$\\theta$ [rad]", "$d$ [m]", "$a$ [m]", "$\\alpha$ [rad]",
+                "frames",
+                "joint",
+                "type",
+                "$\\theta$ [rad]",
+                "$d$ [m]",
+                "$a$ [m]",
+                "$\\alpha$ [rad]",
             ]
             .map(String::from)
             .to_vec(),
@@ -232,7 +243,11 @@ fn robot_section(doc: &mut Document, spec: &Spec, forms: &ClosedForms) {
             .lengths
             .iter()
             .map(|(name, value)| {
-                format!("${} = {}$", symdyn_expr::latex_name(name), latex::number(*value))
+                format!(
+                    "${} = {}$",
+                    symdyn_expr::latex_name(name),
+                    latex::number(*value)
+                )
             })
             .collect();
         doc.paragraph(format!(
@@ -312,11 +327,17 @@ fn lagrange_section(doc: &mut Document, forms: &ClosedForms) {
     doc.math(format!("B(q) = {}", latex::matrix(&forms.mass_matrix)));
     doc.heading(3, "3.2 Coriolis and centrifugal matrix");
     doc.paragraph("$C_{ij} = \\sum_k c_{ijk} \\dot q_k$ with the Christoffel symbols $c_{ijk} = \\frac12 \\left(\\frac{\\partial b_{ij}}{\\partial q_k} + \\frac{\\partial b_{ik}}{\\partial q_j} - \\frac{\\partial b_{jk}}{\\partial q_i}\\right)$ (erratum 6: the last sign is minus).");
-    doc.math(format!("C(q, \\dot q) = {}", latex::matrix(&forms.coriolis)));
+    doc.math(format!(
+        "C(q, \\dot q) = {}",
+        latex::matrix(&forms.coriolis)
+    ));
     doc.heading(3, "3.3 Gravity");
     doc.paragraph("$g_i(q) = \\partial U / \\partial q_i = -\\sum_j m_j g_0^T \\partial p_{C_j} / \\partial q_i$:");
     doc.math(format!("g(q) = {}", latex::matrix(&forms.gravity)));
-    doc.heading(3, "3.4 Equation of motion and the skew-symmetry of $\\dot B - 2C$");
+    doc.heading(
+        3,
+        "3.4 Equation of motion and the skew-symmetry of $\\dot B - 2C$",
+    );
     doc.math("\\tau = B(q)\\, \\ddot q + C(q, \\dot q)\\, \\dot q + g(q)");
     match &forms.skew {
         Some((n, zero)) => {
@@ -334,7 +355,10 @@ fn lagrange_section(doc: &mut Document, forms: &ClosedForms) {
 
 /// Section 4.3: the study's section 4.3 table.
 fn comparison_section(doc: &mut Document, robot: &Robot) -> Result<(), CliError> {
-    doc.heading(3, "4.2 Results: Lagrange against Newton–Euler against the Robotics Toolbox");
+    doc.heading(
+        3,
+        "4.2 Results: Lagrange against Newton–Euler against the Robotics Toolbox",
+    );
     let Some(fixture) = &robot.fixture else {
         doc.paragraph("No Robotics Toolbox fixture exists for a robot read from a file; the comparison is made for the robots symdyn ships.");
         return Ok(());

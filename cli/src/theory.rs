@@ -13,7 +13,11 @@ use crate::latex;
 
 /// The study's state of its section 4.3.
 pub const STUDY_STATE: ([f64; 3], [f64; 3]) = (
-    [std::f64::consts::FRAC_PI_6, -0.15, -std::f64::consts::FRAC_PI_3],
+    [
+        std::f64::consts::FRAC_PI_6,
+        -0.15,
+        -std::f64::consts::FRAC_PI_3,
+    ],
     [9.0, 14.0, -7.0],
 );
 

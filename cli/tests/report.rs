@@ -47,10 +47,15 @@ fn the_study_report_has_every_section_and_every_plot_decodes() {
     ] {
         assert!(md.contains(heading), "report lacks '{heading}'");
         // ... and the table of contents links it.
-        if let Some(title) = heading.strip_prefix("## ").or(heading.strip_prefix("### ")) {
-            if title != "Contents" {
-                assert!(md.contains(&format!("[{title}](#")), "contents lack '{title}'");
-            }
+        if let Some(title) = heading
+            .strip_prefix("## ")
+            .or(heading.strip_prefix("### "))
+            .filter(|t| *t != "Contents")
+        {
+            assert!(
+                md.contains(&format!("[{title}](#")),
+                "contents lack '{title}'"
+            );
         }
     }
     for formula in [
@@ -76,8 +81,14 @@ fn the_study_report_has_every_section_and_every_plot_decodes() {
     for bad in ["e0 ", "e0|", "0.000000", "e-1 ", "-0 ", "10^{-1"] {
         assert!(!md.contains(bad), "report contains the number form '{bad}'");
     }
-    let c_line = md.lines().find(|l| l.starts_with("C(q, \\dot q) =")).expect("C");
-    assert!(!c_line.contains("10^{") && !c_line.contains('.'), "float residue in C: {c_line}");
+    let c_line = md
+        .lines()
+        .find(|l| l.starts_with("C(q, \\dot q) ="))
+        .expect("C");
+    assert!(
+        !c_line.contains("10^{") && !c_line.contains('.'),
+        "float residue in C: {c_line}"
+    );
     // Ḃ − 2C was shown skew-symmetric by the computation, not assumed.
     assert!(md.contains("every entry of $N + N^T$ simplifies to exactly 0"));
     // Section 4.2 at the study's state: ERRATA's reference values (an
@@ -150,11 +161,17 @@ fn the_study_report_has_every_section_and_every_plot_decodes() {
     }
     let html = std::fs::read_to_string(dir.join("study/report.html")).expect("report.html");
     assert!(html.contains("<h2 id=\"11-compliance-control\">11 Compliance control</h2>"));
-    assert!(!html.contains("<script") && !html.contains("https://"), "the page fetches or runs nothing");
+    assert!(
+        !html.contains("<script") && !html.contains("https://"),
+        "the page fetches or runs nothing"
+    );
     // Every displayed formula became MathML (none left as an error).
     let displayed = md.lines().filter(|l| *l == "$$").count() / 2;
     assert_eq!(html.matches("display=\"block\"").count(), displayed);
-    assert!(!html.contains("<code class=\"math-error\""), "a formula did not convert");
+    assert!(
+        !html.contains("<code class=\"math-error\""),
+        "a formula did not convert"
+    );
     rendered_in_chromium(&dir.join("study/report.html"), images.len());
     for name in &scenarios {
         assert!(
@@ -217,7 +234,10 @@ fn rendered_in_chromium(page: &Path, images: usize) {
             "--allow-file-access-from-files",
             "--dump-dom",
         ])
-        .arg(format!("file://{}", probe_path.canonicalize().expect("path").display()))
+        .arg(format!(
+            "file://{}",
+            probe_path.canonicalize().expect("path").display()
+        ))
         .output()
         .expect("chromium runs");
     let dom = String::from_utf8_lossy(&out.stdout);
@@ -225,7 +245,12 @@ fn rendered_in_chromium(page: &Path, images: usize) {
         .split("<pre id=\"probe\">")
         .nth(1)
         .and_then(|r| r.split('<').next())
-        .unwrap_or_else(|| panic!("no probe result; chromium said {}", String::from_utf8_lossy(&out.stderr)));
+        .unwrap_or_else(|| {
+            panic!(
+                "no probe result; chromium said {}",
+                String::from_utf8_lossy(&out.stderr)
+            )
+        });
     let words: Vec<&str> = line.split_whitespace().collect();
     let value = |key: &str| -> usize {
         let at = words.iter().position(|w| *w == key).expect(key);
@@ -246,9 +271,23 @@ fn names_from_a_robot_file_cannot_inject_markup() {
     let hostile = "<script>alert(1)</script> *x* [a](javascript:b) $x$ `y`";
     let spec = spec.replacen("name = \"q1\"", &format!("name = \"{hostile}\""), 1);
     std::fs::write(dir.join("hostile.toml"), spec).expect("write");
-    symdyn_in(&dir, &["report", "--robot", "hostile.toml", "--no-scenarios", "--out", "h"]).ok();
+    symdyn_in(
+        &dir,
+        &[
+            "report",
+            "--robot",
+            "hostile.toml",
+            "--no-scenarios",
+            "--out",
+            "h",
+        ],
+    )
+    .ok();
     let md = std::fs::read_to_string(dir.join("h/report.md")).expect("report.md");
-    assert!(md.contains("\\<script\\>alert\\(1\\)\\<\\/script\\>"), "not escaped in Markdown");
+    assert!(
+        md.contains("\\<script\\>alert\\(1\\)\\<\\/script\\>"),
+        "not escaped in Markdown"
+    );
     assert!(!md.replace("\\<", "").contains("<script") && !md.contains("](javascript"));
     let html = std::fs::read_to_string(dir.join("h/report.html")).expect("report.html");
     assert!(html.contains("&lt;script&gt;alert(1)&lt;/script&gt; *x* [a](javascript:b) $x$ `y`"));
@@ -318,7 +357,9 @@ fn symbolic_lengths_use_the_studys_names() {
 #[test]
 fn a_twelve_joint_report_summarises_what_is_too_large_to_print() {
     let dir = scratch("report-twelve");
-    let mut toml = String::from("name = \"chain12\"\nconvention = \"standard\"\ngravity = [0.0, 0.0, -9.81]\n");
+    let mut toml = String::from(
+        "name = \"chain12\"\nconvention = \"standard\"\ngravity = [0.0, 0.0, -9.81]\n",
+    );
     for i in 0..12 {
         let alpha = if i % 2 == 0 { "pi/2" } else { "-pi/2" };
         let d = if i % 2 == 0 { 0.1 } else { 0.0 };

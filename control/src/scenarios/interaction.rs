@@ -544,7 +544,10 @@ pub fn contact_setup(name: &str) -> Option<ContactSetup> {
         "compliance-equal-stiffness" => compliance(50.0),
         "compliance-soft-environment" => compliance(1.0),
         "admittance" => {
-            let (reference, s) = (admittance_reference().ok()?, surface(-0.05, ADMITTANCE_K).ok()?);
+            let (reference, s) = (
+                admittance_reference().ok()?,
+                surface(-0.05, ADMITTANCE_K).ok()?,
+            );
             let z_d = reference.sample(ADMITTANCE_DURATION).position.z;
             Some(ContactSetup {
                 stiffness: ADMITTANCE_K,

@@ -121,7 +121,11 @@ fn command(chars: &[char], i: &mut usize, out: &mut String) {
     if name == "frac" {
         let (num, den) = (group(chars, i), group(chars, i));
         let wrap = |s: &str| {
-            if s.contains(' ') { format!("({s})") } else { s.to_string() }
+            if s.contains(' ') {
+                format!("({s})")
+            } else {
+                s.to_string()
+            }
         };
         out.push_str(&format!("{}/{}", wrap(&num), wrap(&den)));
         return;
@@ -157,7 +161,10 @@ mod tests {
 
     #[test]
     fn latex_becomes_readable_unicode() {
-        assert_eq!(plain("$q_d = (\\pi/6, 0.1, \\pi/3)$"), "q_d = (π/6, 0.1, π/3)");
+        assert_eq!(
+            plain("$q_d = (\\pi/6, 0.1, \\pi/3)$"),
+            "q_d = (π/6, 0.1, π/3)"
+        );
         assert_eq!(plain("$K_P^{-1} g(q^*)$"), "K_P⁻¹ g(q*)");
         assert_eq!(plain("$\\hat B(q)$, $\\ddot q_d$"), "B̂(q), q̈_d");
         assert_eq!(plain("$K_{Pt} = 50$"), "K_Pt = 50");
