@@ -232,47 +232,6 @@ pub fn derive<const N: usize>(spec: &Spec, symbols: Symbols) -> Result<ClosedFor
     })
 }
 
-/// The unsimplified graph of the quantities `symdyn eval` shows, in the
-/// symbols `q1..qN`, `qd1..qdN`, `qdd1..qddN`: the one symbolic derivation
-/// ([`symbolic::derive`]) the generated code is emitted from.
-pub struct Graph {
-    /// `T_E^B`, 4×4.
-    pub fkine: ExprMatrix,
-    /// Geometric Jacobian, 6×N.
-    pub jacobian: ExprMatrix,
-    /// `B(q)`.
-    pub mass_matrix: ExprMatrix,
-    /// `C(q, q̇)` (Christoffel symbols).
-    pub coriolis: ExprMatrix,
-    /// `g(q)`, N×1.
-    pub gravity: ExprMatrix,
-    /// `τ(q, q̇, q̈)` of the symbolic Newton–Euler recursion, friction excluded.
-    pub inverse_dynamics: ExprMatrix,
-}
-
-/// Builds the [`Graph`] of `spec` on this thread's expression graph.
-pub fn graph<const N: usize>(spec: &Spec) -> Result<Graph, CliError> {
-    let d = symbolic::derive(spec).map_err(|e| CliError::Model(e.to_string()))?;
-    if d.dof != N {
-        return Err(CliError::Model(format!(
-            "the derivation has {} joints, {N} were expected",
-            d.dof
-        )));
-    }
-    Ok(Graph {
-        fkine: ExprMatrix::of(&d.end_effector),
-        jacobian: ExprMatrix::of_dynamic(&d.jacobian),
-        mass_matrix: ExprMatrix::of_dynamic(&d.mass_matrix),
-        coriolis: ExprMatrix::of_dynamic(&d.coriolis),
-        gravity: ExprMatrix::of_dynamic(&DMatrix::from_column_slice(N, 1, d.gravity.as_slice())),
-        inverse_dynamics: ExprMatrix::of_dynamic(&DMatrix::from_column_slice(
-            N,
-            1,
-            d.tau.as_slice(),
-        )),
-    })
-}
-
 /// `T_i^{i-1}`: joint `i` alone, from its parent link frame to its link frame.
 fn single_joint<const N: usize>(chain: &Chain<Expr, N>, i: usize) -> Pose<Expr> {
     let one = Chain::<Expr, 1> {

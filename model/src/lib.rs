@@ -4,16 +4,19 @@
 //! [`urdf`], or the derive macro) produces a [`Spec`]; [`Spec::validate`]
 //! checks it; a [`Chain`] (fixed placements and joint axes) is built from it
 //! over a [`Scalar`] (`f64` or `symdyn_expr::Expr`); the generic algorithms
-//! ([`kinematics`], [`jacobian`], [`rne`], [`crba`], [`energy`]) run on the
-//! chain. [`NumericModel`] is the `f64` reference behind the [`RobotModel`]
-//! trait; [`symbolic::derive`] is the `Expr` run for code generation.
+//! ([`kinematics`], [`jacobian`], [`rne`], [`crba`], [`aba`], [`energy`]) run
+//! on the chain, on `f64`, on `Expr` or on [`Dual`] numbers (exact
+//! derivatives). [`NumericModel`] is the `f64` reference behind the
+//! [`RobotModel`] trait; [`symbolic::derive`] is the `Expr` run for code generation.
 
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod aba;
 pub mod chain;
 pub mod coriolis;
 pub mod crba;
+pub mod dual;
 pub mod energy;
 pub mod error;
 pub mod euler;
@@ -25,6 +28,7 @@ pub mod op_space;
 pub mod rne;
 pub mod robot_model;
 pub mod scalar;
+pub mod schema;
 pub mod spec;
 pub mod symbolic;
 pub mod toml_spec;
@@ -32,12 +36,13 @@ pub mod urdf;
 pub mod validate;
 
 pub use chain::{Chain, PARAMS_PER_LINK, Pose};
+pub use dual::Dual;
 pub use error::ModelError;
 pub use numeric::NumericModel;
 pub use robot_model::{RegressorModel, RobotModel, solve_spd};
 pub use scalar::Scalar;
 pub use spec::{
-    Angle, BodyAxis, Convention, Drive, Geometry, Joint, JointKind, Limits, Link, MAX_DOF, Spec,
-    Transform,
+    Angle, BodyAxis, Convention, Drive, Geometry, Joint, JointKind, Limits, Link, LockSource, MAX_DOF,
+    Reduction, Shape, Spec, Transform,
 };
 pub use validate::{Field, Location, ValidationError};

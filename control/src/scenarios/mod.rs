@@ -19,6 +19,7 @@
 mod adaptive;
 mod interaction;
 mod joint;
+mod lqr;
 mod operational;
 mod text;
 
@@ -248,7 +249,7 @@ pub fn find(name: &str) -> Option<&'static Scenario> {
     SCENARIOS.iter().find(|s| s.name == name)
 }
 
-static SCENARIOS: [Scenario; 22] = [
+static SCENARIOS: [Scenario; 23] = [
     joint::PD_GRAVITY,
     joint::PD_NO_GRAVITY,
     joint::PD_DESIRED_GRAVITY,
@@ -271,6 +272,7 @@ static SCENARIOS: [Scenario; 22] = [
     interaction::FORCE_P,
     interaction::PARALLEL_PI,
     interaction::PARALLEL_P,
+    lqr::IMPULSE,
 ];
 
 // ---- shared set-up -------------------------------------------------------
