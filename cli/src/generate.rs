@@ -33,7 +33,10 @@ pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
             message: other.to_string(),
         },
     })?;
-    let header = header(&args.spec.display().to_string(), &robot.spec.reduction_lines());
+    let header = header(
+        &args.spec.display().to_string(),
+        &robot.spec.reduction_lines(),
+    );
     match &args.out {
         Some(path) => {
             if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
@@ -116,8 +119,14 @@ mod tests {
             "arm.urdf",
             &["locked joint `a\nfn evil() {}` at 0 (given)".to_string()],
         );
-        assert!(h.contains("// - locked joint `a\\nfn evil() {}` at 0 (given)\n"), "{h}");
-        assert!(h.lines().all(|l| l.is_empty() || l.starts_with("//")), "{h}");
+        assert!(
+            h.contains("// - locked joint `a\\nfn evil() {}` at 0 (given)\n"),
+            "{h}"
+        );
+        assert!(
+            h.lines().all(|l| l.is_empty() || l.starts_with("//")),
+            "{h}"
+        );
         assert!(!header("x.toml", &[]).contains("reduced"));
     }
 

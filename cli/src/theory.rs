@@ -115,6 +115,10 @@ pub fn control_law(doc: &mut Document, section: u8) {
             "y = J_P^{-1} M_d^{-1} \\left(M_d \\ddot x_d + K_D (\\dot x_d - \\dot x_e) + K_P (x_d - x_e + x_F) - M_d \\dot J_P \\dot q\\right), \\quad x_F = C_F(s)(f_d - f_e), \\quad \\tau = B y + n + J_P^T f_e",
             "Block diagram: a position loop and a force loop act in parallel on the same inner inverse-dynamics loop, the force controller's output $x_F$ added to the position error. Along the surface normal the integral force action wins ($f_e \\to f_d$ whatever $x_d$ is); in the free directions, with no force there, $x_e \\to x_d$. With P force action the normal equilibrium $x_d - x_e + K_F (f_d - f_e) = 0$ leaves a force error.",
         ),
+        15 => (
+            "\\tau_k = u^* - K \\tilde x_k, \\quad \\tilde x_k = \\begin{pmatrix} q_k - q^* \\\\ \\dot q_k \\end{pmatrix}, \\quad u^* = g(q^*), \\quad K = (R + B_d^T P B_d)^{-1} B_d^T P A_d",
+            "Block diagram: the state error $\\tilde x$ goes through the constant gain $K$ designed offline: the model is linearised about the set point $(q^*, 0)$, discretised by the zero-order hold at the control period ($A_d$, $B_d$), and $P$ solves the discrete algebraic Riccati equation $P = Q + A_d^T P A_d - A_d^T P B_d (R + B_d^T P B_d)^{-1} B_d^T P A_d$; the static torque $u^*$ holds the arm against gravity. The closed-loop eigenvalues of $A_d - B_d K$ (spectral radius $\\rho$) predict the error envelope's decay rate $-\\ln \\rho / T$.",
+        ),
         _ => return,
     };
     doc.paragraph("Control law:");
@@ -133,7 +137,8 @@ pub fn study_section(scenario: &str) -> u8 {
         s if s.starts_with("compliance") => 11,
         s if s.starts_with("admittance") => 12,
         s if s.starts_with("force-control") => 13,
-        _ => 14,
+        s if s.starts_with("parallel") => 14,
+        _ => 15,
     }
 }
 
@@ -148,6 +153,7 @@ pub fn section_title(section: u8) -> &'static str {
         11 => "Compliance control",
         12 => "Admittance control",
         13 => "Force control with inner position loop",
-        _ => "Parallel force/position control",
+        14 => "Parallel force/position control",
+        _ => "Beyond the study: linear-quadratic regulation",
     }
 }

@@ -250,7 +250,7 @@ fn cheapest(
     let entries = forms[0].1.len();
     if forms.len() > 1 && entries > 1 {
         let alone = |e: Expr| {
-            Schedule::new(&[e]).map_or(usize::MAX, |s| {
+            Schedule::new(&[e]).map_or(u32::MAX, |s| {
                 let o = s.op_count();
                 o.mul + o.add + o.div
             })

@@ -42,7 +42,7 @@ pub use numeric::NumericModel;
 pub use robot_model::{RegressorModel, RobotModel, solve_spd};
 pub use scalar::Scalar;
 pub use spec::{
-    Angle, BodyAxis, Convention, Drive, Geometry, Joint, JointKind, Limits, Link, LockSource, MAX_DOF,
-    Reduction, Shape, Spec, Transform,
+    Angle, BodyAxis, Convention, Drive, Geometry, Joint, JointKind, Limits, Link, LockSource,
+    MAX_DOF, Reduction, Shape, Spec, Transform,
 };
 pub use validate::{Field, Location, ValidationError};

@@ -375,7 +375,9 @@ fn parse(text: &str) -> Result<(Spec, Spans), ModelError> {
         .map_err(|e| error_at(text, e.span(), e.message().trim().to_string()))?;
     let convention = match &file.convention {
         None => Convention::Standard,
-        Some(c) => schema::convention(c.get_ref()).map_err(|e| error_at(text, Some(c.span()), e))?,
+        Some(c) => {
+            schema::convention(c.get_ref()).map_err(|e| error_at(text, Some(c.span()), e))?
+        }
     };
     let mut spec = Spec::new(file.name.clone());
     spec.convention = convention;
@@ -501,10 +503,7 @@ mod tests {
 
         let text = RPR.replacen("box = [0.05, 0.30, 0.05]", "", 1);
         let (_, _, message) = toml_error(&text);
-        assert!(
-            message.contains("link 2 has no `inertia`"),
-            "{message}"
-        );
+        assert!(message.contains("link 2 has no `inertia`"), "{message}");
 
         let text = RPR.replacen("mass = 2.16", "masss = 2.16", 1);
         let (_, _, message) = toml_error(&text);
@@ -553,7 +552,9 @@ mod tests {
         for key in ["theta", "d", "a", "alpha"] {
             let (_, _, message) = toml_error(&without(key));
             assert!(
-                message.contains(&format!("joint 1 has no `{key}`: every joint gives theta, d, a and alpha")),
+                message.contains(&format!(
+                    "joint 1 has no `{key}`: every joint gives theta, d, a and alpha"
+                )),
                 "{key}: {message}"
             );
         }
@@ -563,7 +564,11 @@ mod tests {
 
     #[test]
     fn box_sizes_are_positive() {
-        for bad in ["[-0.05, 0.30, 0.05]", "[0.05, 0.0, 0.05]", "[0.05, 1e200, 0.05]"] {
+        for bad in [
+            "[-0.05, 0.30, 0.05]",
+            "[0.05, 0.0, 0.05]",
+            "[0.05, 1e200, 0.05]",
+        ] {
             let text = RPR.replacen("box = [0.05, 0.30, 0.05]", &format!("box = {bad}"), 1);
             let (_, _, message) = toml_error(&text);
             assert!(message.contains("`box`: the box"), "{bad}: {message}");

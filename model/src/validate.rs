@@ -297,14 +297,25 @@ fn check_scale(spec: &Spec, errors: &mut Vec<ValidationError>) {
             length += x;
         }
         mass += m;
-        inertia = inertia.max(joint.link.inertia.iter().flatten().map(|v| v.abs()).fold(0.0, f64::max));
+        inertia = inertia.max(
+            joint
+                .link
+                .inertia
+                .iter()
+                .flatten()
+                .map(|v| v.abs())
+                .fold(0.0, f64::max),
+        );
         inertia += joint.drive.armature;
     }
     let products = [
         ("(Σ lengths)²", length * length),
         ("Σ masses·(Σ lengths)²", mass * length * length),
         ("Σ masses·|g|·Σ lengths", mass * g * length),
-        ("inertia + Σ masses·(Σ lengths)²", inertia + mass * length * length),
+        (
+            "inertia + Σ masses·(Σ lengths)²",
+            inertia + mass * length * length,
+        ),
     ];
     if let Some((what, _)) = products.iter().find(|(_, v)| !finite(*v)) {
         errors.push(ValidationError::new(
@@ -803,11 +814,21 @@ mod tests {
             alpha: Angle::ZERO,
         };
         spec.allow_nonphysical = true;
-        expect(&spec, Location::Joint(0), Field::A, "a² of link 1 overflows f64");
+        expect(
+            &spec,
+            Location::Joint(0),
+            Field::A,
+            "a² of link 1 overflows f64",
+        );
         let mut spec = rpr();
         spec.joints[2].link.mass = 1e305;
         spec.joints[2].link.inertia = [[1e300, 0.0, 0.0], [0.0, 1e300, 0.0], [0.0, 0.0, 1e300]];
-        expect(&spec, Location::Joint(2), Field::A, "a·m·g of link 3 overflows f64");
+        expect(
+            &spec,
+            Location::Joint(2),
+            Field::A,
+            "a·m·g of link 3 overflows f64",
+        );
         // Each link is fine on its own; the chain's length squared is not.
         let mut spec = rpr();
         for joint in &mut spec.joints {
@@ -818,7 +839,12 @@ mod tests {
             }
         }
         spec.allow_nonphysical = true;
-        expect(&spec, Location::Robot, Field::Scale, "(Σ lengths)² overflows f64");
+        expect(
+            &spec,
+            Location::Robot,
+            Field::Scale,
+            "(Σ lengths)² overflows f64",
+        );
         assert_eq!(spec.validation_errors().len(), 1);
         // Tiny values underflow to exact zeros, which is not an overflow.
         let mut spec = rpr();

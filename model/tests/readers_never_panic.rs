@@ -157,7 +157,10 @@ fn urdf_outcome(text: &str) {
         for tip in ["tip", "l2"] {
             let mut options = urdf::Options::new("base", tip);
             options.locks.push(("j2".into(), 0.1));
-            for result in [urdf::from_str(text, "base", tip), urdf::read(text, &options)] {
+            for result in [
+                urdf::from_str(text, "base", tip),
+                urdf::read(text, &options),
+            ] {
                 if let Err(e) = result {
                     clear(&e.to_string());
                 }
@@ -175,7 +178,9 @@ fn config(cases: u32) -> ProptestConfig {
 
 fn toml_case(file: usize, mutations: &[Mutation]) {
     let files = robot_files();
-    let text = mutations.iter().fold(files[file].clone(), |t, m| apply(&t, m));
+    let text = mutations
+        .iter()
+        .fold(files[file].clone(), |t, m| apply(&t, m));
     toml_outcome(&text);
 }
 

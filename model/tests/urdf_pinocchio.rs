@@ -50,7 +50,9 @@ fn compare<const N: usize>(stem: &str) -> symdyn_model::Spec {
     assert_eq!(names, expected, "{stem}: the chain's joints");
     for (joint, value) in json["locked"].as_object().unwrap() {
         let ours = spec.reductions.iter().find_map(|r| match r {
-            Reduction::Locked { joint: j, value, .. } if j == joint => Some(*value),
+            Reduction::Locked {
+                joint: j, value, ..
+            } if j == joint => Some(*value),
             _ => None,
         });
         assert_eq!(ours, value.as_f64(), "{stem}: lock of {joint}");

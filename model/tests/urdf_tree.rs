@@ -76,7 +76,11 @@ fn read(xml: &str, locks: &[(&str, f64)]) -> Result<symdyn_model::Spec, urdf::Ur
 fn a_side_link_on_a_movable_joint_is_merged_at_the_locked_pose() {
     let plain = read(&arm(""), &[]).unwrap();
     let locked = read(
-        &arm(&side("revolute", r#"<limit lower="-1" upper="1" effort="1" velocity="1"/>"#, "0 0 0")),
+        &arm(&side(
+            "revolute",
+            r#"<limit lower="-1" upper="1" effort="1" velocity="1"/>"#,
+            "0 0 0",
+        )),
         &[("side", 0.7)],
     )
     .unwrap();
@@ -113,7 +117,10 @@ fn default_locks_are_zero_clamped_into_the_limits() {
     );
     // A continuous joint has no limits: zero.
     let continuous = read(&arm(&side("continuous", "", "0 0 0")), &[]).unwrap();
-    same_dynamics(&continuous, &read(&arm(&side("fixed", "", "0 0 0")), &[]).unwrap());
+    same_dynamics(
+        &continuous,
+        &read(&arm(&side("fixed", "", "0 0 0")), &[]).unwrap(),
+    );
 }
 
 #[test]
@@ -158,7 +165,10 @@ fn a_mimic_joint_on_the_chain_is_an_error_with_the_fix() {
         r#"<joint name="m" type="revolute"><parent link="l1"/><child link="x"/><axis xyz="0 0 1"/>{LIMIT}<mimic joint="j2"/></joint><link name="x"/>"#
     ));
     let err = read(&master_on_chain, &[]).unwrap_err();
-    assert!(err.to_string().contains("mimics `j2` on the chain"), "{err}");
+    assert!(
+        err.to_string().contains("mimics `j2` on the chain"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -181,7 +191,11 @@ fn structural_faults_name_their_element() {
     let cases: Vec<(String, &str)> = vec![
         (arm(&link("l1", 1.0)), "link `l1` is defined twice"),
         (
-            arm(&format!("{}{}", joint("j1", "fixed", "l2", "x", ""), "<link name=\"x\"/>")),
+            arm(&format!(
+                "{}{}",
+                joint("j1", "fixed", "l2", "x", ""),
+                "<link name=\"x\"/>"
+            )),
             "joint `j1` is defined twice",
         ),
         (
@@ -211,11 +225,20 @@ fn structural_faults_name_their_element() {
         (
             arm(&format!(
                 "{}<link name=\"x\"/>",
-                joint("m", "revolute", "l2", "x", &format!("{LIMIT}<mimic joint=\"nobody\"/>"))
+                joint(
+                    "m",
+                    "revolute",
+                    "l2",
+                    "x",
+                    &format!("{LIMIT}<mimic joint=\"nobody\"/>")
+                )
             )),
             "joint `m` mimics `nobody`, which the URDF does not define",
         ),
-        ("<robot name=\"x\"><link></robot>".to_string(), "cannot parse the URDF"),
+        (
+            "<robot name=\"x\"><link></robot>".to_string(),
+            "cannot parse the URDF",
+        ),
     ];
     for (xml, needle) in cases {
         let err = read(&xml, &[]).unwrap_err().to_string();
@@ -225,11 +248,21 @@ fn structural_faults_name_their_element() {
 
 #[test]
 fn locks_that_cannot_be_honoured_are_errors() {
-    let xml = arm(&side("revolute", r#"<limit lower="-1" upper="1" effort="1" velocity="1"/>"#, "0 0 0"));
+    let xml = arm(&side(
+        "revolute",
+        r#"<limit lower="-1" upper="1" effort="1" velocity="1"/>"#,
+        "0 0 0",
+    ));
     for (lock, needle) in [
-        (("nope", 0.0), "`lock` names the joint `nope`, which the URDF does not define"),
+        (
+            ("nope", 0.0),
+            "`lock` names the joint `nope`, which the URDF does not define",
+        ),
         (("j1", 0.0), "cannot lock joint `j1`: it is on the chain"),
-        (("tool", 0.0), "cannot lock joint `tool`: it is a fixed joint"),
+        (
+            ("tool", 0.0),
+            "cannot lock joint `tool`: it is a fixed joint",
+        ),
         (("side", 1.5), "outside its limits [-1, 1]"),
         (("side", f64::NAN), "not a finite number"),
     ] {
@@ -241,5 +274,9 @@ fn locks_that_cannot_be_honoured_are_errors() {
     assert!(err.to_string().contains("locked twice"), "{err}");
     let floating = arm(&side("floating", "", "0 0 0"));
     let err = read(&floating, &[]).unwrap_err();
-    assert!(err.to_string().contains("joint `side` off the chain is Floating"), "{err}");
+    assert!(
+        err.to_string()
+            .contains("joint `side` off the chain is Floating"),
+        "{err}"
+    );
 }

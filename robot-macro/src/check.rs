@@ -472,9 +472,18 @@ mod tests {
         .unwrap();
         let m = messages(e);
         assert_eq!(m.len(), 5, "{m:?}");
-        assert!(m[0].contains("DH row 1 has more than one joint variable"), "{m:?}");
-        assert!(m[1].contains("`q3` appears more than once in DH row 2"), "{m:?}");
-        assert!(m[2].contains("`q4` appears more than once in DH row 3"), "{m:?}");
+        assert!(
+            m[0].contains("DH row 1 has more than one joint variable"),
+            "{m:?}"
+        );
+        assert!(
+            m[1].contains("`q3` appears more than once in DH row 2"),
+            "{m:?}"
+        );
+        assert!(
+            m[2].contains("`q4` appears more than once in DH row 3"),
+            "{m:?}"
+        );
         assert!(m[3].contains("DH row 4 has no joint variable"), "{m:?}");
         assert!(m[4].contains("`q5` is already used by DH row 5"), "{m:?}");
     }

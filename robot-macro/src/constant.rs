@@ -159,7 +159,9 @@ pub fn affine(value: &Value) -> Result<Affine, ValueError> {
         }
         ValueKind::Ident(ident) if ident == "true" || ident == "false" => err(
             ident.span(),
-            format!("expected a number, found the boolean `{ident}`: write a number such as `0.5` or `PI/2`"),
+            format!(
+                "expected a number, found the boolean `{ident}`: write a number such as `0.5` or `PI/2`"
+            ),
         ),
         ValueKind::Path(path) => match path.as_str() {
             "PI" | "f64::consts::PI" | "std::f64::consts::PI" | "core::f64::consts::PI" => {
@@ -177,7 +179,9 @@ pub fn affine(value: &Value) -> Result<Affine, ValueError> {
             ),
             p => err(
                 value.span,
-                format!("expected a number, found the path `{p}`: write a number such as `0.5`, `PI/2` or `0.3 + q2`"),
+                format!(
+                    "expected a number, found the path `{p}`: write a number such as `0.5`, `PI/2` or `0.3 + q2`"
+                ),
             ),
         },
         ValueKind::Ident(ident) => Ok(Affine {

@@ -28,10 +28,30 @@ const SOURCES: [&str; 3] = [
 ];
 
 const SNIPPETS: [&str; 24] = [
-    "true", "f64::NAN", "f64::INFINITY", "1e400", "-1e300", "1e-300", "q1", "q1 + q1", "PI/0",
-    "box(-1, 0, 0)", "sphere()", "[1, 2]", "\"s\"", "lock(x = 1)", "=", ",", "", "0",
-    "spec = \"tests/ui-robots/broken.toml\"", "urdf = \"tests/ui-robots/twice.urdf\"",
-    "rot_x(q1)", "std::f64::consts::PI", "-q2", "2 * q3",
+    "true",
+    "f64::NAN",
+    "f64::INFINITY",
+    "1e400",
+    "-1e300",
+    "1e-300",
+    "q1",
+    "q1 + q1",
+    "PI/0",
+    "box(-1, 0, 0)",
+    "sphere()",
+    "[1, 2]",
+    "\"s\"",
+    "lock(x = 1)",
+    "=",
+    ",",
+    "",
+    "0",
+    "spec = \"tests/ui-robots/broken.toml\"",
+    "urdf = \"tests/ui-robots/twice.urdf\"",
+    "rot_x(q1)",
+    "std::f64::consts::PI",
+    "-q2",
+    "2 * q3",
 ];
 
 /// Replaces the `at`-th token-boundary piece of `source` with a snippet.

@@ -438,9 +438,12 @@ mod tests {
         let parsed = parse_attr(&attr).unwrap();
         let keys: Vec<_> = parsed.entries.iter().map(|e| e.key.to_string()).collect();
         assert_eq!(keys, ["skip", "unchecked", "gravity"]);
-        assert!(matches!(&parsed.entries[0].value, EntryValue::List(items, _) if list_values(items).unwrap().len() == 2));
+        assert!(
+            matches!(&parsed.entries[0].value, EntryValue::List(items, _) if list_values(items).unwrap().len() == 2)
+        );
         assert!(matches!(parsed.entries[1].value, EntryValue::Flag));
-        let attr: syn::Attribute = syn::parse_quote!(#[robot(lock(finger = 0.04, "odd-name" = -PI/2))]);
+        let attr: syn::Attribute =
+            syn::parse_quote!(#[robot(lock(finger = 0.04, "odd-name" = -PI/2))]);
         let parsed = parse_attr(&attr).unwrap();
         let EntryValue::List(items, _) = &parsed.entries[0].value else {
             panic!()

@@ -341,4 +341,3 @@ fn inertia_syntax(v: &Value) -> Result<Inertia, ValueError> {
         _ => Err(wrong(v.span)),
     }
 }
-

@@ -1,9 +1,9 @@
 //! Where each part of a spec was written, so a validation error about
 //! "link 2, mass" lands on the `mass = …` the user typed.
 
+use crate::symbol::{BASE, DhKey, GRAVITY, LinkKey, NAME, TOOL};
 use proc_macro2::Span;
 use std::collections::BTreeMap;
-use crate::symbol::{BASE, DhKey, GRAVITY, LinkKey, NAME, TOOL};
 use symdyn_model::{Field, Location, ValidationError};
 
 /// The validation field a `#[dh]` key sets.

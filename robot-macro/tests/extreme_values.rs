@@ -9,8 +9,11 @@ use symdyn_model::{Angle, Joint, JointKind, Link, Spec};
 /// `±m · 10^e` with `e` in −300 … 300, or an ordinary value, or zero.
 fn extreme() -> impl Strategy<Value = f64> {
     prop_oneof![
-        (any::<bool>(), 1.0f64..10.0, -300i32..=300)
-            .prop_map(|(negative, m, e)| if negative { -m } else { m } * 10f64.powi(e)),
+        (any::<bool>(), 1.0f64..10.0, -300i32..=300).prop_map(|(negative, m, e)| if negative {
+            -m
+        } else {
+            m
+        } * 10f64.powi(e)),
         -2.0f64..2.0,
         Just(0.0),
     ]

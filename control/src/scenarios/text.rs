@@ -60,7 +60,17 @@ fn group(chars: &[char], i: &mut usize) -> String {
 }
 
 fn superscript(chars: &[char], i: &mut usize, out: &mut String) {
-    let sup = group(chars, i);
+    // `^-1` (plain text) reads as `^{-1}`.
+    let sup = if chars.get(*i) == Some(&'-') {
+        let start = *i;
+        *i += 1;
+        while chars.get(*i).is_some_and(|c| c.is_ascii_digit()) {
+            *i += 1;
+        }
+        chars[start..*i].iter().collect()
+    } else {
+        group(chars, i)
+    };
     let mapped: Option<String> = sup
         .chars()
         .map(|c| match c {
@@ -173,5 +183,6 @@ mod tests {
         assert_eq!(plain("$\\tau_{k+1} - \\tau_k$"), "τ_(k+1) - τ_k");
         assert_eq!(plain("$A \\sin \\omega t$"), "A sin ωt");
         assert_eq!(plain("$\\|B\\|$ $J_A^{+}$"), "‖B‖ J_A⁺");
+        assert_eq!(plain("B(q*)^-1 p"), "B(q*)⁻¹ p");
     }
 }

@@ -138,7 +138,10 @@ pub fn read(text: &str, options: &Options) -> Result<Spec, UrdfError> {
         let which = if name.is_empty() {
             String::new()
         } else {
-            format!(" (it is the chain's joint `{name}`; numbers count movable joints from `{}`)", options.base_link)
+            format!(
+                " (it is the chain's joint `{name}`; numbers count movable joints from `{}`)",
+                options.base_link
+            )
         };
         UrdfError::new(format!("{e}{which}"))
     })?;

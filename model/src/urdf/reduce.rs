@@ -46,10 +46,10 @@ pub(crate) fn chain(
     let mut pending = Transform::IDENTITY;
     let mut owner: Option<String> = None;
     let merge = |body: Option<&mut Body>,
-                     owner: &Option<String>,
-                     name: &str,
-                     part: &Body,
-                     reductions: &mut Vec<Reduction>| {
+                 owner: &Option<String>,
+                 name: &str,
+                 part: &Body,
+                 reductions: &mut Vec<Reduction>| {
         match (body, owner) {
             (Some(b), Some(into)) => {
                 *b = b.merged(part);
@@ -136,11 +136,13 @@ pub(crate) fn chain(
         .joints
         .iter()
         .filter_map(|j| {
-            locked.get(j.name.as_str()).map(|&(value, source)| Reduction::Locked {
-                joint: j.name.clone(),
-                value,
-                source,
-            })
+            locked
+                .get(j.name.as_str())
+                .map(|&(value, source)| Reduction::Locked {
+                    joint: j.name.clone(),
+                    value,
+                    source,
+                })
         })
         .collect();
     locked_lines.extend(reductions);
@@ -227,7 +229,10 @@ fn side_branches(
                 placement = placement.compose(&motion(joint, value)?);
             }
             let child = joint.child.link.as_str();
-            visit(child, &Body::from_urdf(&tree.links[child].inertial).moved(&placement));
+            visit(
+                child,
+                &Body::from_urdf(&tree.links[child].inertial).moved(&placement),
+            );
             stack.push((child, placement));
         }
     }
@@ -239,9 +244,7 @@ fn side_branches(
 fn motion(joint: &urdf_rs::Joint, value: f64) -> Result<Transform, UrdfError> {
     let axis = unit_axis(joint)?;
     Ok(match joint.joint_type {
-        urdf_rs::JointType::Prismatic => {
-            Transform::translation((axis.into_inner() * value).into())
-        }
+        urdf_rs::JointType::Prismatic => Transform::translation((axis.into_inner() * value).into()),
         _ => {
             let r = Rotation3::from_axis_angle(&axis, value);
             Transform {
@@ -308,7 +311,9 @@ fn lock_values<'a>(
         {
             return Err(UrdfError::at_joint(
                 name,
-                format!("joint `{name}` cannot be locked at {value}: outside its limits [{lo}, {hi}]"),
+                format!(
+                    "joint `{name}` cannot be locked at {value}: outside its limits [{lo}, {hi}]"
+                ),
             ));
         }
         if given.insert(name.as_str(), *value).is_some() {

@@ -30,7 +30,10 @@ impl<'a> Tree<'a> {
             if links.insert(link.name.as_str(), link).is_some() {
                 return Err(UrdfError::at_link(
                     &link.name,
-                    format!("link `{}` is defined twice: link names must be unique", link.name),
+                    format!(
+                        "link `{}` is defined twice: link names must be unique",
+                        link.name
+                    ),
                 ));
             }
         }
@@ -95,7 +98,10 @@ impl<'a> Tree<'a> {
             if self.parent.contains_key(at) {
                 return Err(UrdfError::at_link(
                     &link.name,
-                    format!("the joints above link `{}` form a cycle: a URDF is a tree", link.name),
+                    format!(
+                        "the joints above link `{}` form a cycle: a URDF is a tree",
+                        link.name
+                    ),
                 ));
             }
         }
@@ -162,7 +168,10 @@ impl<'a> Tree<'a> {
     pub fn path(&self, base: &str, tip: &str) -> Result<Vec<&'a urdf_rs::Joint>, UrdfError> {
         for end in [base, tip] {
             if !self.links.contains_key(end) {
-                return Err(UrdfError::at_link(end, format!("the URDF has no link `{end}`")));
+                return Err(UrdfError::at_link(
+                    end,
+                    format!("the URDF has no link `{end}`"),
+                ));
             }
         }
         let mut path = Vec::new();
