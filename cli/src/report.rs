@@ -401,14 +401,12 @@ fn scenarios_section(doc: &mut Document, spec: &Spec, out: &Path) -> Result<Vec<
             theory::control_law(doc, section);
         }
         number += 1;
-        doc.heading(
-            3,
-            format!(
-                "{section}.{number} {} (the study's {})",
-                entry.name(),
-                entry.figure()
-            ),
-        );
+        let origin = if section <= 14 {
+            format!(" (the study's {})", entry.figure())
+        } else {
+            String::new()
+        };
+        doc.heading(3, format!("{section}.{number} {}{origin}", entry.name()));
         doc.paragraph(format!("**Claim.** {}", entry.claim_latex()));
         doc.paragraph(format!("**Set-up.** {}", entry.parameters_latex()));
         let section = result?;

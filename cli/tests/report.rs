@@ -119,8 +119,10 @@ fn the_study_report_has_every_section_and_every_plot_decodes() {
         .collect();
     assert!(scenarios.len() >= 20, "{scenarios:?}");
     for name in &scenarios {
+        // A heading "### 6.1 joint-pd-gravity (the study's Figure 17)".
         assert!(
-            md.contains(&format!(" {name} (the study's")),
+            md.lines()
+                .any(|l| l.starts_with("### ") && l.split_whitespace().nth(2) == Some(name)),
             "no section for scenario {name}"
         );
         assert!(
