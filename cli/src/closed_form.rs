@@ -7,7 +7,7 @@
 //! the study writes them: `d_b` for the base height, `d_i` for joint `i`'s
 //! one length, or `a_i` and `d_i` when it has both).
 
-use nalgebra::{DMatrix, Matrix3, SMatrix, SVector, Vector3};
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use num_traits::Zero;
 use symdyn_expr::Expr;
 use symdyn_model::chain::{Chain, ChainLink, Pose};
@@ -44,16 +44,6 @@ impl ExprMatrix {
     /// Entry (row, column).
     pub fn get(&self, r: usize, c: usize) -> Expr {
         self.entries[r * self.cols + c]
-    }
-
-    fn of_dynamic(m: &DMatrix<Expr>) -> ExprMatrix {
-        ExprMatrix {
-            rows: m.nrows(),
-            cols: m.ncols(),
-            entries: (0..m.nrows())
-                .flat_map(|r| (0..m.ncols()).map(move |c| m[(r, c)]))
-                .collect(),
-        }
     }
 
     fn scalar(e: Expr) -> ExprMatrix {

@@ -538,14 +538,14 @@ impl Recorder for Decimated {
             self.last.reserve_exact(1);
         }
         self.last.clear();
-        if k % self.stride != 0 {
+        if !k.is_multiple_of(self.stride) {
             self.last.push(sample);
             return Ok(());
         }
         if self.log.len() == self.capacity {
             self.log.retain_even_rows();
             self.stride *= 2;
-            if k % self.stride != 0 {
+            if !k.is_multiple_of(self.stride) {
                 self.last.push(sample);
                 return Ok(());
             }
