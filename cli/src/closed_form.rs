@@ -296,10 +296,15 @@ fn symbolize_links<const N: usize>(
     }
     let g = spec.gravity;
     let nonzero = g.iter().filter(|v| **v != 0.0).count();
-    chain.gravity = Vector3::from_fn(|r, _| match (g[r], nonzero) {
-        (0.0, _) => Expr::zero(),
-        (v, 1) => symbol("g0".into(), v.abs(), symbols) * v.signum(),
-        (v, _) => symbol(format!("g_{}", axes[r]), v, symbols),
+    chain.gravity = Vector3::from_fn(|r, _| {
+        let v = g[r];
+        if v == 0.0 {
+            Expr::zero()
+        } else if nonzero == 1 {
+            symbol("g0".into(), v.abs(), symbols) * v.signum()
+        } else {
+            symbol(format!("g_{}", axes[r]), v, symbols)
+        }
     });
 }
 

@@ -530,9 +530,8 @@ fn is_flat(p: &Panel) -> bool {
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
                 (lo.min(v), hi.max(v))
             });
-        // NaN (no finite sample) counts as flat.
-        (hi - lo).partial_cmp(&(1e-9 * (1.0 + lo.abs().max(hi.abs()))))
-            != Some(std::cmp::Ordering::Greater)
+        // No finite value (lo > hi) counts as flat too.
+        lo > hi || hi - lo <= 1e-9 * (1.0 + lo.abs().max(hi.abs()))
     })
 }
 
