@@ -252,7 +252,7 @@ fn cheapest(
         let alone = |e: Expr| {
             Schedule::new(&[e]).map_or(usize::MAX, |s| {
                 let o = s.op_count();
-                o.mul + o.add + o.div
+                (o.mul + o.add + o.div) as usize
             })
         };
         let pick: Vec<usize> = (0..entries)

@@ -16,41 +16,7 @@ use crate::names::Names;
 /// own is named `output_names[i]`.
 pub fn lower(outputs: &[Expr], output_names: &[String], names: &mut Names) -> Result<Body, Error> {
     let schedule = Schedule::new(outputs).map_err(|_| Error::Undefined)?;
-    let body = lower_schedule(&schedule, output_names, names);
-    // A spec whose numbers are finite can still overflow once multiplied
-    // out (a length of 1e200 squared); there is no literal for the result.
-    let constants = body
-        .lets
-        .iter()
-        .map(|l| match l {
-            Let::Value(_, c) | Let::SinCos(_, _, c) => c,
-        })
-        .chain(&body.outputs);
-    for code in constants {
-        if let Some(x) = non_finite_constant(code) {
-            return Err(Error::Invalid(format!(
-                "the model's arithmetic overflows f64 (a derived constant is {x}): a length, mass or inertia is too large"
-            )));
-        }
-    }
-    Ok(body)
-}
-
-/// A NaN or infinite literal in `code`, if any.
-fn non_finite_constant(code: &Code) -> Option<f64> {
-    match code {
-        Code::Num(x) => (!x.is_finite()).then_some(*x),
-        Code::Coulomb { pos, neg, .. } => [*pos, *neg].into_iter().find(|x| !x.is_finite()),
-        Code::Var(_) => None,
-        Code::Sum(terms) => terms.iter().find_map(|(_, t)| non_finite_constant(t)),
-        Code::Product(factors) => factors.iter().find_map(non_finite_constant),
-        Code::Div(a, b) | Code::Atan2(a, b) => {
-            non_finite_constant(a).or_else(|| non_finite_constant(b))
-        }
-        Code::Neg(a) | Code::Sqrt(a) | Code::Sin(a) | Code::Cos(a) | Code::Abs(a) => {
-            non_finite_constant(a)
-        }
-    }
+    Ok(lower_schedule(&schedule, output_names, names))
 }
 
 /// Lowers an existing schedule.

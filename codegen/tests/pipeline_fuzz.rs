@@ -170,18 +170,19 @@ fn spec() -> impl Strategy<Value = Spec> {
         prop::bool::weighted(0.2),
     )
         .prop_map(
-            |(name, modified, gravity, base, tool, joints, allow_nonphysical)| Spec {
-                name,
-                convention: if modified {
+            |(name, modified, gravity, base, tool, joints, allow_nonphysical)| {
+                let mut spec = Spec::new(name);
+                spec.convention = if modified {
                     Convention::Modified
                 } else {
                     Convention::Standard
-                },
-                gravity,
-                base,
-                tool,
-                joints,
-                allow_nonphysical,
+                };
+                spec.gravity = gravity;
+                spec.base = base;
+                spec.tool = tool;
+                spec.joints = joints;
+                spec.allow_nonphysical = allow_nonphysical;
+                spec
             },
         )
 }
@@ -195,6 +196,8 @@ enum Outcome {
     Invalid(String),
     /// Rejected as undefined (a division by an exact zero).
     Undefined,
+    /// Rejected: a constant folded from finite numbers overflowed f64.
+    Overflow(String),
 }
 
 /// Runs the pipeline on `spec` on a thread of its own (the expression graph
@@ -214,6 +217,7 @@ fn run_pipeline(spec: &Spec, regressor: bool) -> Result<Outcome, String> {
                 },
                 Err(Error::Invalid(message)) => Ok(Outcome::Invalid(message)),
                 Err(Error::Undefined) => Ok(Outcome::Undefined),
+                Err(e @ Error::NonFinite { .. }) => Ok(Outcome::Overflow(e.to_string())),
                 Err(Error::TypeName(n)) => Err(format!("the fixed type name was refused: {n}")),
             };
             let _ = send.send(outcome);
@@ -268,15 +272,18 @@ fn check(spec: &Spec, regressor: bool) -> Result<Outcome, TestCaseError> {
             );
         }
         (Outcome::Invalid(message), Ok(())) => {
-            // Finite numbers whose products overflow (found by this test:
-            // a DH length of f64::MAX panicked in the emitter).
-            prop_assert!(
-                message.contains("overflows f64"),
-                "rejected a valid spec: {message}"
-            );
+            prop_assert!(false, "rejected a valid spec: {message}");
         }
-        (Outcome::Emitted | Outcome::Undefined, Err(e)) => {
+        (Outcome::Emitted | Outcome::Undefined | Outcome::Overflow(_), Err(e)) => {
             prop_assert!(false, "accepted a spec the validator rejects: {e}");
+        }
+        (Outcome::Overflow(message), Ok(())) => {
+            // Finite numbers whose products overflow (a DH length of
+            // f64::MAX panicked in the emitter before this was an error).
+            prop_assert!(
+                message.contains("overflows f64") && !message.contains('\n'),
+                "{message}"
+            );
         }
         (Outcome::Emitted | Outcome::Undefined, Ok(())) => {}
     }
@@ -313,7 +320,9 @@ fn hostile_on_this_thread(cases: u32) -> (usize, usize) {
                 let (emitted, rejected) = counts.get();
                 match check(&spec, regressor)? {
                     Outcome::Emitted | Outcome::Undefined => counts.set((emitted + 1, rejected)),
-                    Outcome::Invalid(_) => counts.set((emitted, rejected + 1)),
+                    Outcome::Invalid(_) | Outcome::Overflow(_) => {
+                        counts.set((emitted, rejected + 1))
+                    }
                 }
                 Ok(())
             },
@@ -429,25 +438,32 @@ fn a_single_mutation_of_a_valid_spec_is_rejected_naming_it() {
         .unwrap_or_else(|e| panic!("{e}"));
 }
 
-/// Found by this suite (issue 15): a DH length of `f64::MAX` passes
+/// Found by this suite (issue 15): a DH length of `f64::MAX` passed
 /// validation, and its square overflowed to an infinite constant for which
-/// the emitter has no literal, so `generate` panicked inside proc-macro2.
-/// Fixed in `codegen/src/lower.rs`: the overflow is an error.
+/// the emitter had no literal, so `generate` panicked inside proc-macro2.
+/// Now the validator bounds the products of lengths and masses (naming the
+/// field) and the emitter refuses a non-finite constant as a backstop.
 #[test]
-fn regression_a_huge_length_overflows_into_an_error_not_a_panic() {
-    let mut spec = Spec::new("a");
-    spec.joints = vec![Joint::dh(
-        JointKind::Revolute,
-        Angle::ZERO,
-        0.0,
-        f64::MAX,
-        Angle::ZERO,
-        Link::solid_box(0.01, [0.0; 3], [0.02; 3]),
-    )];
-    assert!(spec.validate().is_ok(), "the validator accepts it");
-    match run_pipeline(&spec, false) {
-        Ok(Outcome::Invalid(message)) => assert!(message.contains("overflows f64"), "{message}"),
-        other => panic!("{other:?}"),
+fn regression_a_huge_length_is_an_error_not_a_panic() {
+    for a in [f64::MAX, 1e200, 1e160] {
+        let mut spec = Spec::new("a");
+        spec.joints = vec![Joint::dh(
+            JointKind::Revolute,
+            Angle::ZERO,
+            0.0,
+            a,
+            Angle::ZERO,
+            Link::solid_box(0.01, [0.0; 3], [0.02; 3]),
+        )];
+        match run_pipeline(&spec, false) {
+            Ok(Outcome::Invalid(message)) => {
+                assert!(message.contains("joint 1 `a`"), "{a:e}: {message}")
+            }
+            Ok(Outcome::Overflow(message)) => {
+                assert!(message.contains("overflows f64"), "{a:e}: {message}")
+            }
+            other => panic!("{a:e}: {other:?}"),
+        }
     }
 }
 
