@@ -96,14 +96,11 @@ fn a_robot_named_self_blames_the_file_not_the_option() {
     let text = std::fs::read_to_string(robot_file("rpr")).expect("rpr.toml");
     let text = text.replacen("name = \"rpr\"", "name = \"self\"", 1);
     std::fs::write(dir.join("self.toml"), text).expect("write");
+    // The type name made from the robot's own name is a valid one
+    // (`RobotSelf`), so nothing blames an option the user did not give.
     let run = symdyn_in(&dir, &["generate", "self.toml"]);
-    let err = run.user_error();
-    assert!(
-        err.contains("self.toml")
-            && err.contains("'self'")
-            && !err.contains("invalid value for --name"),
-        "{err}"
-    );
+    assert!(run.ok().contains("pub struct RobotSelf"), "{}", run.stdout);
+    assert!(!run.stderr.contains("--name"), "{}", run.stderr);
     // With --name the option is what is wrong, and a good one fixes it.
     let run = symdyn_in(&dir, &["generate", "self.toml", "--name", "Self"]);
     assert!(run.user_error().contains("--name"));
