@@ -16,8 +16,9 @@
 //! `target/criterion`), `--native DIR` (default `target/native/criterion`),
 //! `--pinocchio FILE` (default `benches/pinocchio/results.json`),
 //! `--ns-per-op X --ns-per-sincos Y` (this core's scalar throughput, from
-//! `core_throughput`: the limit column is `(mul + add + div) · X + trig · Y`,
-//! omitted without them).
+//! `core_throughput`: the limit columns are `(mul + add + div) · X`, a
+//! bound for scalar code, and that `+ trig · Y`, an estimate that assumes
+//! no overlap of `sin_cos` with arithmetic; omitted without them).
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -171,11 +172,21 @@ fn times(a: Option<f64>, b: Option<f64>) -> String {
     }
 }
 
-/// The op-count limit of one call: every counted operation at this core's
-/// scalar throughput, every `sin_cos` at its measured cost.
-fn limit(ops: &OpCount, o: &Options) -> Option<f64> {
-    let (per_op, per_trig) = (o.ns_per_op?, o.ns_per_sincos?);
-    Some(f64::from(ops.mul + ops.add + ops.div) * per_op + f64::from(ops.trig) * per_trig)
+/// The op-count limits of one call, formatted `flops / flops + trig`: every
+/// counted operation at this core's scalar throughput (a bound: scalar code
+/// cannot be faster), then plus every `sin_cos` at its measured cost (an
+/// estimate: out-of-order execution overlaps some of it with arithmetic,
+/// and a call whose sine or cosine is unused costs less).
+fn limit(ops: Option<OpCount>, o: &Options) -> String {
+    let (Some(ops), Some(per_op), Some(per_trig)) = (ops, o.ns_per_op, o.ns_per_sincos) else {
+        return "–".into();
+    };
+    let flops = f64::from(ops.mul + ops.add + ops.div) * per_op;
+    format!(
+        "{} / {}",
+        ns(Some(flops)),
+        ns(Some(flops + f64::from(ops.trig) * per_trig))
+    )
 }
 
 fn main() -> ExitCode {
@@ -215,11 +226,12 @@ fn run() -> Result<(), String> {
     };
 
     println!(
-        "median thread CPU time per call [ns]: generated release / native · numeric release / native · op-count limit\n"
+        "median thread CPU time per call [ns]: generated and numeric, release / native build; \
+         op-count limit, flops / flops + sin_cos\n"
     );
     for (robot, _) in ROBOTS {
         println!("**{robot}**\n");
-        println!("| quantity | generated | numeric | limit |");
+        println!("| quantity | generated | numeric | limit: flops / + sin_cos |");
         println!("|---|---:|---:|---:|");
         for (quantity, label, _) in QUANTITIES {
             let cell = |variant| {
@@ -229,12 +241,11 @@ fn run() -> Result<(), String> {
                     ns(get(&native, robot, quantity, variant))
                 )
             };
-            let lim = ops(robot, quantity).and_then(|c| limit(&c, &o));
             println!(
                 "| {label} | {} | {} | {} |",
                 cell("generated"),
                 cell("numeric"),
-                ns(lim)
+                limit(ops(robot, quantity), &o)
             );
         }
         println!();
@@ -249,7 +260,7 @@ fn run() -> Result<(), String> {
          speed-up = Pinocchio native ÷ generated\n"
     );
     println!(
-        "| robot | quantity | generated release | generated native | limit | Pinocchio native | Pinocchio generic | speed-up release | speed-up native | target |"
+        "| robot | quantity | generated release | generated native | limit: flops / + sin_cos | Pinocchio native | Pinocchio generic | speed-up release | speed-up native | target |"
     );
     println!("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     let rows: Vec<_> = QUANTITIES
@@ -274,12 +285,11 @@ fn run() -> Result<(), String> {
                 .iter()
                 .find(|(r, q, _)| *r == robot && q == quantity)
                 .map_or("–".into(), |(_, _, t)| format!("≥ {t}×"));
-            let lim = ops(robot, quantity).and_then(|c| limit(&c, &o));
             println!(
                 "| {robot} | {label} | {} | {} | {} | {} | {} | {} | {} | {target} |",
                 ns(gr),
                 ns(gn),
-                ns(lim),
+                limit(ops(robot, quantity), &o),
                 ns(pn),
                 ns(pg),
                 times(pn, gr),
