@@ -8,7 +8,7 @@
 //! that stayed zero) get no figure.
 
 use symdyn_control::log::{Log, Series as LogSeries};
-use symdyn_control::scenarios::ONE_LINK_PARAMETERS;
+use symdyn_control::scenarios::{ONE_LINK_PARAMETERS, contact_setup, exact_inverse_dynamics_error};
 use symdyn_model::JointKind;
 
 use crate::plot::{Figure, Panel, Series, Stroke};
@@ -141,7 +141,90 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
             panels,
         ));
     }
+    // Where desired and actual overlap, their difference is what the eye
+    // cannot see: an error panel per joint (and the analytic error of the
+    // exact inverse-dynamics run beside the measured one).
+    if log.q_d.width() == log.q.width() && log.q.width() > 0 {
+        let analytic = (title == "joint-inverse-dynamics-exact" && log.q.width() == 3).then(|| {
+            let e0 = nalgebra::Vector3::from_fn(|j, _| log.q_d.row(0)[j] - log.q.row(0)[j]);
+            log.t
+                .iter()
+                .map(|&t| exact_inverse_dynamics_error(&e0, t))
+                .collect::<Vec<_>>()
+        });
+        let panels = (0..log.q.width())
+            .map(|j| {
+                let mut series = vec![Series {
+                    label: format!("e{} measured", j + 1),
+                    values: log
+                        .q_d
+                        .component(j)
+                        .zip(log.q.component(j))
+                        .map(|(d, a)| d - a)
+                        .collect(),
+                    stroke: Stroke::Solid,
+                    colour: j,
+                }];
+                if let Some(a) = &analytic {
+                    series.push(Series {
+                        label: format!("e{} analytic", j + 1),
+                        values: a.iter().map(|e| e[j]).collect(),
+                        stroke: Stroke::Dashed,
+                        colour: j,
+                    });
+                }
+                panel(
+                    format!("e{} = q{}d - q{}", j + 1, j + 1, j + 1),
+                    joint_unit(j, "rad", "m"),
+                    series,
+                )
+            })
+            .collect();
+        out.push(named(
+            "errors",
+            if analytic.is_some() {
+                "the joint errors, measured (solid) and the analytic solution of the error dynamics (dashed)"
+            } else {
+                "the joint errors q_d - q"
+            },
+            title,
+            "joint errors",
+            log,
+            panels,
+        ));
+    }
     let axes = ["x", "y", "z"];
+    let contact = contact_setup(title);
+    if log.x_d.width() > 0 && log.x_e.width() >= 3 {
+        let panels = (0..3)
+            .map(|j| {
+                let values = log
+                    .x_d
+                    .component(j)
+                    .zip(log.x_e.component(j))
+                    .map(|(d, a)| d - a)
+                    .collect();
+                panel(
+                    format!("{} error", axes[j]),
+                    "m",
+                    vec![Series {
+                        label: format!("{0}_d - {0}_e", axes[j]),
+                        values,
+                        stroke: Stroke::Solid,
+                        colour: 3 + j,
+                    }],
+                )
+            })
+            .collect();
+        out.push(named(
+            "position_errors",
+            "the end-effector position errors x_d - x_e",
+            title,
+            "end-effector position errors",
+            log,
+            panels,
+        ));
+    }
     if log.x_d.width() > 0 && log.x_e.width() >= 3 {
         let panels = (0..3)
             .map(|j| {
@@ -172,6 +255,12 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
                     Stroke::Solid,
                     3,
                 );
+                // Along the surface normal: the surface and where the
+                // end effector is predicted to rest.
+                if let (2, Some(c)) = (j, contact) {
+                    series.push(constant("surface z_r", c.surface_z, log.len(), 2));
+                    series.push(constant("predicted rest z_e", c.predicted_z, log.len(), 6));
+                }
                 panel(format!("{} end effector", axes[j]), "m", series)
             })
             .collect();
@@ -237,7 +326,7 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
                         j,
                         format!("f{} desired", axes[j]),
                         Stroke::Dashed,
-                        6,
+                        1,
                     );
                 }
                 push(
@@ -258,6 +347,34 @@ pub fn figures(title: &str, log: &Log, kinds: &[JointKind]) -> Vec<NamedFigure> 
             "contact force",
             log,
             panels,
+        ));
+        if let Some(zoom) = force_transient(title, log) {
+            out.push(zoom);
+        }
+    }
+    // The study's figures 49 and 51: K z_e against K z_r + f_d, equal at a
+    // zero steady-state force error.
+    if let (Some(c), Some(f_d), true) = (
+        contact,
+        contact.and_then(|c| c.desired_force),
+        log.x_e.width() >= 3,
+    ) {
+        let series = vec![
+            Series {
+                label: "K z_e".into(),
+                values: log.x_e.component(2).map(|z| c.stiffness * z).collect(),
+                stroke: Stroke::Solid,
+                colour: 0,
+            },
+            constant("K z_r + f_d", c.stiffness * c.surface_z + f_d, log.len(), 5),
+        ];
+        out.push(named(
+            "force_balance",
+            "K z_e against K z_r + f_d (the study's figures 49 and 51): they meet when the contact force equals f_d",
+            title,
+            "force balance",
+            log,
+            vec![panel("force balance".into(), "N", series)],
         ));
     }
     if log.estimates.width() > 0 {
@@ -353,6 +470,72 @@ fn push(
     }
 }
 
+/// The normal contact force over the first second after contact begins,
+/// where the transient is (the whole-run plot shows it a few pixels wide).
+fn force_transient(title: &str, log: &Log) -> Option<NamedFigure> {
+    let start = (0..log.len()).find(|&i| log.h_e.row(i)[2] != 0.0)?;
+    let t0 = log.t[start];
+    let end = (start..log.len())
+        .find(|&i| log.t[i] > t0 + 1.0)
+        .unwrap_or(log.len());
+    let begin = start.saturating_sub(1);
+    if end - begin < 3 {
+        return None;
+    }
+    let window =
+        |s: &LogSeries| -> Vec<f64> { s.component(2).skip(begin).take(end - begin).collect() };
+    let mut series = vec![Series {
+        label: "fz contact".into(),
+        values: window(&log.h_e),
+        stroke: Stroke::Solid,
+        colour: 6,
+    }];
+    if log.f_d.width() > 2 {
+        series.push(Series {
+            label: "fz desired".into(),
+            values: window(&log.f_d),
+            stroke: Stroke::Dashed,
+            colour: 1,
+        });
+    }
+    Some(NamedFigure {
+        has_reference: series.len() > 1,
+        key: "force_transient",
+        shows: "the normal contact force over the first second of contact (zoomed)",
+        figure: Figure {
+            title: format!("{title}: contact force, first second of contact"),
+            time: log.t[begin..end].to_vec(),
+            panels: vec![panel("force z".into(), "N", series)],
+        },
+    })
+}
+
+/// A constant line of `len` samples (a surface, a prediction).
+fn constant(label: &str, value: f64, len: usize, colour: usize) -> Series {
+    Series {
+        label: label.to_string(),
+        values: vec![value; len],
+        stroke: Stroke::Dashed,
+        colour,
+    }
+}
+
+/// Whether every series of `p` is constant (to round-off).
+fn is_flat(p: &Panel) -> bool {
+    p.series.iter().all(|s| {
+        let (lo, hi) = s
+            .values
+            .iter()
+            .filter(|v| v.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+                (lo.min(v), hi.max(v))
+            });
+        // NaN (no finite sample) counts as flat.
+        (hi - lo).partial_cmp(&(1e-9 * (1.0 + lo.abs().max(hi.abs()))))
+            != Some(std::cmp::Ordering::Greater)
+    })
+}
+
 fn panel(quantity: String, unit: &str, series: Vec<Series>) -> Panel {
     Panel {
         quantity,
@@ -369,6 +552,15 @@ fn named(
     log: &Log,
     panels: Vec<Panel>,
 ) -> NamedFigure {
+    // A panel whose every curve is constant carries nothing (fx, fy of a
+    // vertical contact, θ ≡ π/2 of the study arm): left out, unless every
+    // panel is, so a figure always has one.
+    let informative: Vec<Panel> = panels.iter().filter(|p| !is_flat(p)).cloned().collect();
+    let panels = if informative.is_empty() {
+        panels
+    } else {
+        informative
+    };
     NamedFigure {
         has_reference: panels
             .iter()
@@ -423,8 +615,17 @@ mod tests {
         let keys: Vec<&str> = figs.iter().map(|f| f.key).collect();
         // No joint reference, no orientation reference, no contact: no
         // orientation or force figure, and the joint plots have no dashes.
-        assert_eq!(keys, ["positions", "velocities", "torques", "position"]);
-        assert!(!figs[0].has_reference && figs[3].has_reference);
+        assert_eq!(
+            keys,
+            [
+                "positions",
+                "velocities",
+                "torques",
+                "position_errors",
+                "position"
+            ]
+        );
+        assert!(!figs[0].has_reference && figs[4].has_reference);
         let units: Vec<&str> = figs[0]
             .figure
             .panels
@@ -439,7 +640,7 @@ mod tests {
             .map(|p| p.unit.as_str())
             .collect();
         assert_eq!(torque_units, ["N m", "N", "N m"]);
-        assert_eq!(figs[3].figure.title, "os: end-effector position");
+        assert_eq!(figs[4].figure.title, "os: end-effector position");
         // Every series has one value per sample.
         for f in &figs {
             for p in &f.figure.panels {
@@ -468,7 +669,9 @@ mod tests {
             .iter()
             .find(|f| f.key == "force")
             .expect("contact force figure");
-        assert_eq!(force.figure.panels[2].series[0].values, [0.0, -3.0]);
+        // Only z carries a force: the flat x and y panels are left out.
+        assert_eq!(force.figure.panels.len(), 1);
+        assert_eq!(force.figure.panels[0].series[0].values, [0.0, -3.0]);
         let estimates = figs
             .iter()
             .find(|f| f.key == "estimates")

@@ -121,7 +121,9 @@ fn display(ops: Ops) -> String {
 }
 
 fn input_names(input: Input, n: usize) -> Vec<String> {
-    (0..n).map(|i| format!("{}{}", input.name(), i + 1)).collect()
+    (0..n)
+        .map(|i| format!("{}{}", input.name(), i + 1))
+        .collect()
 }
 
 fn fresh_names(d: &Descriptor, n: usize) -> Names {
@@ -139,14 +141,15 @@ fn cost(ops: Ops) -> u32 {
 /// One function and its op count.
 fn function(d: &Descriptor, out: &Outputs) -> Result<(TokenStream, Ops), Error> {
     let n = out.dof;
-    let (mut body, note) = match d.content {
-        Content::Friction => (
-            Body {
+    let (body, note) = match d.content {
+        Content::Friction => {
+            let mut body = Body {
                 lets: Vec::new(),
                 outputs: vec![Code::Num(0.0); n],
-            },
-            None,
-        ),
+            };
+            add_friction(&mut body, &out.friction);
+            (body, None)
+        }
         Content::Exprs(source) => {
             let source = source(out);
             let (mut body, note, _) = choose(d, &source, n)?;
@@ -156,9 +159,6 @@ fn function(d: &Descriptor, out: &Outputs) -> Result<(TokenStream, Ops), Error> 
             (body, note)
         }
     };
-    if d.content.is_friction() {
-        add_friction(&mut body, &out.friction);
-    }
     if let Some(entry) = body.first_non_finite() {
         return Err(Error::NonFinite {
             function: d.name.into(),
@@ -190,15 +190,30 @@ fn choose(
     cheapest(d, &forms, &source.names, n)
 }
 
-/// The expressions each generated function computes (friction excluded),
-/// in emission order, as the emitted code computes them: what `symdyn eval`
-/// evaluates.
-pub fn compiled(out: &Outputs) -> Result<Vec<(&'static str, Shape, Vec<Expr>)>, Error> {
+/// The expressions one generated function computes (friction excluded),
+/// entry by entry as the emitted code computes them.
+#[derive(Clone, Debug)]
+pub struct Compiled {
+    /// The function.
+    pub name: &'static str,
+    /// How its entries make its return value.
+    pub shape: Shape,
+    /// Its entries, in the order of [`Shape`].
+    pub outputs: Vec<Expr>,
+}
+
+/// Every generated function's [`Compiled`] expressions, in emission order:
+/// what `symdyn eval` evaluates.
+pub fn compiled(out: &Outputs) -> Result<Vec<Compiled>, Error> {
     let mut all = Vec::new();
     for d in FUNCTIONS.iter().filter(|d| emitted(d, out)) {
         if let Content::Exprs(source) = d.content {
-            let (_, _, exprs) = choose(d, &source(out), out.dof)?;
-            all.push((d.name, d.shape, exprs));
+            let (_, _, outputs) = choose(d, &source(out), out.dof)?;
+            all.push(Compiled {
+                name: d.name,
+                shape: d.shape,
+                outputs,
+            });
         }
     }
     Ok(all)
@@ -237,7 +252,7 @@ fn cheapest(
         let alone = |e: Expr| {
             Schedule::new(&[e]).map_or(usize::MAX, |s| {
                 let o = s.op_count();
-                o.mul + o.add + o.div
+                (o.mul + o.add + o.div) as usize
             })
         };
         let pick: Vec<usize> = (0..entries)
@@ -248,7 +263,11 @@ fn cheapest(
             })
             .collect();
         if pick.iter().any(|&k| k != pick[0]) {
-            let mixed: Vec<Expr> = pick.iter().enumerate().map(|(e, &k)| forms[k].1[e]).collect();
+            let mixed: Vec<Expr> = pick
+                .iter()
+                .enumerate()
+                .map(|(e, &k)| forms[k].1[e])
+                .collect();
             let body = lower(&mixed, names, &mut fresh_names(d, n))?;
             let c = cost(body.op_count());
             if best.as_ref().is_none_or(|b| c < b.0) {
@@ -257,7 +276,11 @@ fn cheapest(
         }
     }
     let (_, body, pick) = best.ok_or(Error::Undefined)?;
-    let exprs: Vec<Expr> = pick.iter().enumerate().map(|(e, &k)| forms[k].1[e]).collect();
+    let exprs: Vec<Expr> = pick
+        .iter()
+        .enumerate()
+        .map(|(e, &k)| forms[k].1[e])
+        .collect();
     let named = forms.iter().filter(|f| f.0.is_some()).count();
     let simplified_won = pick.iter().any(|&k| forms[k].0.is_none() && k > 0);
     if named < 2 && !simplified_won {
@@ -269,7 +292,13 @@ fn cheapest(
     } else {
         let parts: Vec<String> = used
             .iter()
-            .map(|&k| format!("{} from {}", pick.iter().filter(|&&p| p == k).count(), label(k)))
+            .map(|&k| {
+                format!(
+                    "{} from {}",
+                    pick.iter().filter(|&&p| p == k).count(),
+                    label(k)
+                )
+            })
             .collect();
         format!(
             "Emitted entry by entry, each from its cheaper derivation: {} (of {}).",
@@ -278,12 +307,6 @@ fn cheapest(
         )
     };
     Ok((body, Some(note), exprs))
-}
-
-impl Content {
-    fn is_friction(&self) -> bool {
-        matches!(self, Content::Friction)
-    }
 }
 
 /// The function item of a body.
@@ -295,9 +318,7 @@ fn finish(d: &Descriptor, doc: &str, body: &Body, out: &Outputs) -> (TokenStream
     let tau_less_friction = d.inputs.contains(&Input::Tau) && out.has_friction();
     let whole = |input: Input| match input {
         // `analytic_jacobian_dot` hands the whole `q̇` to the facade.
-        Input::Qd => {
-            matches!(d.shape, Shape::Analytic { dot: true }) || tau_less_friction
-        }
+        Input::Qd => matches!(d.shape, Shape::Analytic { dot: true }) || tau_less_friction,
         _ => false,
     };
     let uses = |input: Input| input_names(input, n).iter().any(|l| used.contains(l));
@@ -468,5 +489,48 @@ fn assemble(shape: Shape, outputs: &[Code], n: usize) -> TokenStream {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use symdyn_model::symbolic::Algorithm;
+
+    /// Two equal forms, each cheaper in a different entry: the emitted body
+    /// takes each entry from its cheaper form, costs less than either form
+    /// whole, and its note names both derivations.
+    #[test]
+    fn each_entry_comes_from_its_cheaper_form() {
+        symdyn_expr::reset();
+        let (q1, q2) = (Expr::sym("q1"), Expr::sym("q2"));
+        let (a, b) = (q1 * q2 + q1, q2.cos() * q1);
+        // The same values written the long way, one per form.
+        let (cheap_a, cheap_b) = (a, b);
+        let dear_a = q1 * (q2 * 3.0 + 1.0) - q1 * q2 * 2.0;
+        let dear_b = (q1 + 1.0) * q2.cos() - q2.cos();
+        assert!(dear_a != cheap_a && dear_b != cheap_b);
+        let forms = vec![
+            (Some(Algorithm::RneColumns), vec![cheap_a, dear_b]),
+            (Some(Algorithm::Crba), vec![dear_a, cheap_b]),
+        ];
+        let gravity = FUNCTIONS.iter().find(|d| d.name == "gravity").unwrap();
+        let names = vec!["g1".to_owned(), "g2".to_owned()];
+        let (body, note, exprs) = cheapest(gravity, &forms, &names, 2).unwrap();
+        assert_eq!(exprs, vec![cheap_a, cheap_b]);
+        let whole = |k: usize| {
+            cost(
+                lower(&forms[k].1, &names, &mut fresh_names(gravity, 2))
+                    .unwrap()
+                    .op_count(),
+            )
+        };
+        assert!(cost(body.op_count()) <= whole(0).min(whole(1)));
+        let note = note.unwrap();
+        assert!(
+            note.contains(Algorithm::RneColumns.describe())
+                && note.contains(Algorithm::Crba.describe()),
+            "{note}"
+        );
     }
 }

@@ -19,7 +19,9 @@
 mod adaptive;
 mod interaction;
 mod joint;
+mod lqr;
 mod operational;
+mod text;
 
 use nalgebra::{DMatrix, DVector, SMatrix, SVector};
 use std::fmt;
@@ -29,7 +31,8 @@ use crate::log::Log;
 use crate::simulator::{RobotState, SimError, Simulator};
 
 pub use adaptive::ONE_LINK_PARAMETERS;
-pub use joint::inverse_dynamics_with_settling_time;
+pub use interaction::{ContactSetup, contact_setup};
+pub use joint::{exact_inverse_dynamics_error, inverse_dynamics_with_settling_time};
 
 /// How a measured number must relate to its prediction.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -202,12 +205,21 @@ impl Scenario {
     pub fn figure(&self) -> &'static str {
         self.figure
     }
-    /// The physical claim, in one sentence.
-    pub fn claim(&self) -> &'static str {
+    /// The physical claim, in one sentence, as plain Unicode text.
+    pub fn claim(&self) -> String {
+        text::plain(self.claim)
+    }
+    /// The parameters used (the report's where it gives them, ours
+    /// otherwise), as plain Unicode text.
+    pub fn parameters(&self) -> String {
+        text::plain(self.parameters)
+    }
+    /// The claim as text with LaTeX math between `$` (for the report).
+    pub fn claim_latex(&self) -> &'static str {
         self.claim
     }
-    /// The parameters used (the report's where it gives them, ours otherwise).
-    pub fn parameters(&self) -> &'static str {
+    /// The parameters as text with LaTeX math between `$` (for the report).
+    pub fn parameters_latex(&self) -> &'static str {
         self.parameters
     }
     /// Runs the simulation at the study's sampling (1 kHz).
@@ -237,16 +249,18 @@ pub fn find(name: &str) -> Option<&'static Scenario> {
     SCENARIOS.iter().find(|s| s.name == name)
 }
 
-static SCENARIOS: [Scenario; 20] = [
+static SCENARIOS: [Scenario; 23] = [
     joint::PD_GRAVITY,
     joint::PD_NO_GRAVITY,
     joint::PD_DESIRED_GRAVITY,
     joint::PD_SINUSOID,
     joint::ID_EXACT,
     joint::ID_PERTURBED,
+    joint::ID_WRONG_LINK,
     joint::ID_FAST,
     adaptive::SINUSOID,
     adaptive::SQUARE_WAVE,
+    adaptive::EXCITING,
     operational::PD_GRAVITY,
     operational::PD_NO_GRAVITY,
     operational::INVERSE_DYNAMICS,
@@ -258,6 +272,7 @@ static SCENARIOS: [Scenario; 20] = [
     interaction::FORCE_P,
     interaction::PARALLEL_PI,
     interaction::PARALLEL_P,
+    lqr::IMPULSE,
 ];
 
 // ---- shared set-up -------------------------------------------------------
