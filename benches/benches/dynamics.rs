@@ -98,9 +98,8 @@ fn robot<M, G, const N: usize, const P: usize>(
         .jacobian(&s.q));
     pair!(c, name, st, "jacobian_dot", generated, n, |m, s| m
         .jacobian_dot(&s.q, &s.qd));
-    // Trait methods on the generated robot; on the numeric model its own
-    // methods (ABA; M⁻¹ by CRBA and Cholesky; RNE on dual numbers), which
-    // method resolution prefers to the trait's defaults.
+    // Trait methods on the generated robot; on the numeric model its
+    // inherent methods (ABA; M⁻¹ by CRBA and Cholesky; RNE on dual numbers).
     pair!(c, name, st, "forward_dynamics", generated, n, |m, s| m
         .forward_dynamics(&s.q, &s.qd, &s.tau));
     pair!(c, name, st, "minverse", generated, n, |m, s| m

@@ -64,8 +64,8 @@ where
         count, 0,
         "{file}: the numeric model allocated {count} times"
     );
-    // The numeric model's own M⁻¹ and derivatives, which the benchmark
-    // times (the trait's defaults are covered above).
+    // The numeric model's inherent M⁻¹ and derivatives, called directly as
+    // the benchmark calls them.
     let count = allocations_of(|| {
         for s in &states[..8] {
             std::hint::black_box(model.mass_matrix_inverse(&s.q));
