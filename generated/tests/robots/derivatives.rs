@@ -7,7 +7,7 @@
 use crate::common::{States, assert_close, numeric, spec};
 use nalgebra::{SMatrix, SVector};
 use symdyn::model::{RobotModel, Spec};
-use symdyn_robots::{Panda, Pendulum, Puma560, Puma560Rigid, Rpr, Stanford};
+use symdyn_robots::{General6, General7, Panda, Pendulum, Puma560, Puma560Rigid, Rpr, Stanford};
 
 const STATES: usize = 8;
 /// Central differences with step `H` are accurate to about `H²`·(third derivative).
@@ -120,3 +120,5 @@ derivatives!(
 );
 derivatives!(stanford_derivatives, Stanford, 6, spec("stanford"));
 derivatives!(panda_derivatives, Panda, 7, spec("panda"));
+derivatives!(general6_derivatives, General6, 6, spec("general6"));
+derivatives!(general7_derivatives, General7, 7, spec("general7"));
