@@ -84,8 +84,11 @@ pub fn robot(type_name: &str, out: &Outputs) -> Result<(TokenStream, Vec<Functio
         Some(p) => quote! { ::symdyn::__impl_traits!(#ty, #nn, #p); },
         None => quote! { ::symdyn::__impl_traits!(#ty, #nn); },
     };
+    // A folded constant may equal a named one (cos π/4 from a URDF's rpy is
+    // `FRAC_1_SQRT_2`): the literal is the value the derivation computed.
     let tokens = quote! {
         #[automatically_derived]
+        #[allow(clippy::approx_constant)]
         impl #ty {
             #header
             #regressor_consts
@@ -252,7 +255,7 @@ fn cheapest(
         let alone = |e: Expr| {
             Schedule::new(&[e]).map_or(u32::MAX, |s| {
                 let o = s.op_count();
-                (o.mul + o.add + o.div) as usize
+                o.mul + o.add + o.div
             })
         };
         let pick: Vec<usize> = (0..entries)
