@@ -132,3 +132,30 @@ against_pinocchio!(
     "panda_hand_open"
 );
 against_pinocchio!(z1_matches_pinocchio, Z1, 6, "z1");
+
+/// The generated code says what reading the URDF locked and merged: both
+/// fingers (the mimic one at its master's value) and the links they carry.
+#[test]
+fn the_generated_code_lists_the_locked_joints_and_merged_links() {
+    let open = PandaHandOpen::REDUCTIONS;
+    for expected in [
+        "locked joint `panda_finger_joint1` at 0.04 (given)",
+        "locked joint `panda_finger_joint2` at 0.04 (mimic of its master)",
+    ] {
+        assert!(open.contains(&expected), "{expected} not in {open:?}");
+    }
+    for finger in ["panda_leftfinger", "panda_rightfinger"] {
+        assert!(
+            open.iter()
+                .any(|l| l.starts_with(&format!("merged link `{finger}`"))),
+            "{finger} not merged: {open:?}"
+        );
+    }
+    assert!(
+        PandaHand::REDUCTIONS
+            .iter()
+            .any(|l| l.starts_with("locked joint `panda_finger_joint1` at 0 ")),
+        "{:?}",
+        PandaHand::REDUCTIONS
+    );
+}

@@ -1,4 +1,5 @@
 #[automatically_derived]
+#[allow(clippy::approx_constant)]
 impl Rpr {
     /// Number of joints (degrees of freedom).
     pub const DOF: usize = 3;
@@ -230,8 +231,7 @@ impl Rpr {
         q: &::symdyn::nalgebra::SVector<f64, 3>,
     ) -> ::symdyn::nalgebra::Matrix4<f64> {
         let [q1, q2, q3] = q.data.0[0];
-        let (s1, c1) = ::symdyn::math::sin_cos(q1);
-        let (s3, c3) = ::symdyn::math::sin_cos(q3);
+        let ([s1, s3], [c1, c3]) = ::symdyn::math::sin_cos_array([q1, q3]);
         let t11 = -(c1 * s3);
         let t21 = -(s1 * s3);
         let t12 = -(c1 * c3);
@@ -255,8 +255,7 @@ impl Rpr {
         q: &::symdyn::nalgebra::SVector<f64, 3>,
     ) -> [::symdyn::nalgebra::Matrix4<f64>; 3] {
         let [q1, q2, q3] = q.data.0[0];
-        let (s1, c1) = ::symdyn::math::sin_cos(q1);
-        let (s3, c3) = ::symdyn::math::sin_cos(q3);
+        let ([s1, s3], [c1, c3]) = ::symdyn::math::sin_cos_array([q1, q3]);
         let f1_14 = 0.4 * c1;
         let f1_24 = 0.4 * s1;
         let f1_12 = -s1;
@@ -299,8 +298,7 @@ impl Rpr {
         q: &::symdyn::nalgebra::SVector<f64, 3>,
     ) -> ::symdyn::nalgebra::SMatrix<f64, 6, 3> {
         let [q1, _, q3] = q.data.0[0];
-        let (s1, c1) = ::symdyn::math::sin_cos(q1);
-        let (s3, c3) = ::symdyn::math::sin_cos(q3);
+        let ([s1, s3], [c1, c3]) = ::symdyn::math::sin_cos_array([q1, q3]);
         let j11 = 0.24 * s1 * s3 - 0.4 * s1;
         let j21 = 0.4 * c1 - 0.24 * c1 * s3;
         let j13 = -(0.24 * c1 * c3);
@@ -322,8 +320,7 @@ impl Rpr {
     ) -> ::symdyn::nalgebra::SMatrix<f64, 6, 3> {
         let [q1, _, q3] = q.data.0[0];
         let [qd1, _, qd3] = qd.data.0[0];
-        let (s1, c1) = ::symdyn::math::sin_cos(q1);
-        let (s3, c3) = ::symdyn::math::sin_cos(q3);
+        let ([s1, s3], [c1, c3]) = ::symdyn::math::sin_cos_array([q1, q3]);
         let t1 = qd3 * s1;
         let jd43 = qd1 * c1;
         let t2 = qd3 * c1;
@@ -350,8 +347,7 @@ impl Rpr {
         ::symdyn::Singularity,
     > {
         let [q1, _, q3] = q.data.0[0];
-        let (s1, c1) = ::symdyn::math::sin_cos(q1);
-        let (s3, c3) = ::symdyn::math::sin_cos(q3);
+        let ([s1, s3], [c1, c3]) = ::symdyn::math::sin_cos_array([q1, q3]);
         let r11 = -(c1 * s3);
         let r21 = -(s1 * s3);
         let r12 = -(c1 * c3);
@@ -392,8 +388,7 @@ impl Rpr {
     > {
         let [q1, _, q3] = q.data.0[0];
         let [qd1, _, qd3] = qd.data.0[0];
-        let (s1, c1) = ::symdyn::math::sin_cos(q1);
-        let (s3, c3) = ::symdyn::math::sin_cos(q3);
+        let ([s1, s3], [c1, c3]) = ::symdyn::math::sin_cos_array([q1, q3]);
         let t1 = c1 * s3;
         let t2 = s1 * s3;
         let t3 = c1 * c3;
