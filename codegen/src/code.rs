@@ -66,54 +66,24 @@ pub struct Body {
     pub outputs: Vec<Code>,
 }
 
-/// Arithmetic operations of emitted code, the figure symbolic-robotics
-/// papers report (a `sin_cos` pair counts once).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct Ops {
-    /// Additions and subtractions.
-    pub add: u32,
-    /// Multiplications.
-    pub mul: u32,
-    /// Divisions.
-    pub div: u32,
-    /// `sin`, `cos` or paired `sin_cos` calls.
-    pub trig: u32,
-    /// Square roots.
-    pub sqrt: u32,
-    /// `atan2` calls.
-    pub atan2: u32,
-}
+/// Arithmetic operations of emitted code: the one operation count of the
+/// project (a `sin_cos` pair counts once).
+pub type Ops = symdyn_expr::OpCount;
 
-impl std::ops::Add for Ops {
-    type Output = Ops;
-    fn add(self, o: Ops) -> Ops {
-        Ops {
-            add: self.add + o.add,
-            mul: self.mul + o.mul,
-            div: self.div + o.div,
-            trig: self.trig + o.trig,
-            sqrt: self.sqrt + o.sqrt,
-            atan2: self.atan2 + o.atan2,
-        }
-    }
-}
-
-impl Ops {
-    /// The `::symdyn::OpCount { … }` literal.
-    pub fn tokens(&self) -> TokenStream {
-        let Ops {
-            add,
-            mul,
-            div,
-            trig,
-            sqrt,
-            atan2,
-        } = *self;
-        let [add, mul, div, trig, sqrt, atan2] =
-            [add, mul, div, trig, sqrt, atan2].map(Literal::u32_unsuffixed);
-        quote! {
-            ::symdyn::OpCount { add: #add, mul: #mul, div: #div, trig: #trig, sqrt: #sqrt, atan2: #atan2 }
-        }
+/// The `::symdyn::OpCount { … }` literal of `ops`.
+pub fn op_count_tokens(ops: &Ops) -> TokenStream {
+    let Ops {
+        add,
+        mul,
+        div,
+        trig,
+        sqrt,
+        atan2,
+    } = *ops;
+    let [add, mul, div, trig, sqrt, atan2] =
+        [add, mul, div, trig, sqrt, atan2].map(Literal::u32_unsuffixed);
+    quote! {
+        ::symdyn::OpCount { add: #add, mul: #mul, div: #div, trig: #trig, sqrt: #sqrt, atan2: #atan2 }
     }
 }
 
@@ -122,28 +92,27 @@ impl Body {
     pub fn op_count(&self) -> Ops {
         let mut ops = Ops::default();
         for l in &self.lets {
-            ops = ops
-                + match l {
-                    Let::Value(_, c) => c.op_count(),
-                    Let::SinCos(_, _, arg) => {
-                        arg.op_count()
-                            + Ops {
-                                trig: 1,
-                                ..Ops::default()
-                            }
-                    }
-                    // One lane per angle: counted as that many `sin_cos`.
-                    Let::SinCosArray(lanes) => lanes.iter().fold(Ops::default(), |acc, l| {
-                        acc + l.2.op_count()
-                            + Ops {
-                                trig: 1,
-                                ..Ops::default()
-                            }
-                    }),
-                };
+            ops += match l {
+                Let::Value(_, c) => c.op_count(),
+                Let::SinCos(_, _, arg) => {
+                    arg.op_count()
+                        + Ops {
+                            trig: 1,
+                            ..Ops::default()
+                        }
+                }
+                // One lane per angle: counted as that many `sin_cos`.
+                Let::SinCosArray(lanes) => lanes.iter().fold(Ops::default(), |acc, l| {
+                    acc + l.2.op_count()
+                        + Ops {
+                            trig: 1,
+                            ..Ops::default()
+                        }
+                }),
+            };
         }
         for o in &self.outputs {
-            ops = ops + o.op_count();
+            ops += o.op_count();
         }
         ops
     }

@@ -9,7 +9,7 @@ use quote::{format_ident, quote};
 use symdyn_expr::{Expr, Schedule};
 
 use crate::Error;
-use crate::code::{Body, Code, Let, Ops, float, ident};
+use crate::code::{Body, Code, Let, Ops, float, ident, op_count_tokens};
 use crate::lower::lower;
 use crate::names::Names;
 use crate::outputs::{Friction, Outputs};
@@ -35,7 +35,7 @@ pub fn robot(type_name: &str, out: &Outputs) -> Result<(TokenStream, Vec<Functio
             d.name,
             display(ops)
         );
-        let value = ops.tokens();
+        let value = op_count_tokens(&ops);
         op_consts.push(quote! {
             #[doc = #doc]
             pub const #name: ::symdyn::OpCount = #value;
