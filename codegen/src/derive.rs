@@ -32,6 +32,12 @@ fn forms(f: &[(Algorithm, DMatrix<Expr>)]) -> Vec<(Algorithm, Mat)> {
     f.iter().map(|(a, m)| (*a, mat(m))).collect()
 }
 
+fn pair_forms(f: &symdyn_model::symbolic::PairForms) -> Vec<(Algorithm, [Mat; 2])> {
+    f.iter()
+        .map(|(a, [dq, dqd])| (*a, [mat(dq), mat(dqd)]))
+        .collect()
+}
+
 fn from_derivation(spec: &Spec, d: &Derivation, regressor: bool, derivatives: bool) -> Outputs {
     let n = d.dof;
     Outputs {
@@ -63,10 +69,8 @@ fn from_derivation(spec: &Spec, d: &Derivation, regressor: bool, derivatives: bo
         forward_dynamics: d.forward_dynamics.iter().copied().collect(),
         mass_matrix_inverse: mat(&d.mass_matrix_inverse),
         derivatives: derivatives.then(|| Derivatives {
-            tau_dq: mat(&d.tau_derivatives.0),
-            tau_dqd: mat(&d.tau_derivatives.1),
-            qdd_dq: mat(&d.forward_dynamics_derivatives.0),
-            qdd_dqd: mat(&d.forward_dynamics_derivatives.1),
+            tau: pair_forms(&d.tau_derivatives),
+            qdd: pair_forms(&d.forward_dynamics_derivatives),
         }),
         kinetic_energy: d.kinetic_energy.clone(),
         potential_energy: d.potential_energy,

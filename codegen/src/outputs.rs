@@ -48,14 +48,12 @@ pub struct Friction {
 /// The analytical derivatives of the dynamics.
 #[derive(Clone, Debug)]
 pub struct Derivatives {
-    /// `∂τ/∂q` (friction-free: friction does not depend on `q`), N×N.
-    pub tau_dq: Mat,
-    /// `∂τ/∂q̇`, viscous friction on the diagonal, N×N.
-    pub tau_dqd: Mat,
-    /// `∂q̈/∂q` at `q̈ = FD(q, q̇, τ)`, in the symbols `tau1..tauN` = `τ − τ_f`.
-    pub qdd_dq: Mat,
-    /// `∂q̈/∂q̇` at `q̈ = FD(q, q̇, τ)`, same symbols.
-    pub qdd_dqd: Mat,
+    /// `[∂τ/∂q, ∂τ/∂q̇]` (friction-free in `q`; viscous friction on the
+    /// diagonal of `∂τ/∂q̇`), N×N each, in every derivation.
+    pub tau: Vec<(Algorithm, [Mat; 2])>,
+    /// `[∂q̈/∂q, ∂q̈/∂q̇]` at `q̈ = FD(q, q̇, τ)`, in the symbols
+    /// `tau1..tauN` = `τ − τ_f`, in every derivation.
+    pub qdd: Vec<(Algorithm, [Mat; 2])>,
 }
 
 /// Everything one robot's code is made of.

@@ -321,42 +321,48 @@ pub const FUNCTIONS: &[Descriptor] = &[
     },
     Descriptor {
         name: "inverse_dynamics_derivatives",
-        doc: "Partial derivatives `(∂τ/∂q, ∂τ/∂q̇)` of [`Self::inverse_dynamics`] (`∂τ/∂q̈ = B`): the Newton–Euler graph differentiated, scheduled together so shared terms are computed once; viscous friction on the diagonal of `∂τ/∂q̇` (Coulomb friction is constant in `q̇` away from rest).",
+        doc: "Partial derivatives `(∂τ/∂q, ∂τ/∂q̇)` of [`Self::inverse_dynamics`] (`∂τ/∂q̈ = B`), both scheduled together so shared terms are computed once; viscous friction on the diagonal of `∂τ/∂q̇` (Coulomb friction is constant in `q̇` away from rest).",
         inputs: &[Q, Qd, Qdd],
         shape: Shape::Squares(2),
         group: Group::Derivatives,
         content: Content::Exprs(|o| {
             let d = derivatives(o);
-            single(
-                [&d.tau_dq, &d.tau_dqd]
+            let [dq, dqd] = &d.tau[0].1;
+            Source {
+                forms: d
+                    .tau
                     .iter()
-                    .flat_map(|m| m.data.iter().copied())
+                    .map(|(a, pair)| (Some(*a), concat(&pair.iter().collect::<Vec<_>>())))
                     .collect(),
-                [mat_names("dq", &d.tau_dq), mat_names("dqd", &d.tau_dqd)].concat(),
-            )
+                names: [mat_names("dq", dq), mat_names("dqd", dqd)].concat(),
+                add_friction: false,
+            }
         }),
     },
     Descriptor {
         name: "forward_dynamics_derivatives",
-        doc: "Partial derivatives `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = B⁻¹)` of [`Self::forward_dynamics`]: `∂q̈/∂x = −B⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)` (differentiating `B q̈ + C q̇ + g + τ_f = τ`), the forward dynamics, `B⁻¹` and the differentiated Newton–Euler graph in one schedule.",
+        doc: "Partial derivatives `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = B⁻¹)` of [`Self::forward_dynamics`]: `∂q̈/∂x = −B⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)` (differentiating `B q̈ + C q̇ + g + τ_f = τ`), the forward dynamics, `B⁻¹` and `∂τ` in one schedule.",
         inputs: &[Q, Qd, Tau],
         shape: Shape::Squares(3),
         group: Group::Derivatives,
         content: Content::Exprs(|o| {
             let d = derivatives(o);
             let inverse = &o.mass_matrix_inverse;
-            single(
-                [&d.qdd_dq, &d.qdd_dqd, inverse]
+            let [dq, dqd] = &d.qdd[0].1;
+            Source {
+                forms: d
+                    .qdd
                     .iter()
-                    .flat_map(|m| m.data.iter().copied())
+                    .map(|(a, [dq, dqd])| (Some(*a), concat(&[dq, dqd, inverse])))
                     .collect(),
-                [
-                    mat_names("dq", &d.qdd_dq),
-                    mat_names("dqd", &d.qdd_dqd),
+                names: [
+                    mat_names("dq", dq),
+                    mat_names("dqd", dqd),
                     mat_names("bi", inverse),
                 ]
                 .concat(),
-            )
+                add_friction: false,
+            }
         }),
     },
     Descriptor {
@@ -399,6 +405,14 @@ fn forms(
         names,
         add_friction: false,
     }
+}
+
+/// The entries of several matrices, each column-major, one after another.
+fn concat(matrices: &[&Mat]) -> Vec<Expr> {
+    matrices
+        .iter()
+        .flat_map(|m| m.data.iter().copied())
+        .collect()
 }
 
 fn mat_names(prefix: &str, m: &Mat) -> Vec<String> {

@@ -7,9 +7,9 @@
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 use crate::chain::Chain;
-use crate::crba::shifted_inertia;
 use crate::kinematics::forward_kinematics;
 use crate::scalar::Scalar;
+use symdyn_core::spatial::parallel_axis_shift as shifted_inertia;
 
 /// A spatial motion `(ω, v)`, `v` the velocity of the point at the world origin.
 type Motion<S> = (Vector3<S>, Vector3<S>);

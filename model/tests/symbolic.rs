@@ -151,28 +151,30 @@ where
             inverse.as_slice(),
             &env,
         );
-        let (dq, dqd) = &d.tau_derivatives;
-        let (dq, dqd) = (
-            eval_many(&flat(dq), &env).unwrap(),
-            eval_many(&flat(dqd), &env).unwrap(),
-        );
-        for k in 0..N {
-            let step = SVector::<f64, N>::from_fn(|i, _| if i == k { h } else { 0.0 });
-            let by_q = (model.inverse_dynamics(&(q + step), &qd, &qdd)
-                - model.inverse_dynamics(&(q - step), &qd, &qdd))
-                / (2.0 * h);
-            let by_qd = (model.inverse_dynamics(&q, &(qd + step), &qdd)
-                - model.inverse_dynamics(&q, &(qd - step), &qdd))
-                / (2.0 * h);
-            for i in 0..N {
-                for (what, a, e) in [
-                    ("∂τ/∂q", dq[k * N + i], by_q[i]),
-                    ("∂τ/∂q̇", dqd[k * N + i], by_qd[i]),
-                ] {
-                    assert!(
-                        (a - e).abs() < 1e-6 * (1.0 + e.abs()),
-                        "{what}[{i},{k}]: {a} vs {e}"
-                    );
+        // Every derivation of ∂τ against central differences.
+        for (algorithm, [dq, dqd]) in &d.tau_derivatives {
+            let (dq, dqd) = (
+                eval_many(&flat(dq), &env).unwrap(),
+                eval_many(&flat(dqd), &env).unwrap(),
+            );
+            for k in 0..N {
+                let step = SVector::<f64, N>::from_fn(|i, _| if i == k { h } else { 0.0 });
+                let by_q = (model.inverse_dynamics(&(q + step), &qd, &qdd)
+                    - model.inverse_dynamics(&(q - step), &qd, &qdd))
+                    / (2.0 * h);
+                let by_qd = (model.inverse_dynamics(&q, &(qd + step), &qdd)
+                    - model.inverse_dynamics(&q, &(qd - step), &qdd))
+                    / (2.0 * h);
+                for i in 0..N {
+                    for (what, a, e) in [
+                        ("∂τ/∂q", dq[k * N + i], by_q[i]),
+                        ("∂τ/∂q̇", dqd[k * N + i], by_qd[i]),
+                    ] {
+                        assert!(
+                            (a - e).abs() < 1e-6 * (1.0 + e.abs()),
+                            "{what}[{i},{k}] ({algorithm:?}): {a} vs {e}"
+                        );
+                    }
                 }
             }
         }

@@ -116,10 +116,10 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::coriolis`], counted on the emitted code: 10 mul, 2 add, 1 sin/cos.
+    /// Operations of [`Self::coriolis`], counted on the emitted code: 11 mul, 1 add, 1 sin/cos.
     pub const CORIOLIS_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 2,
-        mul: 10,
+        add: 1,
+        mul: 11,
         div: 0,
         trig: 1,
         sqrt: 0,
@@ -179,20 +179,20 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::forward_dynamics`], counted on the emitted code: 35 mul, 16 add, 10 div, 1 sin/cos.
+    /// Operations of [`Self::forward_dynamics`], counted on the emitted code: 45 mul, 16 add, 2 div, 1 sin/cos.
     pub const FORWARD_DYNAMICS_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
         add: 16,
-        mul: 35,
-        div: 10,
+        mul: 45,
+        div: 2,
         trig: 1,
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::mass_matrix_inverse`], counted on the emitted code: 6 mul, 4 add, 4 div, 1 sin/cos.
+    /// Operations of [`Self::mass_matrix_inverse`], counted on the emitted code: 8 mul, 4 add, 2 div, 1 sin/cos.
     pub const MASS_MATRIX_INVERSE_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
         add: 4,
-        mul: 6,
-        div: 4,
+        mul: 8,
+        div: 2,
         trig: 1,
         sqrt: 0,
         atan2: 0,
@@ -206,11 +206,11 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::forward_dynamics_derivatives`], counted on the emitted code: 114 mul, 38 add, 23 div, 1 sin/cos.
+    /// Operations of [`Self::forward_dynamics_derivatives`], counted on the emitted code: 131 mul, 37 add, 2 div, 1 sin/cos.
     pub const FORWARD_DYNAMICS_DERIVATIVES_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 38,
-        mul: 114,
-        div: 23,
+        add: 37,
+        mul: 131,
+        div: 2,
         trig: 1,
         sqrt: 0,
         atan2: 0,
@@ -434,7 +434,7 @@ impl Rpr {
             euler,
         )
     }
-    /// Joint-space inertia matrix `B(q)` (symmetric positive definite; drive armature on the diagonal): `T = ½ q̇ᵀ B q̇`. Each symmetric pair is computed once. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of the Newton–Euler recursion, column j = RNE(q, 0, e_j) without gravity.
+    /// Joint-space inertia matrix `B(q)` (symmetric positive definite; drive armature on the diagonal): `T = ½ q̇ᵀ B q̇`. Each symmetric pair is computed once. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of the composite-rigid-body algorithm.
     #[inline]
     #[must_use]
     pub fn mass_matrix(
@@ -442,7 +442,7 @@ impl Rpr {
     ) -> ::symdyn::nalgebra::SMatrix<f64, 3, 3> {
         let [_, _, q3] = q.data.0[0];
         let s3 = ::symdyn::math::sin(q3);
-        let b11 = 0.04576991666666667 * s3 * s3 - 0.23136 * s3 + 0.9214958750000003;
+        let b11 = 0.04576991666666667 * s3 * s3 - 0.23136 * s3 + 0.9214958750000002;
         let b23 = -(0.2892 * s3);
         ::symdyn::from_columns([
             [b11, 0.0, 0.0],
@@ -450,7 +450,7 @@ impl Rpr {
             [0.0, b23, 0.046774083333333334],
         ])
     }
-    /// Time derivative `Ḃ(q, q̇)` of the inertia matrix (symmetric; `Ḃ − 2C` is skew-symmetric). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of C + Cᵀ.
+    /// Time derivative `Ḃ(q, q̇)` of the inertia matrix (symmetric; `Ḃ − 2C` is skew-symmetric). Emitted form: the time derivative Σ_k ∂/∂q_k · q̇_k.
     #[inline]
     #[must_use]
     pub fn mass_matrix_dot(
@@ -460,12 +460,11 @@ impl Rpr {
         let [_, _, q3] = q.data.0[0];
         let [_, _, qd3] = qd.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let t1 = qd3 * c3;
-        let bd11 = 0.09153983333333333 * t1 * s3 - 0.23136 * t1;
+        let bd11 = -(qd3 * (0.23136 * c3 - 0.09153983333333333 * c3 * s3));
         let bd23 = -(0.2892 * qd3 * c3);
         ::symdyn::from_columns([[bd11, 0.0, 0.0], [0.0, 0.0, bd23], [0.0, bd23, 0.0]])
     }
-    /// Coriolis and centrifugal matrix `C(q, q̇)` of the Christoffel symbols `c_ijk = ½(∂b_ij/∂q_k + ∂b_ik/∂q_j − ∂b_jk/∂q_i)`, `C_ij = Σ_k c_ijk q̇_k`, so `Ḃ − 2C` is skew-symmetric. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of ½ ∂/∂q̇ of the Newton–Euler velocity torque RNE(q, q̇, 0).
+    /// Coriolis and centrifugal matrix `C(q, q̇)` of the Christoffel symbols `c_ijk = ½(∂b_ij/∂q_k + ∂b_ik/∂q_j − ∂b_jk/∂q_i)`, `C_ij = Σ_k c_ijk q̇_k`, so `Ḃ − 2C` is skew-symmetric. Emitted form: the Christoffel symbols of ∂B/∂q.
     #[inline]
     #[must_use]
     pub fn coriolis(
@@ -475,11 +474,10 @@ impl Rpr {
         let [_, _, q3] = q.data.0[0];
         let [qd1, _, qd3] = qd.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let t1 = qd3 * c3;
-        let t2 = qd1 * c3;
-        let c31 = 0.11568 * t2 - 0.04576991666666667 * t2 * s3;
-        let c11 = 0.04576991666666667 * t1 * s3 - 0.11568 * t1;
-        let c13 = -c31;
+        let t1 = 0.23136 * c3 - 0.09153983333333333 * c3 * s3;
+        let c11 = -(0.5 * qd3 * t1);
+        let c31 = 0.5 * qd1 * t1;
+        let c13 = -(0.5 * qd1 * t1);
         let c23 = -(0.2892 * qd3 * c3);
         ::symdyn::from_columns([[c11, 0.0, c31], [0.0, 0.0, 0.0], [c13, c23, 0.0]])
     }
@@ -579,22 +577,23 @@ impl Rpr {
         let [tau1, tau2, tau3] = tau.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
         let t1 = s3 * s3;
-        let t2 = 0.23136 * s3 - 0.04576991666666667 * t1 - 0.9214958750000003;
+        let t2 = 0.23136 * s3 - 0.04576991666666667 * t1 - 0.9214958750000002;
         let t3 = c3 * s3;
         let t4 = 0.018301234135667397 * t1 - 0.046774083333333334;
-        let t5 = tau2 / t4;
-        let t6 = qd1 * qd1 / t4;
-        let t7 = qd3 * qd3 / t4;
-        let qdd1 = 0.09153983333333333 * (qd1 * qd3 * t3 / t2) - tau1 / t2
-            - 0.23136 * (qd1 * qd3 * c3 / t2);
+        let t5 = 1.0 / t4;
+        let t6 = tau2 * t5;
+        let t7 = qd1 * qd1 * t5;
+        let t8 = qd3 * qd3 * t5;
+        let t9 = 1.0 / t2;
+        let qdd1 = 0.09153983333333333 * qd1 * qd3 * t3 * t9 - tau1 * t9
+            - 0.23136 * qd1 * qd3 * c3 * t9;
         let qdd2 = 0.2188183807439825 * tau2
-            + 0.06328227571115974 * (qd3 * qd3 * c3 - tau3 * (s3 / t4))
-            + 0.007320493654266958 * (qd1 * qd1 * t3 / t4)
-            - 0.004004646419183238 * t5 * t1
-            - t3 * s3 * (0.0028964244857768054 * t6 + 0.0011581437444277926 * t7) - 9.81;
-        let qdd3 = 0.11568 * (qd1 * qd1 * c3 / t4) - tau3 / t4
-            - 0.06328227571115974 * t5 * s3
-            - t3 * (0.04576991666666667 * t6 + 0.018301234135667397 * t7);
+            + 0.06328227571115974 * (qd3 * qd3 * c3 - tau3 * s3 * t5)
+            + 0.007320493654266959 * qd1 * qd1 * t3 * t5 - 0.004004646419183238 * t6 * t1
+            - t3 * s3 * (0.0028964244857768054 * t7 + 0.0011581437444277926 * t8) - 9.81;
+        let qdd3 = 0.11568 * qd1 * qd1 * c3 * t5 - tau3 * t5
+            - 0.06328227571115974 * t6 * s3
+            - t3 * (0.04576991666666667 * t7 + 0.018301234135667397 * t8);
         ::symdyn::vector([qdd1, qdd2, qdd3])
     }
     /// Inverse inertia matrix `B⁻¹(q) = L⁻ᵀ D⁻¹ L⁻¹` from the unrolled LDLᵀ factorisation of `B` (symmetric; each pair computed once). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
@@ -607,11 +606,12 @@ impl Rpr {
         let s3 = ::symdyn::math::sin(q3);
         let t1 = s3 * s3;
         let t2 = 0.018301234135667397 * t1 - 0.046774083333333334;
+        let t3 = 1.0 / t2;
         let bi11 = -(1.0
-            / (0.23136 * s3 - 0.04576991666666667 * t1 - 0.9214958750000003));
-        let bi22 = 0.2188183807439825 - 0.004004646419183238 * (t1 / t2);
-        let bi23 = -(0.06328227571115974 * s3 / t2);
-        let bi33 = -(1.0 / t2);
+            / (0.23136 * s3 - 0.04576991666666667 * t1 - 0.9214958750000002));
+        let bi22 = 0.2188183807439825 - 0.004004646419183238 * t1 * t3;
+        let bi23 = -(0.06328227571115974 * s3 * t3);
+        let bi33 = -t3;
         ::symdyn::from_columns([[bi11, 0.0, 0.0], [0.0, bi22, bi23], [0.0, bi23, bi33]])
     }
     /// Partial derivatives `(∂τ/∂q, ∂τ/∂q̇)` of [`Self::inverse_dynamics`] (`∂τ/∂q̈ = B`): the Newton–Euler graph differentiated, scheduled together so shared terms are computed once; viscous friction on the diagonal of `∂τ/∂q̇` (Coulomb friction is constant in `q̇` away from rest). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
@@ -657,7 +657,7 @@ impl Rpr {
             ]),
         )
     }
-    /// Partial derivatives `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = B⁻¹)` of [`Self::forward_dynamics`]: `∂q̈/∂x = −B⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)` (differentiating `B q̈ + C q̇ + g + τ_f = τ`), the forward dynamics, `B⁻¹` and the differentiated Newton–Euler graph in one schedule. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
+    /// Partial derivatives `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = B⁻¹)` of [`Self::forward_dynamics`]: `∂q̈/∂x = −B⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)` (differentiating `B q̈ + C q̇ + g + τ_f = τ`), the forward dynamics, `B⁻¹` and the differentiated Newton–Euler graph in one schedule. Emitted entry by entry, each from its cheaper derivation: 19 from the derivation, 8 from the expanded, trigonometry-collected (s² + c² = 1) derivation (of 27).
     #[inline]
     #[must_use]
     pub fn forward_dynamics_derivatives(
@@ -674,58 +674,61 @@ impl Rpr {
         let [tau1, tau2, tau3] = tau.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
         let t1 = s3 * s3;
-        let t2 = 0.23136 * s3 - 0.04576991666666667 * t1 - 0.9214958750000003;
-        let t3 = qd1 / t2;
-        let t4 = t3 * s3;
-        let t5 = qd1 * qd3;
-        let t6 = t5 * c3 * c3 / (t2 * t2);
-        let t7 = 0.018301234135667397 * t1 - 0.046774083333333334;
-        let t8 = c3 / t7;
-        let t9 = qd1 * t8;
-        let t10 = t9 * t9;
-        let t11 = tau3 * t8 / t7;
-        let t12 = tau2 * t8 / t7;
-        let t13 = qd1 * qd1 / t7;
-        let t14 = qd3 * qd3 / t7;
-        let t15 = c3 * c3 * s3;
-        let t16 = t15 * s3;
-        let t17 = qd1 * qd1 / (t7 * t7);
-        let t18 = qd3 * qd3 / (t7 * t7);
-        let t19 = 0.04576991666666667 * t13 + 0.018301234135667397 * t14;
-        let t20 = qd3 * c3;
-        let t21 = t9 * s3;
-        let t22 = 0.06328227571115974 * s3 / t7;
-        let dq13 = 0.23136 * (t4 * qd3 + tau1 * c3 / (t2 * t2))
-            - 0.09153983333333332 * t4 * qd3 * s3 - 0.04235731168000001 * t6 * s3
-            - 0.09153983333333333 * (tau1 * c3 * s3 / (t2 * t2))
-            + 0.008379541086694444 * t6 * t1
+        let t2 = 0.23136 * s3 - 0.04576991666666667 * t1 - 0.9214958750000002;
+        let t3 = 1.0 / t2;
+        let t4 = qd1 * t3;
+        let t5 = t4 * s3;
+        let t6 = qd1 * qd3;
+        let t7 = t6 * c3 * c3 * t3 * t3;
+        let t8 = 0.018301234135667397 * t1 - 0.046774083333333334;
+        let t9 = 1.0 / t8;
+        let t10 = c3 * t9;
+        let t11 = qd1 * t10;
+        let t12 = t11 * t11;
+        let t13 = tau3 * t10 * t9;
+        let t14 = tau2 * t10 * t9;
+        let t15 = qd1 * qd1 * t9;
+        let t16 = qd3 * qd3 * t9;
+        let t17 = c3 * c3 * s3;
+        let t18 = t17 * s3;
+        let t19 = qd1 * qd1 * t9 * t9;
+        let t20 = qd3 * qd3 * t9 * t9;
+        let t21 = 0.04576991666666667 * t15 + 0.018301234135667397 * t16;
+        let t22 = qd3 * c3;
+        let t23 = t22 * s3;
+        let t24 = t11 * s3;
+        let t25 = 0.004004646419183238 * t1 * t9 - 0.2188183807439825;
+        let t26 = 0.06328227571115974 * s3 * t9;
+        let dq13 = 0.23136 * (t5 * qd3 + tau1 * c3 * t3 * t3)
+            - 0.09153983333333332 * t5 * qd3 * s3 - 0.04235731168000001 * t7 * s3
+            - 0.09153983333333333 * tau1 * c3 * s3 * t3 * t3
+            + 0.008379541086694444 * t7 * t1
             + c3 * c3
-                * (0.09153983333333332 * (t5 / t2)
-                    + 0.05352744960000001 * (t5 / (t2 * t2)));
-        let dq23 = 0.00732049365426696 * t9 * qd1 * c3
-            - 0.06328227571115974 * (qd3 * qd3 * s3 + tau3 * t8)
-            - 0.007320493654266958 * (qd1 * qd1 * t1 / t7)
-            - 0.008009292838366476 * tau2 * t8 * s3 - 0.00026794813671081406 * t10 * t1
-            + 0.002316287488855585 * t11 * t1 + 0.00014657994349606896 * t12 * t1 * s3
-            + t1 * s3 * (0.0028964244857768054 * t13 + 0.0011581437444277926 * t14)
-            + t16 * s3 * (0.00010601628534096273 * t17 + 0.00004239091965906314 * t18)
-            - t15 * (0.00579284897155361 * t13 + 0.0023162874888555847 * t14);
-        let dq33 = 0.036602468271334794 * t11 * s3 - 0.11568 * (qd1 * qd1 * s3 / t7)
-            - 0.06328227571115974 * tau2 * t8 - 0.004234173529628009 * t10 * s3
-            + 0.002316287488855585 * t12 * t1 + t1 * t19
-            + t16 * (0.0016752919225733042 * t17 + 0.0006698703417770352 * t18)
-            - c3 * c3 * t19;
-        let dqd11 = 0.09153983333333332 * (qd3 * s3 / t2) * c3 - 0.23136 * (t20 / t2);
-        let dqd21 = 0.014640987308533917 * t21 - 0.005792848971553611 * t9 * t1;
-        let dqd31 = 0.23136 * t9 - 0.09153983333333333 * t21;
-        let dqd13 = 0.09153983333333332 * t4 * c3 - 0.23136 * t3 * c3;
-        let dqd23 = 0.12656455142231948 * t20 - 0.002316287488855585 * (t20 * t1 / t7);
-        let dqd33 = -(0.036602468271334794 * t20 * s3 / t7);
-        let bi11 = -(1.0 / t2);
-        let bi22 = 0.2188183807439825 - 0.004004646419183238 * (t1 / t7);
-        let bi32 = -t22;
-        let bi23 = -t22;
-        let bi33 = -(1.0 / t7);
+                * (0.09153983333333332 * t6 * t3 + 0.05352744960000001 * t6 * t3 * t3);
+        let dq23 = 0.00732049365426696 * t11 * qd1 * c3
+            - 0.06328227571115974 * (qd3 * qd3 * s3 + tau3 * t10)
+            - 0.007320493654266959 * qd1 * qd1 * t1 * t9
+            - 0.008009292838366476 * tau2 * t10 * s3 - 0.0002679481367108141 * t12 * t1
+            + 0.002316287488855585 * t13 * t1 + 0.00014657994349606899 * t14 * t1 * s3
+            + t1 * s3 * (0.0028964244857768054 * t15 + 0.0011581437444277926 * t16)
+            + t18 * s3 * (0.00010601628534096273 * t19 + 0.00004239091965906315 * t20)
+            - t17 * (0.00579284897155361 * t15 + 0.0023162874888555847 * t16);
+        let dq33 = 0.036602468271334794 * t13 * s3 - 0.11568 * qd1 * qd1 * s3 * t9
+            - 0.06328227571115974 * tau2 * t10 - 0.00423417352962801 * t12 * s3
+            + 0.002316287488855585 * t14 * t1 + t1 * t21
+            + t18 * (0.0016752919225733044 * t19 + 0.0006698703417770352 * t20)
+            - c3 * c3 * t21;
+        let dqd11 = 0.09153983333333332 * t23 * t3 - 0.23136 * t22 * t3;
+        let dqd21 = 0.014640987308533918 * t24 - 0.005792848971553611 * t11 * t1;
+        let dqd31 = 0.23136 * t11 - 0.09153983333333333 * t24;
+        let dqd13 = 0.09153983333333332 * t5 * c3 - 0.23136 * t4 * c3;
+        let dqd23 = -(0.5784 * t22 * t25);
+        let dqd33 = -(0.036602468271334794 * t23 * t9);
+        let bi11 = -t3;
+        let bi22 = -t25;
+        let bi32 = -t26;
+        let bi23 = -t26;
+        let bi33 = -t9;
         (
             ::symdyn::from_columns([
                 [0.0, 0.0, 0.0],

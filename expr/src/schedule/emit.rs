@@ -32,9 +32,27 @@ pub(super) fn emit(
         Form::Call(Node::Sin(a) | Node::Cos(a)) => matches!(trig.get(a), Some((Some(_), Some(_)))),
         _ => false,
     };
+    // A denominator shared by several products is divided once: `r = 1 / d`,
+    // then multiplied (a division costs several multiplications).
+    let mut divided_by: FxHashMap<Id, usize> = FxHashMap::default();
+    for &id in order {
+        if let Form::Product(_, fs) = &l.forms[&id] {
+            for &(f, exponent) in fs {
+                if exponent < 0 {
+                    *divided_by.entry(f).or_default() += 1;
+                }
+            }
+        }
+    }
     let mut e = Emitter {
         temp_of: FxHashMap::default(),
         alias_of: FxHashMap::default(),
+        reciprocal_of: FxHashMap::default(),
+        shared_denominators: divided_by
+            .into_iter()
+            .filter(|&(_, n)| n > 1)
+            .map(|(f, _)| f)
+            .collect(),
         steps: Vec::new(),
         temps: 0,
     };
@@ -100,6 +118,9 @@ struct Emitter {
     temp_of: FxHashMap<Id, (usize, bool)>,
     /// Ids that lower to a bare operand (and its sign), read in place.
     alias_of: FxHashMap<Id, (Operand, bool)>,
+    /// The temporary holding `1 / |d|` of a shared denominator `d`.
+    reciprocal_of: FxHashMap<Id, Operand>,
+    shared_denominators: FxHashSet<Id>,
     steps: Vec<Step>,
     temps: usize,
 }
@@ -133,6 +154,22 @@ impl Emitter {
             l.forms[&id]
         );
         self.build(l, is_temp, id)
+    }
+
+    /// The temporary `1 / v` of the shared denominator `d` (magnitude `v`),
+    /// defined the first time a product needs it.
+    fn reciprocal(&mut self, d: Id, v: Operand) -> Operand {
+        if let Some(r) = self.reciprocal_of.get(&d) {
+            return r.clone();
+        }
+        let temp = self.temps;
+        self.temps += 1;
+        self.steps.push(Step::Let {
+            temp,
+            op: Op::Div(Operand::Const(1.0), v),
+        });
+        self.reciprocal_of.insert(d, Operand::Temp(temp));
+        Operand::Temp(temp)
     }
 
     fn build(&mut self, l: &Lowering<'_>, is_temp: &FxHashSet<Id>, id: Id) -> (Operand, bool) {
@@ -200,6 +237,11 @@ impl Emitter {
                 for (f, e) in fs {
                     let (v, s) = self.operand_signed(l, is_temp, f);
                     negated ^= s && e % 2 != 0;
+                    if e < 0 && self.shared_denominators.contains(&f) {
+                        let r = self.reciprocal(f, v);
+                        num.extend(std::iter::repeat_n(r, e.unsigned_abs() as usize));
+                        continue;
+                    }
                     let list = if e > 0 { &mut num } else { &mut den };
                     for _ in 0..e.unsigned_abs() {
                         match v.clone() {
@@ -326,5 +368,31 @@ mod tests {
         ];
         let steps: Vec<usize> = check(&rows).iter().map(|s| s.steps.len()).collect();
         assert_eq!(steps, [1, 0, 1, 0]);
+    }
+
+    #[test]
+    fn a_shared_denominator_is_divided_once() {
+        let rows: [Row; 2] = [
+            (
+                "a/(c + d) and b/(c + d): one division, two products",
+                |[a, b, c, d]| vec![a / (c + d), b / (c + d)],
+                OpCount {
+                    add: 1,
+                    mul: 2,
+                    div: 1,
+                    ..OpCount::ZERO
+                },
+            ),
+            (
+                "a/(c + d) alone: the division itself",
+                |[a, _, c, d]| vec![a / (c + d)],
+                OpCount {
+                    add: 1,
+                    div: 1,
+                    ..OpCount::ZERO
+                },
+            ),
+        ];
+        check(&rows);
     }
 }

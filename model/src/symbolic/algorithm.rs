@@ -28,6 +28,11 @@ pub enum Algorithm {
     RneMomentum,
     /// `T = Σ_i ½ (m_i v_ciᵀ v_ci + ω_iᵀ I_i ω_i)`.
     LinkSum,
+    /// The derivatives of the Newton–Euler graph by the engine's `diff`.
+    RneGraphDerivative,
+    /// `τ = B q̈ + n(q, q̇)` differentiated term by term: `(∂B/∂q_k) q̈` from
+    /// the CRBA, `∂n/∂q` from the recursion, `∂τ/∂q̇ = 2C` (Christoffel).
+    SplitDynamics,
 }
 
 impl Algorithm {
@@ -47,6 +52,10 @@ impl Algorithm {
             Algorithm::AxisRates => "the joint axes' rates ż_j = ω × z_j",
             Algorithm::RneMomentum => "½ q̇ᵀ RNE(q, 0, q̇)",
             Algorithm::LinkSum => "the sum of the links' kinetic energies",
+            Algorithm::RneGraphDerivative => "the Newton–Euler graph differentiated",
+            Algorithm::SplitDynamics => {
+                "τ = B q̈ + C q̇ + g differentiated term by term (the CRBA's ∂B/∂q q̈, the recursion's ∂(C q̇ + g)/∂q, ∂τ/∂q̇ = 2C)"
+            }
         }
     }
 }
@@ -59,6 +68,10 @@ impl fmt::Display for Algorithm {
 
 /// Equal expressions of one matrix quantity, each with its derivation.
 pub type Forms = Vec<(Algorithm, DMatrix<Expr>)>;
+
+/// Equal expressions of a pair of matrix quantities (`∂/∂q`, `∂/∂q̇`),
+/// each with its derivation.
+pub type PairForms = Vec<(Algorithm, [DMatrix<Expr>; 2])>;
 
 /// The first (documented) form of a quantity.
 ///

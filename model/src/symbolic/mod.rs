@@ -24,7 +24,7 @@ use crate::kinematics::forward_kinematics;
 use crate::spec::{Drive, MAX_DOF, Spec};
 use crate::{crba, energy, jacobian, rne};
 
-pub use algorithm::{Algorithm, Forms, primary};
+pub use algorithm::{Algorithm, Forms, PairForms, primary};
 pub use dynamics::{ldl, ldl_inverse, ldl_solve};
 
 /// The expression of every output of one robot. Matrices are `nalgebra`
@@ -52,7 +52,7 @@ pub struct Derivation {
     /// `J̇(q, q̇)`: the time derivative of `J`'s graph, and column by column
     /// from the axes' rates.
     pub jacobian_dot: Forms,
-    /// `B(q)`, armature included: RNE columns, and the CRBA.
+    /// `B(q)`, armature included: the CRBA, and RNE columns.
     pub mass_matrix: Forms,
     /// `Ḃ(q, q̇)`: `C + Cᵀ`, and the time derivative of `B`'s graph.
     pub mass_matrix_dot: Forms,
@@ -66,18 +66,19 @@ pub struct Derivation {
     /// `τ(q, q̇, q̈)` by the symbolic RNE: rigid body plus armature, without
     /// friction (see [`Derivation::drives`]).
     pub tau: DVector<Expr>,
-    /// `(∂τ/∂q, ∂τ/∂q̇)` of `τ + τ_f`: the RNE graph differentiated, the
-    /// viscous friction on the diagonal of `∂τ/∂q̇` (Coulomb friction is
-    /// piecewise constant in `q̇`).
-    pub tau_derivatives: (DMatrix<Expr>, DMatrix<Expr>),
+    /// `[∂τ/∂q, ∂τ/∂q̇]` of `τ + τ_f`: the RNE graph differentiated, and
+    /// `τ = B q̈ + n` term by term; the viscous friction on the diagonal of
+    /// `∂τ/∂q̇` (Coulomb friction is piecewise constant in `q̇`).
+    pub tau_derivatives: PairForms,
     /// `q̈ = B⁻¹ (τ − C q̇ − g)` in the symbols `tau1..tauN` (which stand for
-    /// `τ − τ_f`): an unrolled LDLᵀ of the RNE-column `B`.
+    /// `τ − τ_f`): an unrolled LDLᵀ of the CRBA's `B`.
     pub forward_dynamics: DVector<Expr>,
     /// `B⁻¹(q) = L⁻ᵀ D⁻¹ L⁻¹` from the same factorisation.
     pub mass_matrix_inverse: DMatrix<Expr>,
-    /// `(∂q̈/∂q, ∂q̈/∂q̇)` at `q̈ = FD(q, q̇, τ)`: `−B⁻¹ ∂τ/∂(q, q̇)` (the
-    /// derivative of `B q̈ + n(q, q̇) = τ − τ_f` at fixed `τ`); `∂q̈/∂τ = B⁻¹`.
-    pub forward_dynamics_derivatives: (DMatrix<Expr>, DMatrix<Expr>),
+    /// `[∂q̈/∂q, ∂q̈/∂q̇]` at `q̈ = FD(q, q̇, τ)`: `−B⁻¹ ∂τ/∂(q, q̇)` (the
+    /// derivative of `B q̈ + n(q, q̇) = τ − τ_f` at fixed `τ`), with either
+    /// form of `∂τ`; `∂q̈/∂τ = B⁻¹`.
+    pub forward_dynamics_derivatives: PairForms,
     /// Kinetic energy `T(q, q̇)`: `½ q̇ᵀ RNE(q, 0, q̇)`, and the sum over links.
     pub kinetic_energy: Vec<(Algorithm, Expr)>,
     /// Potential energy `U(q)`.
@@ -183,7 +184,11 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
         (AxisRates, dynamic(&jacobian::jacobian_dot(&chain, &q, &qd))),
     ];
 
-    let b = mass_matrix_by_columns(&chain, &q);
+    let b_columns = mass_matrix_by_columns(&chain, &q);
+    // The composite-rigid-body B carries the composite inertias through the
+    // chain's axial placements: fewer operations than the columns on every
+    // shipped robot, so the factorisation and ∂B/∂q start from it.
+    let b = crba::mass_matrix(&chain, &q);
     // Velocity torque h(q, q̇) = C q̇ = Γ(q̇, q̇): its q̇-Jacobian is 2C.
     let velocity_torque = rne::rne(&chain, &q, &qd, &zero, false);
     let c_rne = SMatrix::<Expr, N, N>::from_fn(|i, j| velocity_torque[i].diff(qd[j]) * half);
@@ -200,21 +205,37 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
     let tau = rne::rne(&chain, &q, &qd, &qdd, true);
     let gravity = rne::rne(&chain, &q, &zero, &zero, true);
     let drives: Vec<Drive> = spec.joints.iter().map(|j| j.drive).collect();
+    let with_viscous = |m: SMatrix<Expr, N, N>| {
+        SMatrix::<Expr, N, N>::from_fn(|i, k| {
+            if i == k && drives[i].viscous != 0.0 {
+                m[(i, k)] + Expr::num(drives[i].viscous)
+            } else {
+                m[(i, k)]
+            }
+        })
+    };
     let tau_dq = SMatrix::<Expr, N, N>::from_fn(|i, k| tau[i].diff(q[k]));
-    let tau_dqd = SMatrix::<Expr, N, N>::from_fn(|i, k| {
-        let d = tau[i].diff(qd[k]);
-        if i == k && drives[i].viscous != 0.0 {
-            d + Expr::num(drives[i].viscous)
-        } else {
-            d
-        }
-    });
-    let dynamics = dynamics::forward(&b, &(velocity_torque + gravity), &tau_in);
+    let tau_dqd = with_viscous(SMatrix::<Expr, N, N>::from_fn(|i, k| tau[i].diff(qd[k])));
+    let bias = velocity_torque + gravity;
+    let dynamics = dynamics::forward(&b, &bias, &tau_in);
+    // τ = B q̈ + n(q, q̇) term by term: ∂τ/∂q_k = (∂B/∂q_k) q̈ + ∂n/∂q_k with
+    // the ∂B/∂q the Christoffel symbols already use, and ∂τ/∂q̇ = 2C.
+    let bias_dq = SMatrix::<Expr, N, N>::from_fn(|i, k| bias[i].diff(q[k]));
+    let split_dq = |qdd: &SVector<Expr, N>| {
+        SMatrix::<Expr, N, N>::from_fn(|i, k| {
+            let inertial: Vec<Expr> = (0..N).map(|j| db[k][(i, j)] * qdd[j]).collect();
+            Expr::sum_of(&inertial) + bias_dq[(i, k)]
+        })
+    };
+    let c_christoffel = christoffel(&db, &qd);
+    let split_dqd = with_viscous(c_christoffel * Expr::int(2));
     // At q̈ = FD: B q̈ + n = τ − τ_f, so ∂q̈/∂x = −B⁻¹ ∂τ/∂x with q̈ fixed.
     let at_qdd: Vec<(Expr, Expr)> = (0..N).map(|i| (qdd[i], dynamics.qdd[i])).collect();
     let neg_inv = -dynamics.inverse;
     let fd_dq = neg_inv * tau_dq.map(|e| e.subs(&at_qdd));
     let fd_dqd = neg_inv * tau_dqd.map(|e| e.subs(&at_qdd));
+    let split_fd_dq = neg_inv * split_dq(&dynamics.qdd);
+    let split_fd_dqd = neg_inv * split_dqd;
 
     let mut symbolic = chain.clone();
     let mut parameters = Vec::with_capacity(PARAMS_PER_LINK * N);
@@ -241,25 +262,34 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
         frames: kin.links.iter().map(|p| p.to_homogeneous()).collect(),
         jacobian: dynamic(&jac),
         jacobian_dot,
-        mass_matrix: vec![
-            (RneColumns, dynamic(&b)),
-            (Crba, dynamic(&crba::mass_matrix(&chain, &q))),
-        ],
+        mass_matrix: vec![(Crba, dynamic(&b)), (RneColumns, dynamic(&b_columns))],
         mass_matrix_dot: vec![
             (CoriolisSum, dynamic(&(c_rne + c_rne.transpose()))),
             (GraphTimeDerivative, dynamic(&b_dot)),
         ],
         coriolis: vec![
             (RneVelocityJacobian, dynamic(&c_rne)),
-            (Christoffel, dynamic(&christoffel(&db, &qd))),
+            (Christoffel, dynamic(&c_christoffel)),
         ],
         coriolis_torque: vector(&velocity_torque),
         gravity: vector(&gravity),
         tau: vector(&tau),
-        tau_derivatives: (dynamic(&tau_dq), dynamic(&tau_dqd)),
+        tau_derivatives: vec![
+            (RneGraphDerivative, [dynamic(&tau_dq), dynamic(&tau_dqd)]),
+            (
+                SplitDynamics,
+                [dynamic(&split_dq(&qdd)), dynamic(&split_dqd)],
+            ),
+        ],
         forward_dynamics: vector(&dynamics.qdd),
         mass_matrix_inverse: dynamic(&dynamics.inverse),
-        forward_dynamics_derivatives: (dynamic(&fd_dq), dynamic(&fd_dqd)),
+        forward_dynamics_derivatives: vec![
+            (RneGraphDerivative, [dynamic(&fd_dq), dynamic(&fd_dqd)]),
+            (
+                SplitDynamics,
+                [dynamic(&split_fd_dq), dynamic(&split_fd_dqd)],
+            ),
+        ],
         kinetic_energy: vec![
             (RneMomentum, kinetic_by_momentum),
             (LinkSum, energy::kinetic_energy(&chain, &q, &qd)),
