@@ -4,7 +4,7 @@
 //! [`urdf`], or the derive macro) produces a [`Spec`]; [`Spec::validate`]
 //! checks it; a [`Chain`] (fixed placements and joint axes) is built from it
 //! over a [`Scalar`] (`f64` or `symdyn_expr::Expr`); the generic algorithms
-//! ([`kinematics`], [`jacobian`], [`rne`], [`crba`], [`aba`], [`energy`]) run
+//! ([`kinematics`], [`jacobian`], [`rne`], [`rnea_derivatives`], [`crba`], [`aba`], [`energy`]) run
 //! on the chain, on `f64`, on `Expr` or on [`Dual`] numbers (exact
 //! derivatives). [`NumericModel`] is the `f64` reference behind the
 //! [`RobotModel`] trait; [`symbolic::derive`] is the `Expr` run for code generation.
@@ -26,6 +26,7 @@ pub mod kinematics;
 pub mod numeric;
 pub mod op_space;
 pub mod rne;
+pub mod rnea_derivatives;
 pub mod robot_model;
 pub mod scalar;
 pub mod schema;

@@ -3,20 +3,17 @@
 use nalgebra::{Matrix4, SMatrix, SVector};
 
 use crate::chain::{Chain, ChainLink, PARAMS_PER_LINK};
-use crate::dual::Dual;
 use crate::error::ModelError;
 use crate::kinematics::{Kinematics, forward_kinematics};
 use crate::robot_model::{RegressorModel, RobotModel};
 use crate::spec::Spec;
-use crate::{aba, coriolis, crba, energy, jacobian, rne};
+use crate::{aba, coriolis, crba, energy, jacobian, rne, rnea_derivatives};
 
 /// An `N`-joint robot evaluated numerically. Built once from a [`Spec`]
 /// (validated); every method is fixed-size and allocation-free.
 #[derive(Clone, Debug)]
 pub struct NumericModel<const N: usize> {
     chain: Chain<f64, N>,
-    /// The same chain over dual numbers with `N` directions, for the derivatives.
-    dual: Chain<Dual<N>, N>,
     spec: Spec,
 }
 
@@ -27,7 +24,6 @@ impl<const N: usize> NumericModel<N> {
         spec.validate()?;
         Ok(NumericModel {
             chain: Chain::from_spec(spec)?,
-            dual: Chain::from_spec(spec)?,
             spec: spec.clone(),
         })
     }
@@ -91,23 +87,18 @@ impl<const N: usize> NumericModel<N> {
     }
 
     /// `(∂τ/∂q, ∂τ/∂q̇)` of [`RobotModel::inverse_dynamics`] at `(q, q̇, q̈)`
-    /// (`∂τ/∂q̈` is `B`), exact: the RNE run on dual numbers seeded with the
-    /// `N` joint positions, then the `N` velocities. Friction contributes
-    /// its viscous term to `∂τ/∂q̇`; its Coulomb term is constant away from
-    /// `q̇_i = 0`, where it jumps, and is taken as constant there too.
+    /// (`∂τ/∂q̈` is `B`), exact, by the analytical RNEA derivatives
+    /// ([`rnea_derivatives::rnea_derivatives`], Carpentier & Mansard, RSS 2018).
+    /// Friction contributes its viscous term to `∂τ/∂q̇`; its Coulomb term is
+    /// constant away from `q̇_i = 0`, where it jumps, and is taken as constant
+    /// there too.
     pub fn inverse_dynamics_derivatives(
         &self,
         q: &SVector<f64, N>,
         qd: &SVector<f64, N>,
         qdd: &SVector<f64, N>,
     ) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
-        let seeded =
-            |x: &SVector<f64, N>| SVector::<Dual<N>, N>::from_fn(|i, _| Dual::variable(x[i], i));
-        let constant = |x: &SVector<f64, N>| x.map(Dual::constant);
-        let by_q = rne::rne(&self.dual, &seeded(q), &constant(qd), &constant(qdd), true);
-        let by_qd = rne::rne(&self.dual, &constant(q), &seeded(qd), &constant(qdd), true);
-        let d_q = SMatrix::from_fn(|i, j| by_q[i].eps[j]);
-        let mut d_qd = SMatrix::from_fn(|i, j| by_qd[i].eps[j]);
+        let (_, d_q, mut d_qd) = rnea_derivatives::rnea_derivatives(&self.chain, q, qd, qdd);
         for (i, drive) in self.chain.drives.iter().enumerate() {
             d_qd[(i, i)] += drive.viscous;
         }

@@ -1,0 +1,267 @@
+//! Analytical derivatives of the recursive Newton–Euler algorithm,
+//! `∂τ/∂q` and `∂τ/∂q̇` (Carpentier & Mansard, "Analytical Derivatives of
+//! Rigid Body Dynamics Algorithms", RSS 2018, Algorithm 1), in world
+//! coordinates: every spatial vector is about the world origin, motions
+//! `(ω, v)`, forces `(n, f)`.
+//!
+//! With `λ = j − 1` the parent of joint `j`, `S_j` its world motion axis,
+//! `Ψ̇_j = v_λ × S_j` and `Ψ̈_j = a_λ × S_j + v_λ × Ψ̇_j` (`a_0 = (0, −g)`),
+//! moving `q_j` rigidly turns the subtree `k ≥ j` by `S_j` and adds
+//! `δv_k = Ψ̇_j`, `δa_k = Ψ̇_j × v_k + Ψ̈_j`, so the subtree's wrench
+//! changes by `S_j ×* F_i + I^C_i Ψ̈_j + B^C_i Ψ̇_j` (`I^C`, `B^C`, `F`
+//! composites of the bodies `k ≥ i`, `B_k x = v_k ×* I_k x − I_k (v_k × x) + x ×* I_k v_k`,
+//! the body's Coriolis map). Since `S_iᵀ (S_j ×* F) = −(S_j × S_i)ᵀ F` the
+//! rotation of `S_i` cancels the rigid term, leaving (eq. 13 of the paper):
+//!
+//! - `∂τ_i/∂q_j = S_iᵀ (I^C_i Ψ̈_j + B^C_i Ψ̇_j)` for `j ≤ i`,
+//!   `S_iᵀ (S_j ×* F_j + I^C_j Ψ̈_j + B^C_j Ψ̇_j)` for `j > i`;
+//! - `∂τ_i/∂q̇_j = S_iᵀ (2 I^C_i Ψ̇_j + B^C_i S_j)` for `j ≤ i`,
+//!   `S_iᵀ (2 I^C_j Ψ̇_j + B^C_j S_j)` for `j > i`.
+//!
+//! One forward and one backward pass of `O(N)` 3×3 work, then `O(N²)` dot
+//! products of 6-vectors. Armature adds `I_a,i q̈_i`, constant in `q, q̇`.
+
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+use symdyn_core::spatial::{motion_axis, parallel_axis_shift};
+
+use crate::chain::Chain;
+use crate::kinematics::forward_kinematics;
+use crate::scalar::Scalar;
+
+/// A spatial vector as its two halves: `(ω, v)` for a motion, `(n, f)` for a force.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Sv<S: Scalar> {
+    top: Vector3<S>,
+    bottom: Vector3<S>,
+}
+
+impl<S: Scalar> Sv<S> {
+    fn zero() -> Self {
+        Sv {
+            top: Vector3::zeros(),
+            bottom: Vector3::zeros(),
+        }
+    }
+
+    fn add(&self, o: &Sv<S>) -> Sv<S> {
+        Sv {
+            top: self.top + o.top,
+            bottom: self.bottom + o.bottom,
+        }
+    }
+
+    fn scale(&self, k: S) -> Sv<S> {
+        Sv {
+            top: self.top * k,
+            bottom: self.bottom * k,
+        }
+    }
+
+    /// `self · o` (a motion paired with a force).
+    fn dot(&self, o: &Sv<S>) -> S {
+        self.top.dot(&o.top) + self.bottom.dot(&o.bottom)
+    }
+
+    /// Motion cross product `self × m` (Featherstone eq. 2.31).
+    fn cross_motion(&self, m: &Sv<S>) -> Sv<S> {
+        Sv {
+            top: self.top.cross(&m.top),
+            bottom: self.top.cross(&m.bottom) + self.bottom.cross(&m.top),
+        }
+    }
+
+    /// Force cross product `self ×* f` (Featherstone eq. 2.32).
+    fn cross_force(&self, f: &Sv<S>) -> Sv<S> {
+        Sv {
+            top: self.top.cross(&f.top) + self.bottom.cross(&f.bottom),
+            bottom: self.top.cross(&f.bottom),
+        }
+    }
+}
+
+/// A spatial inertia about the world origin, `[[Ī, [h]×], [[h]×ᵀ, m 1]]`.
+#[derive(Clone, Copy, Debug)]
+struct Inertia<S: Scalar> {
+    mass: S,
+    /// First moment `m c` about the world origin.
+    h: Vector3<S>,
+    /// Rotational inertia about the world origin.
+    rotational: Matrix3<S>,
+}
+
+impl<S: Scalar> Inertia<S> {
+    /// `I x = (Ī ω + h × v, m v − h × ω)`.
+    fn apply(&self, x: &Sv<S>) -> Sv<S> {
+        Sv {
+            top: self.rotational * x.top + self.h.cross(&x.bottom),
+            bottom: x.bottom * self.mass - self.h.cross(&x.top),
+        }
+    }
+
+    fn accumulate(&mut self, o: &Inertia<S>) {
+        self.mass += o.mass;
+        self.h += o.h;
+        self.rotational += o.rotational;
+    }
+}
+
+/// The Coriolis map `B x = v ×* I x − I (v × x) + x ×* I v` of a body (or a
+/// sum of them): in blocks `[[B₁₁, [b₁₂]×], [[b₂₁]×, 0]]`, with, for
+/// `v = (ω, u)` and `I v = (hₙ, h_f)`,
+/// `B₁₁ = [ω]× Ī − Ī [ω]× − h uᵀ − u hᵀ + 2 (uᵀh) 1 − [hₙ]×`,
+/// `b₁₂ = ω × h + m u − h_f`, `b₂₁ = −ω × h − m u − h_f`.
+#[derive(Clone, Copy, Debug)]
+struct Coriolis<S: Scalar> {
+    b11: Matrix3<S>,
+    b12: Vector3<S>,
+    b21: Vector3<S>,
+}
+
+impl<S: Scalar> Coriolis<S> {
+    fn of_body(inertia: &Inertia<S>, v: &Sv<S>, momentum: &Sv<S>) -> Self {
+        let (w, u, h, ibar) = (&v.top, &v.bottom, &inertia.h, &inertia.rotational);
+        let wx = symdyn_core::spatial::skew(w);
+        let commutator = wx * ibar - ibar * wx;
+        let uh = u.dot(h);
+        let diagonal = uh + uh;
+        let mut b11 = commutator;
+        for r in 0..3 {
+            for c in 0..3 {
+                b11[(r, c)] -= h[r] * u[c] + u[r] * h[c];
+            }
+            b11[(r, r)] += diagonal;
+        }
+        b11 -= symdyn_core::spatial::skew(&momentum.top);
+        let wh_mu = w.cross(h) + u * inertia.mass;
+        Coriolis {
+            b11,
+            b12: wh_mu - momentum.bottom,
+            b21: -wh_mu - momentum.bottom,
+        }
+    }
+
+    fn accumulate(&mut self, o: &Coriolis<S>) {
+        self.b11 += o.b11;
+        self.b12 += o.b12;
+        self.b21 += o.b21;
+    }
+
+    /// `B x = (B₁₁ x_ω + b₁₂ × x_v, b₂₁ × x_ω)`.
+    fn apply(&self, x: &Sv<S>) -> Sv<S> {
+        Sv {
+            top: self.b11 * x.top + self.b12.cross(&x.bottom),
+            bottom: self.b21.cross(&x.top),
+        }
+    }
+
+    /// `Bᵀ s` (so that `sᵀ B x = (Bᵀ s) · x`): `(B₁₁ᵀ s_ω + s_v × b₂₁, s_ω × b₁₂)`.
+    fn apply_transpose(&self, s: &Sv<S>) -> Sv<S> {
+        Sv {
+            top: self.b11.tr_mul(&s.top) + s.bottom.cross(&self.b21),
+            bottom: s.top.cross(&self.b12),
+        }
+    }
+}
+
+/// `(τ, ∂τ/∂q, ∂τ/∂q̇)` of [`crate::rne::rne`] with gravity at `(q, q̇, q̈)`,
+/// by the world-frame recursion of the module documentation (no friction;
+/// the armature term is in `τ`).
+pub fn rnea_derivatives<S: Scalar, const N: usize>(
+    chain: &Chain<S, N>,
+    q: &SVector<S, N>,
+    qd: &SVector<S, N>,
+    qdd: &SVector<S, N>,
+) -> (SVector<S, N>, SMatrix<S, N, N>, SMatrix<S, N, N>) {
+    let kin = forward_kinematics(chain, q);
+    let zero = Sv::<S>::zero();
+    let mut axis = [zero; N];
+    let mut psi_dot = [zero; N];
+    let mut psi_ddot = [zero; N];
+    let mut inertia = [Inertia {
+        mass: S::zero(),
+        h: Vector3::zeros(),
+        rotational: Matrix3::zeros(),
+    }; N];
+    let mut coriolis = [Coriolis {
+        b11: Matrix3::zeros(),
+        b12: Vector3::zeros(),
+        b21: Vector3::zeros(),
+    }; N];
+    let mut force = [zero; N];
+    // Forward: v_i = v_λ + S_i q̇_i, a_i = a_λ + S_i q̈_i + v_i × S_i q̇_i.
+    let mut v = zero;
+    let mut a = Sv {
+        top: Vector3::zeros(),
+        bottom: -chain.gravity,
+    };
+    for i in 0..N {
+        let (top, bottom) = motion_axis(
+            chain.joints[i].kind,
+            &kin.joint_axes[i],
+            &kin.joint_origins[i],
+        );
+        let s = Sv { top, bottom };
+        axis[i] = s;
+        psi_dot[i] = v.cross_motion(&s);
+        psi_ddot[i] = a.cross_motion(&s).add(&v.cross_motion(&psi_dot[i]));
+        let joint_velocity = s.scale(qd[i]);
+        v = v.add(&joint_velocity);
+        a = a
+            .add(&s.scale(qdd[i]))
+            .add(&v.cross_motion(&joint_velocity));
+        let link = &chain.links[i];
+        let pose = &kin.links[i];
+        let (h, rotational) = parallel_axis_shift(
+            link.mass,
+            &(pose.rotation * link.first_moment),
+            &(pose.rotation * link.inertia * pose.rotation.transpose()),
+            &pose.translation,
+        );
+        inertia[i] = Inertia {
+            mass: link.mass,
+            h,
+            rotational,
+        };
+        // f_i = I_i a_i + v_i ×* I_i v_i (Featherstone eq. 5.9).
+        let momentum = inertia[i].apply(&v);
+        force[i] = inertia[i].apply(&a).add(&v.cross_force(&momentum));
+        coriolis[i] = Coriolis::of_body(&inertia[i], &v, &momentum);
+    }
+    // Backward: composites of the bodies k ≥ i, then the two halves of eq. 13.
+    let mut tau = SVector::<S, N>::zeros();
+    let mut d_q = SMatrix::<S, N, N>::zeros();
+    let mut d_qd = SMatrix::<S, N, N>::zeros();
+    for i in (0..N).rev() {
+        if i + 1 < N {
+            let (child_inertia, child_coriolis, child_force) =
+                (inertia[i + 1], coriolis[i + 1], force[i + 1]);
+            inertia[i].accumulate(&child_inertia);
+            coriolis[i].accumulate(&child_coriolis);
+            force[i] = force[i].add(&child_force);
+        }
+        let s = axis[i];
+        tau[i] = s.dot(&force[i]) + chain.joints[i].armature * qdd[i];
+        // Rows S_iᵀ I^C_i (I^C symmetric) and S_iᵀ B^C_i, for the columns j ≤ i.
+        let row_inertia = inertia[i].apply(&s);
+        let row_coriolis = coriolis[i].apply_transpose(&s);
+        for j in 0..=i {
+            d_q[(i, j)] = row_inertia.dot(&psi_ddot[j]) + row_coriolis.dot(&psi_dot[j]);
+            d_qd[(i, j)] = (row_inertia.dot(&psi_dot[j]) + row_inertia.dot(&psi_dot[j]))
+                + row_coriolis.dot(&axis[j]);
+        }
+        // Column i above the diagonal: the subtree of i seen from every ancestor.
+        let by_q = s
+            .cross_force(&force[i])
+            .add(&inertia[i].apply(&psi_ddot[i]))
+            .add(&coriolis[i].apply(&psi_dot[i]));
+        let by_qd = inertia[i]
+            .apply(&psi_dot[i])
+            .scale(S::from_f64(2.0))
+            .add(&coriolis[i].apply(&s));
+        for k in 0..i {
+            d_q[(k, i)] = axis[k].dot(&by_q);
+            d_qd[(k, i)] = axis[k].dot(&by_qd);
+        }
+    }
+    (tau, d_q, d_qd)
+}
