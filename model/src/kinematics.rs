@@ -2,6 +2,7 @@
 //! effector, `T_i = T_base · Π_k (pre_k · M_k(q_k) · post_k)`, `T_E = T_N · T_tool`.
 
 use nalgebra::{SVector, Vector3};
+use symdyn_core::spatial::motion_axis;
 
 use crate::chain::{Chain, Pose};
 use crate::scalar::Scalar;
@@ -65,14 +66,15 @@ pub fn end_effector<S: Scalar, const N: usize>(chain: &Chain<S, N>, q: &SVector<
 
 impl<S: Scalar, const N: usize> Kinematics<S, N> {
     /// Every joint's spatial motion axis about the world origin, `(ω, v)`:
-    /// `(z_i, p_i × z_i)` (revolute) or `(0, z_i)` (prismatic) (Featherstone §4.4).
+    /// `(z_i, p_i × z_i)` (revolute) or `(0, z_i)` (prismatic) (Featherstone §4.4),
+    /// by [`symdyn_core::spatial::motion_axis`].
     pub fn motion_axes(&self, chain: &Chain<S, N>) -> [(Vector3<S>, Vector3<S>); N] {
         std::array::from_fn(|i| {
-            let z = self.joint_axes[i];
-            match chain.joints[i].kind {
-                JointKind::Revolute => (z, self.joint_origins[i].cross(&z)),
-                JointKind::Prismatic => (Vector3::zeros(), z),
-            }
+            motion_axis(
+                chain.joints[i].kind,
+                &self.joint_axes[i],
+                &self.joint_origins[i],
+            )
         })
     }
 
