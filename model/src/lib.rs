@@ -22,6 +22,7 @@ pub mod error;
 pub mod euler;
 pub mod ik;
 pub mod jacobian;
+pub mod kinematic_model;
 pub mod kinematics;
 pub mod numeric;
 pub mod op_space;

@@ -4,6 +4,7 @@ use nalgebra::{Matrix4, SMatrix, SVector};
 
 use crate::chain::{Chain, ChainLink, PARAMS_PER_LINK};
 use crate::error::ModelError;
+use crate::kinematic_model::KinematicModel;
 use crate::kinematics::{Kinematics, forward_kinematics};
 use crate::robot_model::{RegressorModel, RobotModel};
 use crate::spec::Spec;
@@ -14,6 +15,8 @@ use crate::{aba, coriolis, crba, energy, jacobian, rne, rnea_derivatives};
 #[derive(Clone, Debug)]
 pub struct NumericModel<const N: usize> {
     chain: Chain<f64, N>,
+    /// The chain's constant placements, compiled for FK and the Jacobian.
+    kinematic: KinematicModel<N>,
     spec: Spec,
 }
 
@@ -22,8 +25,10 @@ impl<const N: usize> NumericModel<N> {
     /// not its DOF.
     pub fn new(spec: &Spec) -> Result<Self, ModelError> {
         spec.validate()?;
+        let chain = Chain::from_spec(spec)?;
         Ok(NumericModel {
-            chain: Chain::from_spec(spec)?,
+            kinematic: KinematicModel::new(&chain),
+            chain,
             spec: spec.clone(),
         })
     }
@@ -108,7 +113,9 @@ impl<const N: usize> NumericModel<N> {
     /// `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ)` of [`RobotModel::forward_dynamics`] at
     /// `(q, q̇, τ)`. Differentiating `ID(q, q̇, FD(q, q̇, τ)) = τ` gives
     /// `∂q̈/∂x = −B⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)` and `∂q̈/∂τ = B⁻¹`
-    /// (Carpentier & Mansard, RSS 2018, §III-B). Friction as in
+    /// (Carpentier & Mansard, RSS 2018, §III-B); `q̈` is taken as
+    /// `B⁻¹ (τ − τ_f − C q̇ − g)` with the `B⁻¹` returned (the same `FD` as
+    /// the ABA, cheaper once `B⁻¹` is computed). Friction as in
     /// [`Self::inverse_dynamics_derivatives`]; NaN where `B` is not positive
     /// definite (see [`Self::mass_matrix_inverse`]).
     pub fn forward_dynamics_derivatives(
@@ -117,20 +124,22 @@ impl<const N: usize> NumericModel<N> {
         qd: &SVector<f64, N>,
         tau: &SVector<f64, N>,
     ) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
-        let qdd = self.aba(q, qd, &(tau - self.friction(qd)));
-        let (d_q, d_qd) = self.inverse_dynamics_derivatives(q, qd, &qdd);
+        // B⁻¹ is needed anyway, so q̈ = B⁻¹ (τ − τ_f − C q̇ − g) is cheaper than the ABA.
         let b_inv = self.mass_matrix_inverse(q);
+        let bias = rne::rne(&self.chain, q, qd, &SVector::zeros(), true);
+        let qdd = b_inv * (tau - self.friction(qd) - bias);
+        let (d_q, d_qd) = self.inverse_dynamics_derivatives(q, qd, &qdd);
         (-(b_inv * d_q), -(b_inv * d_qd), b_inv)
     }
 }
 
 impl<const N: usize> RobotModel<N> for NumericModel<N> {
     fn fkine(&self, q: &SVector<f64, N>) -> Matrix4<f64> {
-        self.kinematics(q).end_effector.to_homogeneous()
+        self.kinematic.fkine(q)
     }
 
     fn jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, 6, N> {
-        jacobian::jacobian(&self.chain, q)
+        self.kinematic.jacobian(q)
     }
 
     fn jacobian_dot(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> SMatrix<f64, 6, N> {
