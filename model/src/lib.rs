@@ -14,6 +14,7 @@
 
 pub mod aba;
 pub mod chain;
+pub mod cholesky;
 pub mod coriolis;
 pub mod crba;
 pub mod dual;

@@ -8,7 +8,7 @@ use crate::kinematic_model::KinematicModel;
 use crate::kinematics::{Kinematics, forward_kinematics};
 use crate::robot_model::{RegressorModel, RobotModel};
 use crate::spec::Spec;
-use crate::{aba, coriolis, crba, energy, jacobian, rne, rnea_derivatives};
+use crate::{aba, cholesky, coriolis, crba, energy, jacobian, rne, rnea_derivatives};
 
 /// An `N`-joint robot evaluated numerically. Built once from a [`Spec`]
 /// (validated); every method is fixed-size and allocation-free.
@@ -82,13 +82,12 @@ impl<const N: usize> NumericModel<N> {
     }
 
     /// `B(q)⁻¹`, by the composite-rigid-body algorithm and a Cholesky
-    /// factorisation. `B` of a validated spec is positive definite at every
-    /// finite `q`; where it is not (a non-finite `q`) every entry is NaN.
+    /// factorisation ([`cholesky::spd_inverse`]). `B` of a validated spec is
+    /// positive definite at every finite `q`; where it is not (a non-finite
+    /// `q`) every entry is NaN.
     pub fn mass_matrix_inverse(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-        match crba::mass_matrix(&self.chain, q).cholesky() {
-            Some(chol) => chol.inverse(),
-            None => SMatrix::from_element(f64::NAN),
-        }
+        cholesky::spd_inverse(&crba::mass_matrix(&self.chain, q))
+            .unwrap_or(SMatrix::from_element(f64::NAN))
     }
 
     /// `(∂τ/∂q, ∂τ/∂q̇)` of [`RobotModel::inverse_dynamics`] at `(q, q̇, q̈)`
