@@ -55,6 +55,24 @@ fn bench<const N: usize>(c: &mut Criterion<ThreadCpuTime>, name: &str, spec: &Sp
             model.forward_dynamics_derivatives(black_box(&q), black_box(&qd), black_box(&tau))
         })
     });
+    // The independent check the analytical derivatives are tested against:
+    // two RNE passes on dual numbers with N directions each.
+    let dual = Chain::<Dual<N>, N>::from_spec(spec).unwrap();
+    c.bench_function(
+        &format!("rne derivatives by N-direction dual numbers {name}"),
+        |b| {
+            b.iter(|| {
+                let (q, qd, qdd) = (black_box(&q), black_box(&qd), black_box(&qdd));
+                let seeded = |x: &SVector<f64, N>| {
+                    SVector::<Dual<N>, N>::from_fn(|i, _| Dual::variable(x[i], i))
+                };
+                let constant = |x: &SVector<f64, N>| x.map(Dual::constant);
+                let by_q = rne::rne(&dual, &seeded(q), &constant(qd), &constant(qdd), true);
+                let by_qd = rne::rne(&dual, &constant(q), &seeded(qd), &constant(qdd), true);
+                (by_q, by_qd)
+            })
+        },
+    );
     // The alternative to N directions per pass: 2N passes of a one-direction dual.
     let dual1 = Chain::<Dual<1>, N>::from_spec(spec).unwrap();
     c.bench_function(

@@ -13,10 +13,7 @@ pub fn spd_inverse<const N: usize>(b: &SMatrix<f64, N, N>) -> Option<SMatrix<f64
     let mut l = [[0.0; N]; N];
     let mut inv_diag = [0.0; N];
     for j in 0..N {
-        let mut pivot = b[(j, j)];
-        for k in 0..j {
-            pivot -= l[j][k] * l[j][k];
-        }
+        let pivot = b[(j, j)] - dot(&l[j][..j], &l[j][..j]);
         if !(pivot > 0.0 && pivot.is_finite()) {
             return None;
         }
@@ -24,11 +21,7 @@ pub fn spd_inverse<const N: usize>(b: &SMatrix<f64, N, N>) -> Option<SMatrix<f64
         l[j][j] = l_jj;
         inv_diag[j] = 1.0 / l_jj;
         for i in j + 1..N {
-            let mut s = b[(i, j)];
-            for k in 0..j {
-                s -= l[i][k] * l[j][k];
-            }
-            l[i][j] = s * inv_diag[j];
+            l[i][j] = (b[(i, j)] - dot(&l[i][..j], &l[j][..j])) * inv_diag[j];
         }
     }
     // W = L⁻¹ (lower triangular) by forward substitution, column by column.
@@ -56,6 +49,12 @@ pub fn spd_inverse<const N: usize>(b: &SMatrix<f64, N, N>) -> Option<SMatrix<f64
         }
     }
     Some(inverse)
+}
+
+/// `aᵀ b` of two equally long slices.
+#[inline]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 #[cfg(test)]
