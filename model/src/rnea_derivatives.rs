@@ -30,49 +30,49 @@ use crate::scalar::Scalar;
 
 /// A spatial vector as its two halves: `(ω, v)` for a motion, `(n, f)` for a force.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Sv<S: Scalar> {
+struct Spatial<S: Scalar> {
     top: Vector3<S>,
     bottom: Vector3<S>,
 }
 
-impl<S: Scalar> Sv<S> {
+impl<S: Scalar> Spatial<S> {
     fn zero() -> Self {
-        Sv {
+        Spatial {
             top: Vector3::zeros(),
             bottom: Vector3::zeros(),
         }
     }
 
-    fn add(&self, o: &Sv<S>) -> Sv<S> {
-        Sv {
+    fn add(&self, o: &Spatial<S>) -> Spatial<S> {
+        Spatial {
             top: self.top + o.top,
             bottom: self.bottom + o.bottom,
         }
     }
 
-    fn scale(&self, k: S) -> Sv<S> {
-        Sv {
+    fn scale(&self, k: S) -> Spatial<S> {
+        Spatial {
             top: self.top * k,
             bottom: self.bottom * k,
         }
     }
 
     /// `self · o` (a motion paired with a force).
-    fn dot(&self, o: &Sv<S>) -> S {
+    fn dot(&self, o: &Spatial<S>) -> S {
         self.top.dot(&o.top) + self.bottom.dot(&o.bottom)
     }
 
     /// Motion cross product `self × m` (Featherstone eq. 2.31).
-    fn cross_motion(&self, m: &Sv<S>) -> Sv<S> {
-        Sv {
+    fn cross_motion(&self, m: &Spatial<S>) -> Spatial<S> {
+        Spatial {
             top: self.top.cross(&m.top),
             bottom: self.top.cross(&m.bottom) + self.bottom.cross(&m.top),
         }
     }
 
     /// Force cross product `self ×* f` (Featherstone eq. 2.32).
-    fn cross_force(&self, f: &Sv<S>) -> Sv<S> {
-        Sv {
+    fn cross_force(&self, f: &Spatial<S>) -> Spatial<S> {
+        Spatial {
             top: self.top.cross(&f.top) + self.bottom.cross(&f.bottom),
             bottom: self.top.cross(&f.bottom),
         }
@@ -91,8 +91,8 @@ struct Inertia<S: Scalar> {
 
 impl<S: Scalar> Inertia<S> {
     /// `I x = (Ī ω + h × v, m v − h × ω)`.
-    fn apply(&self, x: &Sv<S>) -> Sv<S> {
-        Sv {
+    fn apply(&self, x: &Spatial<S>) -> Spatial<S> {
+        Spatial {
             top: self.rotational * x.top + self.h.cross(&x.bottom),
             bottom: x.bottom * self.mass - self.h.cross(&x.top),
         }
@@ -118,7 +118,7 @@ struct Coriolis<S: Scalar> {
 }
 
 impl<S: Scalar> Coriolis<S> {
-    fn of_body(inertia: &Inertia<S>, v: &Sv<S>, momentum: &Sv<S>) -> Self {
+    fn of_body(inertia: &Inertia<S>, v: &Spatial<S>, momentum: &Spatial<S>) -> Self {
         let (w, u, h, ibar) = (&v.top, &v.bottom, &inertia.h, &inertia.rotational);
         let wx = symdyn_core::spatial::skew(w);
         let commutator = wx * ibar - ibar * wx;
@@ -147,16 +147,16 @@ impl<S: Scalar> Coriolis<S> {
     }
 
     /// `B x = (B₁₁ x_ω + b₁₂ × x_v, b₂₁ × x_ω)`.
-    fn apply(&self, x: &Sv<S>) -> Sv<S> {
-        Sv {
+    fn apply(&self, x: &Spatial<S>) -> Spatial<S> {
+        Spatial {
             top: self.b11 * x.top + self.b12.cross(&x.bottom),
             bottom: self.b21.cross(&x.top),
         }
     }
 
     /// `Bᵀ s` (so that `sᵀ B x = (Bᵀ s) · x`): `(B₁₁ᵀ s_ω + s_v × b₂₁, s_ω × b₁₂)`.
-    fn apply_transpose(&self, s: &Sv<S>) -> Sv<S> {
-        Sv {
+    fn apply_transpose(&self, s: &Spatial<S>) -> Spatial<S> {
+        Spatial {
             top: self.b11.tr_mul(&s.top) + s.bottom.cross(&self.b21),
             bottom: s.top.cross(&self.b12),
         }
@@ -173,7 +173,7 @@ pub fn rnea_derivatives<S: Scalar, const N: usize>(
     qdd: &SVector<S, N>,
 ) -> (SVector<S, N>, SMatrix<S, N, N>, SMatrix<S, N, N>) {
     let kin = forward_kinematics(chain, q);
-    let zero = Sv::<S>::zero();
+    let zero = Spatial::<S>::zero();
     let mut axis = [zero; N];
     let mut psi_dot = [zero; N];
     let mut psi_ddot = [zero; N];
@@ -190,7 +190,7 @@ pub fn rnea_derivatives<S: Scalar, const N: usize>(
     let mut force = [zero; N];
     // Forward: v_i = v_λ + S_i q̇_i, a_i = a_λ + S_i q̈_i + v_i × S_i q̇_i.
     let mut v = zero;
-    let mut a = Sv {
+    let mut a = Spatial {
         top: Vector3::zeros(),
         bottom: -chain.gravity,
     };
@@ -200,7 +200,7 @@ pub fn rnea_derivatives<S: Scalar, const N: usize>(
             &kin.joint_axes[i],
             &kin.joint_origins[i],
         );
-        let s = Sv { top, bottom };
+        let s = Spatial { top, bottom };
         axis[i] = s;
         psi_dot[i] = v.cross_motion(&s);
         psi_ddot[i] = a.cross_motion(&s).add(&v.cross_motion(&psi_dot[i]));
@@ -246,8 +246,8 @@ pub fn rnea_derivatives<S: Scalar, const N: usize>(
         let row_coriolis = coriolis[i].apply_transpose(&s);
         for j in 0..=i {
             d_q[(i, j)] = row_inertia.dot(&psi_ddot[j]) + row_coriolis.dot(&psi_dot[j]);
-            d_qd[(i, j)] = (row_inertia.dot(&psi_dot[j]) + row_inertia.dot(&psi_dot[j]))
-                + row_coriolis.dot(&axis[j]);
+            let inertial = row_inertia.dot(&psi_dot[j]);
+            d_qd[(i, j)] = inertial + inertial + row_coriolis.dot(&axis[j]);
         }
         // Column i above the diagonal: the subtree of i seen from every ancestor.
         let by_q = s
