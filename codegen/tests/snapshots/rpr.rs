@@ -206,10 +206,10 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::forward_dynamics_derivatives`], counted on the emitted code: 131 mul, 37 add, 2 div, 1 sin/cos.
+    /// Operations of [`Self::forward_dynamics_derivatives`], counted on the emitted code: 92 mul, 43 add, 2 div, 1 sin/cos.
     pub const FORWARD_DYNAMICS_DERIVATIVES_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 37,
-        mul: 131,
+        add: 43,
+        mul: 92,
         div: 2,
         trig: 1,
         sqrt: 0,
@@ -614,7 +614,7 @@ impl Rpr {
         let bi33 = -t3;
         ::symdyn::from_columns([[bi11, 0.0, 0.0], [0.0, bi22, bi23], [0.0, bi23, bi33]])
     }
-    /// Partial derivatives `(∂τ/∂q, ∂τ/∂q̇)` of [`Self::inverse_dynamics`] (`∂τ/∂q̈ = B`): the Newton–Euler graph differentiated, scheduled together so shared terms are computed once; viscous friction on the diagonal of `∂τ/∂q̇` (Coulomb friction is constant in `q̇` away from rest). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
+    /// Partial derivatives `(∂τ/∂q, ∂τ/∂q̇)` of [`Self::inverse_dynamics`] (`∂τ/∂q̈ = B`), both scheduled together so shared terms are computed once; viscous friction on the diagonal of `∂τ/∂q̇` (Coulomb friction is constant in `q̇` away from rest). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of the Newton–Euler graph differentiated.
     #[inline]
     #[must_use]
     pub fn inverse_dynamics_derivatives(
@@ -657,7 +657,7 @@ impl Rpr {
             ]),
         )
     }
-    /// Partial derivatives `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = B⁻¹)` of [`Self::forward_dynamics`]: `∂q̈/∂x = −B⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)` (differentiating `B q̈ + C q̇ + g + τ_f = τ`), the forward dynamics, `B⁻¹` and the differentiated Newton–Euler graph in one schedule. Emitted entry by entry, each from its cheaper derivation: 19 from the derivation, 8 from the expanded, trigonometry-collected (s² + c² = 1) derivation (of 27).
+    /// Partial derivatives `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = B⁻¹)` of [`Self::forward_dynamics`]: `∂q̈/∂x = −B⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)` (differentiating `B q̈ + C q̇ + g + τ_f = τ`), the forward dynamics, `B⁻¹` and `∂τ` in one schedule. Emitted form: τ = B q̈ + C q̇ + g differentiated term by term (the CRBA's ∂B/∂q q̈, the recursion's ∂(C q̇ + g)/∂q, ∂τ/∂q̇ = 2C).
     #[inline]
     #[must_use]
     pub fn forward_dynamics_derivatives(
@@ -669,66 +669,62 @@ impl Rpr {
         ::symdyn::nalgebra::SMatrix<f64, 3, 3>,
         ::symdyn::nalgebra::SMatrix<f64, 3, 3>,
     ) {
-        let [_, _, q3] = q.data.0[0];
+        let [_, q2, q3] = q.data.0[0];
         let [qd1, _, qd3] = qd.data.0[0];
         let [tau1, tau2, tau3] = tau.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let t1 = s3 * s3;
-        let t2 = 0.23136 * s3 - 0.04576991666666667 * t1 - 0.9214958750000002;
-        let t3 = 1.0 / t2;
-        let t4 = qd1 * t3;
-        let t5 = t4 * s3;
-        let t6 = qd1 * qd3;
-        let t7 = t6 * c3 * c3 * t3 * t3;
-        let t8 = 0.018301234135667397 * t1 - 0.046774083333333334;
-        let t9 = 1.0 / t8;
-        let t10 = c3 * t9;
-        let t11 = qd1 * t10;
-        let t12 = t11 * t11;
-        let t13 = tau3 * t10 * t9;
-        let t14 = tau2 * t10 * t9;
-        let t15 = qd1 * qd1 * t9;
-        let t16 = qd3 * qd3 * t9;
-        let t17 = c3 * c3 * s3;
-        let t18 = t17 * s3;
-        let t19 = qd1 * qd1 * t9 * t9;
-        let t20 = qd3 * qd3 * t9 * t9;
-        let t21 = 0.04576991666666667 * t15 + 0.018301234135667397 * t16;
-        let t22 = qd3 * c3;
-        let t23 = t22 * s3;
-        let t24 = t11 * s3;
-        let t25 = 0.004004646419183238 * t1 * t9 - 0.2188183807439825;
-        let t26 = 0.06328227571115974 * s3 * t9;
-        let dq13 = 0.23136 * (t5 * qd3 + tau1 * c3 * t3 * t3)
-            - 0.09153983333333332 * t5 * qd3 * s3 - 0.04235731168000001 * t7 * s3
-            - 0.09153983333333333 * tau1 * c3 * s3 * t3 * t3
-            + 0.008379541086694444 * t7 * t1
-            + c3 * c3
-                * (0.09153983333333332 * t6 * t3 + 0.05352744960000001 * t6 * t3 * t3);
-        let dq23 = 0.00732049365426696 * t11 * qd1 * c3
-            - 0.06328227571115974 * (qd3 * qd3 * s3 + tau3 * t10)
-            - 0.007320493654266959 * qd1 * qd1 * t1 * t9
-            - 0.008009292838366476 * tau2 * t10 * s3 - 0.0002679481367108141 * t12 * t1
-            + 0.002316287488855585 * t13 * t1 + 0.00014657994349606899 * t14 * t1 * s3
-            + t1 * s3 * (0.0028964244857768054 * t15 + 0.0011581437444277926 * t16)
-            + t18 * s3 * (0.00010601628534096273 * t19 + 0.00004239091965906315 * t20)
-            - t17 * (0.00579284897155361 * t15 + 0.0023162874888555847 * t16);
-        let dq33 = 0.036602468271334794 * t13 * s3 - 0.11568 * qd1 * qd1 * s3 * t9
-            - 0.06328227571115974 * tau2 * t10 - 0.00423417352962801 * t12 * s3
-            + 0.002316287488855585 * t14 * t1 + t1 * t21
-            + t18 * (0.0016752919225733044 * t19 + 0.0006698703417770352 * t20)
-            - c3 * c3 * t21;
-        let dqd11 = 0.09153983333333332 * t23 * t3 - 0.23136 * t22 * t3;
-        let dqd21 = 0.014640987308533918 * t24 - 0.005792848971553611 * t11 * t1;
-        let dqd31 = 0.23136 * t11 - 0.09153983333333333 * t24;
-        let dqd13 = 0.09153983333333332 * t5 * c3 - 0.23136 * t4 * c3;
-        let dqd23 = -(0.5784 * t22 * t25);
-        let dqd33 = -(0.036602468271334794 * t23 * t9);
-        let bi11 = -t3;
-        let bi22 = -t25;
-        let bi32 = -t26;
-        let bi23 = -t26;
-        let bi33 = -t9;
+        let t1 = c3 * c3;
+        let t2 = s3 * s3;
+        let t3 = q2 + 0.3;
+        let t4 = 0.0010041666666666669 * t1 + 0.046774083333333334 * t2
+            + t3 * (0.2892 * c3 - 0.324) + 4.57 * t3 * t3
+            - t3 * (4.57 * t3 + 0.2892 * c3 - 0.324) - 0.23136 * s3 + 0.9204917083333335;
+        let t5 = qd1 * qd3;
+        let t6 = t5 * s3;
+        let t7 = t5 * c3;
+        let t8 = 0.23136 * c3 - 0.09153983333333333 * c3 * s3;
+        let bi11 = 1.0 / t4;
+        let t9 = bi11 * t8;
+        let t10 = 0.018301234135667397 * t2 - 0.046774083333333334;
+        let t11 = 1.0 / t10;
+        let t12 = 0.004004646419183238 * t2 * t11 - 0.2188183807439825;
+        let t13 = qd1 * qd1 * c3;
+        let t14 = qd1 * qd1 * s3;
+        let t15 = t14 * c3;
+        let t16 = 0.4 * t13 - 0.12 * t15;
+        let t17 = t14 * s3;
+        let t18 = t13 * c3 - t17;
+        let t19 = 0.4 * t14 + 0.12 * t18;
+        let t20 = 0.4 * t14 - 0.12 * (t17 + qd3 * qd3);
+        let t21 = tau2 - 23.642100000000003 * (t1 + t2) + 2.41 * (s3 * t16 - c3 * t20)
+            - 21.189600000000002;
+        let t22 = tau3 + 2.8370520000000004 * s3 + 0.011065916666666667 * t15
+            - 0.2892 * t16 + 0.06328227571115974 * s3 * t21;
+        let t23 = 2.41 * (c3 * t16 - s3 * t19 + s3 * t20 - c3 * (0.4 * t13 - 0.24 * t15))
+            - 0.2892 * c3 * t11 * t22;
+        let t24 = s3 * t11;
+        let t25 = 2.8370520000000004 * c3 + 0.011065916666666667 * t18
+            + 0.2892
+                * (t19
+                    + c3 * (0.2188183807439825 * t21 - 0.06328227571115974 * t24 * t22));
+        let t26 = qd1 * t8;
+        let t27 = qd3 * c3;
+        let t28 = 0.06328227571115974 * s3 * t11;
+        let dq13 = -(bi11
+            * (0.23136 * t6 + 0.09153983333333333 * (t7 * c3 - t6 * s3)
+                - t9 * (tau1 + 0.23136 * t7 - 0.09153983333333333 * t6 * c3)));
+        let dq23 = -(t12 * t23 + 0.06328227571115974 * t24 * t25);
+        let dq33 = -(0.06328227571115974 * t24 * t23 + t11 * t25);
+        let dqd11 = qd3 * t9;
+        let dqd21 = 0.06328227571115974 * t26 * t24;
+        let dqd31 = t26 * t11;
+        let dqd13 = t26 * bi11;
+        let dqd23 = -(0.5784 * t27 * t12);
+        let dqd33 = -(0.036602468271334794 * t27 * s3 * t11);
+        let bi22 = -t12;
+        let bi32 = -t28;
+        let bi23 = -t28;
+        let bi33 = -t11;
         (
             ::symdyn::from_columns([
                 [0.0, 0.0, 0.0],

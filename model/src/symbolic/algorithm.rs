@@ -33,6 +33,9 @@ pub enum Algorithm {
     /// `τ = B q̈ + n(q, q̇)` differentiated term by term: `(∂B/∂q_k) q̈` from
     /// the CRBA, `∂n/∂q` from the recursion, `∂τ/∂q̇ = 2C` (Christoffel).
     SplitDynamics,
+    /// The analytical derivatives of the Newton–Euler recursion (Carpentier
+    /// & Mansard 2018), run on `Expr`.
+    AnalyticRecursion,
 }
 
 impl Algorithm {
@@ -53,6 +56,9 @@ impl Algorithm {
             Algorithm::RneMomentum => "½ q̇ᵀ RNE(q, 0, q̇)",
             Algorithm::LinkSum => "the sum of the links' kinetic energies",
             Algorithm::RneGraphDerivative => "the Newton–Euler graph differentiated",
+            Algorithm::AnalyticRecursion => {
+                "the analytical derivatives of the Newton–Euler recursion (Carpentier & Mansard 2018)"
+            }
             Algorithm::SplitDynamics => {
                 "τ = B q̈ + C q̇ + g differentiated term by term (the CRBA's ∂B/∂q q̈, the recursion's ∂(C q̇ + g)/∂q, ∂τ/∂q̇ = 2C)"
             }

@@ -22,7 +22,7 @@ use crate::chain::{Chain, ChainLink, PARAMS_PER_LINK};
 use crate::error::ModelError;
 use crate::kinematics::forward_kinematics;
 use crate::spec::{Drive, MAX_DOF, Spec};
-use crate::{crba, energy, jacobian, rne};
+use crate::{crba, energy, jacobian, rne, rnea_derivatives};
 
 pub use algorithm::{Algorithm, Forms, PairForms, primary};
 pub use dynamics::{ldl, ldl_inverse, ldl_solve};
@@ -236,6 +236,14 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
     let fd_dqd = neg_inv * tau_dqd.map(|e| e.subs(&at_qdd));
     let split_fd_dq = neg_inv * split_dq(&dynamics.qdd);
     let split_fd_dqd = neg_inv * split_dqd;
+    let (_, analytic_dq, analytic_dqd) = rnea_derivatives::rnea_derivatives(&chain, &q, &qd, &qdd);
+    let analytic_dqd = with_viscous(analytic_dqd);
+    let (_, analytic_fd_dq, analytic_fd_dqd) =
+        rnea_derivatives::rnea_derivatives(&chain, &q, &qd, &dynamics.qdd);
+    let (analytic_fd_dq, analytic_fd_dqd) = (
+        neg_inv * analytic_fd_dq,
+        neg_inv * with_viscous(analytic_fd_dqd),
+    );
 
     let mut symbolic = chain.clone();
     let mut parameters = Vec::with_capacity(PARAMS_PER_LINK * N);
@@ -280,6 +288,10 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
                 SplitDynamics,
                 [dynamic(&split_dq(&qdd)), dynamic(&split_dqd)],
             ),
+            (
+                AnalyticRecursion,
+                [dynamic(&analytic_dq), dynamic(&analytic_dqd)],
+            ),
         ],
         forward_dynamics: vector(&dynamics.qdd),
         mass_matrix_inverse: dynamic(&dynamics.inverse),
@@ -288,6 +300,10 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
             (
                 SplitDynamics,
                 [dynamic(&split_fd_dq), dynamic(&split_fd_dqd)],
+            ),
+            (
+                AnalyticRecursion,
+                [dynamic(&analytic_fd_dq), dynamic(&analytic_fd_dqd)],
             ),
         ],
         kinetic_energy: vec![
