@@ -251,7 +251,11 @@ fn cheapest(
         }
     }
     let entries = forms[0].1.len();
-    if forms.len() > 1 && entries > 1 {
+    // The derivatives' entries all read one large graph (B⁻¹, q̈, the
+    // recursion): scheduling each alone in every form costs the derive
+    // seconds, and their forms differ as wholes, so they are compared whole.
+    let per_entry = !matches!(d.shape, Shape::Squares(_));
+    if per_entry && forms.len() > 1 && entries > 1 {
         let alone = |e: Expr| {
             Schedule::new(&[e]).map_or(u32::MAX, |s| {
                 let o = s.op_count();
