@@ -25,15 +25,19 @@ fn angles<const N: usize>(k: usize) -> [f64; N] {
 }
 
 #[inline(never)]
-fn array<const N: usize>(x: [f64; N]) -> f64 {
-    let (s, c) = sin_cos_array(x);
-    s.iter().chain(&c).sum()
+fn array<const N: usize>(x: &[f64; N]) -> f64 {
+    let (s, c) = sin_cos_array(*x);
+    let mut sum = 0.0;
+    for i in 0..N {
+        sum += s[i] + c[i];
+    }
+    sum
 }
 
 #[inline(never)]
-fn scalar<const N: usize>(x: [f64; N]) -> f64 {
+fn scalar<const N: usize>(x: &[f64; N]) -> f64 {
     let mut sum = 0.0;
-    for xi in x {
+    for &xi in x {
         let (s, c) = xi.sin_cos();
         sum += s + c;
     }
@@ -41,10 +45,10 @@ fn scalar<const N: usize>(x: [f64; N]) -> f64 {
 }
 
 /// ns per call of `f` over `CALLS` fresh inputs.
-fn run<const N: usize>(inputs: &[[f64; N]], f: fn([f64; N]) -> f64) -> f64 {
+fn run<const N: usize>(inputs: &[[f64; N]], f: fn(&[f64; N]) -> f64) -> f64 {
     let start = thread_cpu_time();
     let mut acc = 0.0;
-    for &x in inputs {
+    for x in inputs {
         acc += f(black_box(x));
     }
     black_box(acc);

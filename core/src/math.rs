@@ -1,32 +1,30 @@
 //! All joint angles' sines and cosines in one call.
 //!
 //! A kinematic or dynamic function of an n-joint arm starts with n `sin_cos`
-//! calls, and at about 9 ns each they are half of a forward kinematics. The
-//! angles are independent, so [`sin_cos_array`] evaluates them side by side:
-//! the same straight-line code for every lane of a block of [`LANES`], no
-//! branches and no calls, which LLVM's SLP vectoriser packs into SIMD
-//! registers (two lanes with the baseline x86-64 SSE2, four with AVX).
+//! calls, and at about 7–9 ns each they are half of a forward kinematics.
+//! The angles are independent, so [`sin_cos_array`] evaluates them side by
+//! side: each stage is one loop over all lanes, straight-line code with no
+//! calls, which LLVM packs into SIMD registers (two lanes with the baseline
+//! x86-64 SSE2, four or eight with AVX2/AVX-512).
 //!
 //! The method is fdlibm's (Sun, 1993; also musl and the `libm` crate):
 //!
-//! 1. Cody–Waite reduction `r = x − n·π/2`, `n = round(2x/π)`, with π/2
-//!    split into three parts of ≤ 33 bits and a tail; each subtraction's
-//!    rounding error is recovered exactly, so `r` is carried as a
-//!    double-double `(y₀, y₁)` good to ~118 bits even when `x` is the double
-//!    nearest to a multiple of π/2. Every `n·part` is exact while `|n| < 2²⁰`,
-//!    hence [`FAST_LIMIT`]. (fdlibm takes the second and third steps only
-//!    when cancellation needs them; here every lane takes all, branch-free.)
+//! 1. Cody–Waite reduction `r = x − n·π/2`, `n = round(2x/π)`, as a
+//!    double-double `(y₀, y₁)`. The common case takes fdlibm's first medium
+//!    step, π/2 = P1 + P1T with a 33-bit P1, whose error is below
+//!    `|n|·2⁻⁸⁴`; it is kept when `|y₀| ≥ |n|·2⁻²⁴` (error ≤ 2⁻⁶⁰ of the
+//!    result). Otherwise — the double is within `|n|·2⁻²⁴` of a multiple
+//!    of π/2 — the three-part reduction recovers every rounding error,
+//!    good to ~118 bits even for the double nearest a multiple of π/2.
+//!    Every `n·part` is exact while `|n| < 2²⁰`, hence [`FAST_LIMIT`].
 //! 2. The fdlibm minimax polynomials for sin and cos on `[−π/4, π/4]`
 //!    (degree 13 and 14, error < 2⁻⁵⁸), with the tail `y₁` folded in.
 //! 3. The quadrant `n mod 4` swaps and negates them, as bit operations.
 //!
-//! A lane beyond [`FAST_LIMIT`] (or not finite) then takes `libm::sincos`
+//! A lane beyond [`FAST_LIMIT`] (or not finite) takes `libm::sincos`
 //! (Payne–Hanek reduction, correct for every double; NaN for NaN and ±∞).
 
-/// Lanes evaluated side by side: 4 doubles, one AVX register or two SSE2 ones.
-pub const LANES: usize = 4;
-
-/// Largest `|x|` the vectorised reduction handles: `n = round(2x/π)` stays
+/// Largest `|x|` the Cody–Waite reductions handle: `n = round(2x/π)` stays
 /// below 2²⁰, so `n` times each 33-bit part of π/2 is exact. Beyond it (and for
 /// NaN and ±∞) a lane takes the scalar `libm` path.
 pub const FAST_LIMIT: f64 = 1.0e6;
@@ -39,6 +37,10 @@ const PIO2_1: f64 = f64::from_bits(0x3FF9_21FB_5440_0000);
 const PIO2_2: f64 = f64::from_bits(0x3DD0_B461_1A60_0000);
 const PIO2_3: f64 = f64::from_bits(0x3BA3_198A_2E00_0000);
 const PIO2_3T: f64 = f64::from_bits(0x397B_839A_2520_49C1);
+/// π/2 − P1 rounded: P1 + P1T is π/2 to within 2⁻⁸⁶ (the short reduction).
+const PIO2_1T: f64 = f64::from_bits(0x3DD0_B461_1A62_6331);
+/// 2⁻²⁴: the short reduction is used when `|x − n·π/2| ≥ |n|·2⁻²⁴`.
+const SHORT_MIN_RATIO: f64 = 1.0 / 16_777_216.0;
 /// 1.5·2⁵²: adding and subtracting it rounds a double below 2⁵¹ to the nearest
 /// integer (ties to even), and the integer's low bits are the sum's low bits.
 const TO_INT: f64 = 6_755_399_441_055_744.0;
@@ -67,9 +69,12 @@ const C: [f64; 6] = [
 /// `(sin xᵢ, cos xᵢ)` for every entry, each within 2 ulp of the correctly
 /// rounded value; NaN for NaN and ±∞ (`sin(±0) = ±0`).
 ///
-/// Entries with `|x| ≤` [`FAST_LIMIT`] are computed [`LANES`] at a time
-/// without branches; the others take `libm::sincos`. Allocation-free,
-/// `#![no_std]`.
+/// Every stage is a loop over all `N` lanes (struct of arrays), straight-line
+/// and branch-free, so LLVM packs the lanes into SIMD registers. The one
+/// branch is taken when some lane is beyond [`FAST_LIMIT`], not finite, or
+/// so close to a multiple of π/2 that the short reduction is not exact
+/// enough: then every lane is recomputed one at a time on the precise path.
+/// Allocation-free, `#![no_std]`.
 ///
 /// ```
 /// let (s, c) = symdyn_core::math::sin_cos_array([0.0, 1.0, -2.5]);
@@ -80,55 +85,89 @@ const C: [f64; 6] = [
 #[inline]
 #[must_use]
 pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+    let mut n = [0.0; N];
+    let mut quadrant = [0u64; N];
+    for i in 0..N {
+        let shifted = x[i] * INV_PIO2 + TO_INT;
+        quadrant[i] = shifted.to_bits();
+        n[i] = shifted - TO_INT;
+    }
+    let mut y0 = [0.0; N];
+    let mut y1 = [0.0; N];
+    // A bit per lane rather than `&&`, so the test stays branch-free.
+    let mut short_ok = true;
+    for i in 0..N {
+        let r = reduce_short(x[i], n[i]);
+        (y0[i], y1[i]) = r;
+        // NaN compares false, so NaN and ±∞ fail here too.
+        short_ok &= (abs(x[i]) <= FAST_LIMIT) & (abs(r.0) >= abs(n[i]) * SHORT_MIN_RATIO);
+    }
+    if !short_ok {
+        return sin_cos_each(x);
+    }
     let mut sin = [0.0; N];
     let mut cos = [0.0; N];
-    let mut start = 0;
-    while start < N {
-        let len = LANES.min(N - start);
-        let mut block = [0.0; LANES];
-        block[..len].copy_from_slice(&x[start..start + len]);
-        let (s, c) = sin_cos_lanes(block);
-        sin[start..start + len].copy_from_slice(&s[..len]);
-        cos[start..start + len].copy_from_slice(&c[..len]);
-        start += LANES;
-    }
-    for ((&xi, si), ci) in x.iter().zip(&mut sin).zip(&mut cos) {
-        // NaN compares false, so it takes the slow path too.
-        let fast = abs(xi) <= FAST_LIMIT;
-        if !fast {
-            (*si, *ci) = libm::sincos(xi);
-        }
+    for i in 0..N {
+        let s = kernel_sin(y0[i], y1[i]);
+        let c = kernel_cos(y0[i], y1[i]);
+        (sin[i], cos[i]) = rotate(s, c, quadrant[i]);
     }
     (sin, cos)
 }
 
-/// The branch-free path on one block; lanes beyond [`FAST_LIMIT`] come out
-/// meaningless and are overwritten by the caller.
-#[inline(always)]
-fn sin_cos_lanes(x: [f64; LANES]) -> ([f64; LANES], [f64; LANES]) {
-    let mut sin = [0.0; LANES];
-    let mut cos = [0.0; LANES];
-    for i in 0..LANES {
-        (sin[i], cos[i]) = sin_cos_reduced(x[i]);
+/// The rare path of [`sin_cos_array`]: every lane on its own.
+#[cold]
+#[inline(never)]
+fn sin_cos_each<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+    let mut sin = [0.0; N];
+    let mut cos = [0.0; N];
+    for i in 0..N {
+        (sin[i], cos[i]) = sin_cos_precise(x[i]);
     }
     (sin, cos)
 }
 
-/// One lane: reduce, evaluate both kernels, rotate by the quadrant.
-#[inline(always)]
-fn sin_cos_reduced(x: f64) -> (f64, f64) {
+/// One angle with the three-part reduction, or `libm::sincos` beyond
+/// [`FAST_LIMIT`] and for NaN and ±∞.
+fn sin_cos_precise(x: f64) -> (f64, f64) {
+    // NaN compares false, so it takes libm's path.
+    if !(abs(x) <= FAST_LIMIT) {
+        return libm::sincos(x);
+    }
     let shifted = x * INV_PIO2 + TO_INT;
-    let quadrant = shifted.to_bits() & 3;
     let n = shifted - TO_INT;
     let (y0, y1) = reduce(x, n);
-    let s = kernel_sin(y0, y1);
-    let c = kernel_cos(y0, y1);
-    let odd = quadrant & 1 == 1;
-    // sin(r + nπ/2) is ±sin r for even n and ±cos r for odd n; the sign flips
-    // in quadrants 2, 3 for sin and 1, 2 for cos.
-    let sin = flip_sign(if odd { c } else { s }, quadrant & 2 != 0);
-    let cos = flip_sign(if odd { s } else { c }, (quadrant + 1) & 2 != 0);
-    (sin, cos)
+    rotate(kernel_sin(y0, y1), kernel_cos(y0, y1), shifted.to_bits())
+}
+
+/// `(sin, cos)` of `r + n·π/2` from `(sin r, cos r)` and the low bits of `n`
+/// (`quadrant`): sin is ±sin r for even `n` and ±cos r for odd `n`, its sign
+/// flipped in quadrants 2, 3, and cos's in 1, 2. Bit blends, no selects.
+#[inline(always)]
+fn rotate(s: f64, c: f64, quadrant: u64) -> (f64, f64) {
+    let odd = 0u64.wrapping_sub(quadrant & 1);
+    let (s, c) = (s.to_bits(), c.to_bits());
+    let sin = (s & !odd) | (c & odd);
+    let cos = (c & !odd) | (s & odd);
+    (
+        f64::from_bits(sin ^ ((quadrant & 2) << 62)),
+        f64::from_bits(cos ^ ((quadrant.wrapping_add(1) & 2) << 62)),
+    )
+}
+
+/// `x − n·π/2` as a double-double `(y₀, y₁)` with the two-part constant
+/// (fdlibm's first medium step): `x − n·P1` is exact and `n·P1T` is off by
+/// at most `|n|·2⁻⁸⁵`, as is `P1 + P1T` from π/2, so the error is below
+/// `|n|·2⁻⁸⁴`. Where `|y₀| ≥ |n|·`[`SHORT_MIN_RATIO`] that is at most 2⁻⁶⁰
+/// of the result, far below an ulp; nearer a multiple of π/2 the caller
+/// takes [`reduce`].
+#[inline(always)]
+fn reduce_short(x: f64, n: f64) -> (f64, f64) {
+    // Exact: x is within a factor 2 of n·P1 (Sterbenz), or n = 0.
+    let r = x - n * PIO2_1;
+    let w = n * PIO2_1T;
+    let y0 = r - w;
+    (y0, (r - y0) - w)
 }
 
 /// `x − n·π/2` as a double-double `(y₀, y₁)`, good to ~118 bits even for the
@@ -176,12 +215,6 @@ fn kernel_cos(x: f64, y: f64) -> f64 {
     let hz = 0.5 * z;
     let one_minus_hz = 1.0 - hz;
     one_minus_hz + (((1.0 - one_minus_hz) - hz) + (z * r - x * y))
-}
-
-/// `v` negated when `negate` (a sign-bit flip, so `−0` stays signed).
-#[inline(always)]
-fn flip_sign(v: f64, negate: bool) -> f64 {
-    f64::from_bits(v.to_bits() ^ (u64::from(negate) << 63))
 }
 
 /// `|x|` by clearing the sign bit (`f64::abs` is not in `core` on every
