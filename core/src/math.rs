@@ -24,6 +24,17 @@
 //! A lane beyond [`FAST_LIMIT`] (or not finite) takes `libm::sincos`
 //! (Payne–Hanek reduction, correct for every double; NaN for NaN and ±∞).
 
+/// Lanes evaluated side by side, one SIMD register of doubles: 2 with the
+/// baseline x86-64 SSE2 (and on other targets), 4 with AVX, 8 with AVX-512.
+/// An array is cut into blocks of this width, the last one padded.
+pub const LANES: usize = if cfg!(target_feature = "avx512f") {
+    8
+} else if cfg!(target_feature = "avx") {
+    4
+} else {
+    2
+};
+
 /// Largest `|x|` the Cody–Waite reductions handle: `n = round(2x/π)` stays
 /// below 2²⁰, so `n` times each 33-bit part of π/2 is exact. Beyond it (and for
 /// NaN and ±∞) a lane takes the scalar `libm` path.
@@ -85,18 +96,36 @@ const C: [f64; 6] = [
 #[inline]
 #[must_use]
 pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
-    let mut n = [0.0; N];
-    let mut quadrant = [0u64; N];
-    for i in 0..N {
+    let mut sin = [0.0; N];
+    let mut cos = [0.0; N];
+    for start in (0..N).step_by(LANES) {
+        // Padding lanes are 0, which the short reduction takes exactly.
+        let block = core::array::from_fn(|i| if start + i < N { x[start + i] } else { 0.0 });
+        let (s, c) = sin_cos_block::<LANES>(block);
+        for i in 0..LANES {
+            if start + i < N {
+                (sin[start + i], cos[start + i]) = (s[i], c[i]);
+            }
+        }
+    }
+    (sin, cos)
+}
+
+/// One block of [`sin_cos_array`]: each stage a loop over its lanes.
+#[inline(always)]
+fn sin_cos_block<const W: usize>(x: [f64; W]) -> ([f64; W], [f64; W]) {
+    let mut n = [0.0; W];
+    let mut quadrant = [0u64; W];
+    for i in 0..W {
         let shifted = x[i] * INV_PIO2 + TO_INT;
         quadrant[i] = shifted.to_bits();
         n[i] = shifted - TO_INT;
     }
-    let mut y0 = [0.0; N];
-    let mut y1 = [0.0; N];
+    let mut y0 = [0.0; W];
+    let mut y1 = [0.0; W];
     // A bit per lane rather than `&&`, so the test stays branch-free.
     let mut short_ok = true;
-    for i in 0..N {
+    for i in 0..W {
         let r = reduce_short(x[i], n[i]);
         (y0[i], y1[i]) = r;
         // NaN compares false, so NaN and ±∞ fail here too.
@@ -105,9 +134,9 @@ pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     if !short_ok {
         return sin_cos_each(x);
     }
-    let mut sin = [0.0; N];
-    let mut cos = [0.0; N];
-    for i in 0..N {
+    let mut sin = [0.0; W];
+    let mut cos = [0.0; W];
+    for i in 0..W {
         let s = kernel_sin(y0[i], y1[i]);
         let c = kernel_cos(y0[i], y1[i]);
         (sin[i], cos[i]) = rotate(s, c, quadrant[i]);
@@ -115,7 +144,7 @@ pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     (sin, cos)
 }
 
-/// The rare path of [`sin_cos_array`]: every lane on its own.
+/// The rare path of a block: every lane on its own.
 #[cold]
 #[inline(never)]
 fn sin_cos_each<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
