@@ -98,12 +98,13 @@ const C: [f64; 6] = [
 pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let mut sin = [0.0; N];
     let mut cos = [0.0; N];
-    for start in (0..N).step_by(LANES) {
+    for start in (0..N).step_by(MAX_UNROLLED) {
+        let len = MAX_UNROLLED.min(N - start);
         // Padding lanes are 0, which the short reduction takes exactly.
-        let block = core::array::from_fn(|i| if start + i < N { x[start + i] } else { 0.0 });
-        let (s, c) = sin_cos_block::<LANES>(block);
-        for i in 0..LANES {
-            if start + i < N {
+        let chunk = core::array::from_fn(|i| if i < len { x[start + i] } else { 0.0 });
+        let (s, c) = sin_cos_lanes(&chunk, len.next_multiple_of(LANES));
+        for i in 0..MAX_UNROLLED {
+            if i < len {
                 (sin[start + i], cos[start + i]) = (s[i], c[i]);
             }
         }
@@ -111,21 +112,31 @@ pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     (sin, cos)
 }
 
-/// One block of [`sin_cos_array`]: each stage a loop over its lanes.
+/// Most lanes in one straight-line pass of [`sin_cos_lanes`]; longer
+/// arrays are cut into chunks of this many.
+const MAX_UNROLLED: usize = 16;
+
+/// The first `len` lanes of `x` (`len` a multiple of [`LANES`], a
+/// constant once inlined): each stage is a loop over them, so that the
+/// lanes pack into SIMD registers and the stages of different registers
+/// interleave.
 #[inline(always)]
-fn sin_cos_block<const W: usize>(x: [f64; W]) -> ([f64; W], [f64; W]) {
-    let mut n = [0.0; W];
-    let mut quadrant = [0u64; W];
-    for i in 0..W {
+fn sin_cos_lanes(
+    x: &[f64; MAX_UNROLLED],
+    len: usize,
+) -> ([f64; MAX_UNROLLED], [f64; MAX_UNROLLED]) {
+    let mut n = [0.0; MAX_UNROLLED];
+    let mut quadrant = [0u64; MAX_UNROLLED];
+    for i in 0..len {
         let shifted = x[i] * INV_PIO2 + TO_INT;
         quadrant[i] = shifted.to_bits();
         n[i] = shifted - TO_INT;
     }
-    let mut y0 = [0.0; W];
-    let mut y1 = [0.0; W];
+    let mut y0 = [0.0; MAX_UNROLLED];
+    let mut y1 = [0.0; MAX_UNROLLED];
     // A bit per lane rather than `&&`, so the test stays branch-free.
     let mut short_ok = true;
-    for i in 0..W {
+    for i in 0..len {
         let r = reduce_short(x[i], n[i]);
         (y0[i], y1[i]) = r;
         // NaN compares false, so NaN and ±∞ fail here too.
@@ -134,9 +145,9 @@ fn sin_cos_block<const W: usize>(x: [f64; W]) -> ([f64; W], [f64; W]) {
     if !short_ok {
         return sin_cos_each(x);
     }
-    let mut sin = [0.0; W];
-    let mut cos = [0.0; W];
-    for i in 0..W {
+    let mut sin = [0.0; MAX_UNROLLED];
+    let mut cos = [0.0; MAX_UNROLLED];
+    for i in 0..len {
         let s = kernel_sin(y0[i], y1[i]);
         let c = kernel_cos(y0[i], y1[i]);
         (sin[i], cos[i]) = rotate(s, c, quadrant[i]);
@@ -147,7 +158,7 @@ fn sin_cos_block<const W: usize>(x: [f64; W]) -> ([f64; W], [f64; W]) {
 /// The rare path of a block: every lane on its own.
 #[cold]
 #[inline(never)]
-fn sin_cos_each<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+fn sin_cos_each<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
     let mut sin = [0.0; N];
     let mut cos = [0.0; N];
     for i in 0..N {
