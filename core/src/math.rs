@@ -27,9 +27,7 @@
 /// Lanes evaluated side by side, one SIMD register of doubles: 2 with the
 /// baseline x86-64 SSE2 (and on other targets), 4 with AVX, 8 with AVX-512.
 /// An array is cut into blocks of this width, the last one padded.
-pub const LANES: usize = if cfg!(target_feature = "avx512f") {
-    8
-} else if cfg!(target_feature = "avx") {
+pub const LANES: usize = if cfg!(target_feature = "avx") {
     4
 } else {
     2
@@ -100,8 +98,10 @@ pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let mut cos = [0.0; N];
     for start in (0..N).step_by(MAX_UNROLLED) {
         let len = MAX_UNROLLED.min(N - start);
-        // Padding lanes are 0, which the short reduction takes exactly.
-        let chunk = core::array::from_fn(|i| if i < len { x[start + i] } else { 0.0 });
+        // Padding lanes are ±0 (NaN if the first lane is not finite, which
+        // takes the slow path anyway) but not a constant, which LLVM would
+        // fold into scalar code and then pack through memory.
+        let chunk = core::array::from_fn(|i| if i < len { x[start + i] } else { x[start] * 0.0 });
         let (s, c) = sin_cos_lanes(&chunk, len.next_multiple_of(LANES));
         for i in 0..MAX_UNROLLED {
             if i < len {
