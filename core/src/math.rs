@@ -98,10 +98,9 @@ pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let mut cos = [0.0; N];
     for start in (0..N).step_by(MAX_UNROLLED) {
         let len = MAX_UNROLLED.min(N - start);
-        // Padding lanes are ±0 (NaN if the first lane is not finite, which
-        // takes the slow path anyway) but not a constant, which LLVM would
-        // fold into scalar code and then pack through memory.
-        let chunk = core::array::from_fn(|i| if i < len { x[start + i] } else { x[start] * 0.0 });
+        // Padding lanes repeat the last one (taking its path): loads like
+        // the others, not a constant LLVM would fold into scalar code.
+        let chunk = core::array::from_fn(|i| x[(start + i).min(N - 1)]);
         let (s, c) = sin_cos_lanes(&chunk, len.next_multiple_of(LANES));
         for i in 0..MAX_UNROLLED {
             if i < len {

@@ -90,6 +90,26 @@ fn within_two_ulp_of_libm_up_to_1e5() {
 }
 
 #[test]
+fn within_two_ulp_either_side_of_the_short_reductions_limit() {
+    // The short reduction x − n·(P1 + P1T) is used while
+    // |x − n·π/2| ≥ |n|·2⁻²⁴ and the three-part one nearer: points a few
+    // thousandths either side of that distance from k·π/2, up to 1e5
+    // (seven in a row per call, so whole calls take one path or the other).
+    let mut points = Vec::new();
+    for k in (1..=63_662).step_by(7) {
+        let centre = k as f64 * core::f64::consts::FRAC_PI_2;
+        let limit = k as f64 / 16_777_216.0;
+        for factor in [0.995, 0.999, 1.001, 1.005, 1.02] {
+            points.push(centre + factor * limit);
+            points.push(centre - factor * limit);
+            points.push(-centre - factor * limit);
+        }
+    }
+    let (worst, at) = worst_ulps(&points);
+    assert!(worst <= MAX_ULP, "{worst} ulp at x = {at:e}");
+}
+
+#[test]
 fn slow_path_beyond_the_fast_range_is_within_two_ulp() {
     let mut rng = SplitMix(0xB16);
     let mut points: Vec<f64> = (0..20_000)
