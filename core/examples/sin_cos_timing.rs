@@ -19,9 +19,10 @@ use symdyn_testkit::thread_cpu_time;
 const CALLS: usize = 20_000;
 const RUNS: usize = 25;
 
-
 fn angles<const N: usize>(k: usize) -> [f64; N] {
-    core::array::from_fn(|i| (0.37 + 0.91 * i as f64 + 1e-4 * k as f64) * if i % 2 == 0 { 1.0 } else { -1.0 })
+    core::array::from_fn(|i| {
+        (0.37 + 0.91 * i as f64 + 1e-4 * k as f64) * if i % 2 == 0 { 1.0 } else { -1.0 }
+    })
 }
 
 #[inline(never)]

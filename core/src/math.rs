@@ -25,13 +25,10 @@
 //! (Payne–Hanek reduction, correct for every double; NaN for NaN and ±∞).
 
 /// Lanes evaluated side by side, one SIMD register of doubles: 2 with the
-/// baseline x86-64 SSE2 (and on other targets), 4 with AVX, 8 with AVX-512.
-/// An array is cut into blocks of this width, the last one padded.
-pub const LANES: usize = if cfg!(target_feature = "avx") {
-    4
-} else {
-    2
-};
+/// baseline x86-64 SSE2 (and on other targets), 4 with AVX (also with
+/// AVX-512, where LLVM prefers 256-bit vectors). A call's lanes are padded
+/// to a multiple of it.
+pub const LANES: usize = if cfg!(target_feature = "avx") { 4 } else { 2 };
 
 /// Largest `|x|` the Cody–Waite reductions handle: `n = round(2x/π)` stays
 /// below 2²⁰, so `n` times each 33-bit part of π/2 is exact. Beyond it (and for
@@ -82,7 +79,8 @@ const C: [f64; 6] = [
 /// and branch-free, so LLVM packs the lanes into SIMD registers. The one
 /// branch is taken when some lane is beyond [`FAST_LIMIT`], not finite, or
 /// so close to a multiple of π/2 that the short reduction is not exact
-/// enough: then every lane is recomputed one at a time on the precise path.
+/// enough: then every lane (of that chunk of up to 16) is recomputed one at a
+/// time on the precise path.
 /// Allocation-free, `#![no_std]`.
 ///
 /// ```
@@ -154,7 +152,7 @@ fn sin_cos_lanes(
     (sin, cos)
 }
 
-/// The rare path of a block: every lane on its own.
+/// The rare path of [`sin_cos_lanes`]: every lane on its own.
 #[cold]
 #[inline(never)]
 fn sin_cos_each<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
@@ -170,7 +168,8 @@ fn sin_cos_each<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
 /// [`FAST_LIMIT`] and for NaN and ±∞.
 fn sin_cos_precise(x: f64) -> (f64, f64) {
     // NaN compares false, so it takes libm's path.
-    if !(abs(x) <= FAST_LIMIT) {
+    let fast = abs(x) <= FAST_LIMIT;
+    if !fast {
         return libm::sincos(x);
     }
     let shifted = x * INV_PIO2 + TO_INT;
