@@ -96,9 +96,7 @@ pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let mut cos = [0.0; N];
     for start in (0..N).step_by(MAX_UNROLLED) {
         let len = MAX_UNROLLED.min(N - start);
-        // Padding lanes repeat the last one (taking its path): loads like
-        // the others, not a constant LLVM would fold into scalar code.
-        let chunk = core::array::from_fn(|i| x[(start + i).min(N - 1)]);
+        let chunk = core::array::from_fn(|i| pad(&x, start + i));
         let (s, c) = sin_cos_lanes(&chunk, len.next_multiple_of(LANES));
         for i in 0..MAX_UNROLLED {
             if i < len {
@@ -109,9 +107,30 @@ pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     (sin, cos)
 }
 
+/// Lane `i` of `x`, or past its end a padding lane. With one-register
+/// chunks (AVX) 0, which needs no reduction; with SSE2's long chunks the
+/// last lane repeated (it takes that lane's path), a load like the others:
+/// there LLVM folds constant lanes into scalar code packed through memory.
+#[inline(always)]
+fn pad<const N: usize>(x: &[f64; N], i: usize) -> f64 {
+    if MAX_UNROLLED == LANES {
+        if i < N { x[i] } else { 0.0 }
+    } else {
+        x[i.min(N - 1)]
+    }
+}
+
 /// Most lanes in one straight-line pass of [`sin_cos_lanes`]; longer
-/// arrays are cut into chunks of this many.
-const MAX_UNROLLED: usize = 16;
+/// arrays are cut into chunks of this many. With SSE2, 16: several
+/// registers' stages interleave, and a loop over one-register chunks would
+/// not be unrolled beyond three. With AVX, one register: LLVM would pack
+/// a longer chunk's tests into 512-bit AVX-512 operations, which slow the
+/// 256-bit arithmetic around them.
+const MAX_UNROLLED: usize = if cfg!(target_feature = "avx") {
+    LANES
+} else {
+    16
+};
 
 /// The first `len` lanes of `x` (`len` a multiple of [`LANES`], a
 /// constant once inlined): each stage is a loop over them, so that the
