@@ -95,6 +95,14 @@ pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let mut sin = [0.0; N];
     let mut cos = [0.0; N];
     for start in (0..N).step_by(MAX_UNROLLED) {
+        // With one-register chunks, the last one is moved back to end at
+        // the array's end when it can: recomputing lanes is cheaper than
+        // padding (LLVM narrows a register's code to its live lanes).
+        let start = if MAX_UNROLLED == LANES && N >= LANES {
+            start.min(N - LANES)
+        } else {
+            start
+        };
         let len = MAX_UNROLLED.min(N - start);
         let chunk = core::array::from_fn(|i| pad(&x, start + i));
         let (s, c) = sin_cos_lanes(&chunk, len.next_multiple_of(LANES));
