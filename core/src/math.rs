@@ -95,10 +95,12 @@ pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let mut sin = [0.0; N];
     let mut cos = [0.0; N];
     for start in (0..N).step_by(MAX_UNROLLED) {
-        // With one-register chunks, the last one is moved back to end at
-        // the array's end when it can: recomputing lanes is cheaper than
-        // padding (LLVM narrows a register's code to its live lanes).
-        let start = if MAX_UNROLLED == LANES && N >= LANES {
+        // With one-register chunks, a last chunk of at least half a
+        // register is moved back to end at the array's end: recomputing
+        // lanes is cheaper than padding, as LLVM narrows a register's code
+        // to its live lanes (but it also merges lanes computed twice, so a
+        // short last chunk is padded).
+        let start = if MAX_UNROLLED == LANES && N >= LANES && N % LANES >= LANES / 2 {
             start.min(N - LANES)
         } else {
             start
