@@ -197,4 +197,11 @@ fn every_array_length_agrees_with_the_scalar_call() {
     check::<7>();
     check::<8>();
     check::<9>();
+    // Chunk boundaries: 16 lanes per straight-line pass with SSE2, one
+    // register (4) with AVX.
+    check::<2>();
+    check::<12>();
+    check::<16>();
+    check::<17>();
+    check::<33>();
 }
