@@ -75,12 +75,13 @@ const C: [f64; 6] = [
 /// `(sin xᵢ, cos xᵢ)` for every entry, each within 2 ulp of the correctly
 /// rounded value; NaN for NaN and ±∞ (`sin(±0) = ±0`).
 ///
-/// Every stage is a loop over all `N` lanes (struct of arrays), straight-line
-/// and branch-free, so LLVM packs the lanes into SIMD registers. The one
-/// branch is taken when some lane is beyond [`FAST_LIMIT`], not finite, or
-/// so close to a multiple of π/2 that the short reduction is not exact
-/// enough: then every lane (of that chunk of up to 16) is recomputed one at a
-/// time on the precise path.
+/// The lanes go through in chunks (up to 16 with SSE2, one register with
+/// AVX), each stage a loop over a chunk's lanes (struct of arrays),
+/// straight-line and branch-free, so LLVM packs the lanes into SIMD
+/// registers. A chunk's one branch is taken when one of its lanes is beyond
+/// [`FAST_LIMIT`], not finite, or so close to a multiple of π/2 that the
+/// short reduction is not exact enough: then each of its lanes is
+/// recomputed on its own on the precise path.
 /// Allocation-free, `#![no_std]`.
 ///
 /// ```
@@ -117,10 +118,10 @@ pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     (sin, cos)
 }
 
-/// Lane `i` of `x`, or past its end a padding lane. With one-register
+/// Lane `i` of `x`, or past its end a padding lane: with one-register
 /// chunks (AVX) 0, which needs no reduction; with SSE2's long chunks the
-/// last lane repeated (it takes that lane's path), a load like the others:
-/// there LLVM folds constant lanes into scalar code packed through memory.
+/// last lane repeated (taking that lane's path), a load like the others
+/// (whichever measured faster on this machine).
 #[inline(always)]
 fn pad<const N: usize>(x: &[f64; N], i: usize) -> f64 {
     if MAX_UNROLLED == LANES {
