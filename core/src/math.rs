@@ -228,7 +228,7 @@ fn rotate(s: f64, c: f64, quadrant: u64) -> (f64, f64) {
 /// at most `|n|·2⁻⁸⁵`, as is `P1 + P1T` from π/2, so the error is below
 /// `|n|·2⁻⁸⁴`. Where `|y₀| ≥ |n|·`[`SHORT_MIN_RATIO`] that is at most 2⁻⁶⁰
 /// of the result, far below an ulp; nearer a multiple of π/2 the caller
-/// takes [`reduce`]. (`y₁` is exact where it is used: `r − y₀` is exact
+/// takes [`reduce`]. (`y₁` recovers `y₀`'s rounding where used: `r − y₀` is exact
 /// (Sterbenz) while `|r| ≥ 2|n·P1T|`, and below that `|y₀| < 3·|n|·2⁻³²`.)
 #[inline(always)]
 fn reduce_short(x: f64, n: f64) -> (f64, f64) {
