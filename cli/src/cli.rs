@@ -17,8 +17,8 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Subcommand, Debug)]
 pub enum Command {
-    /// Write the study as a report: Markdown with LaTeX math, plots as PNG
-    /// and SVG, and optionally an HTML page.
+    /// Write the study as a report: Markdown with LaTeX math, a
+    /// self-contained HTML page (MathML), plots as PNG and SVG.
     Report(ReportArgs),
     /// Run one control scenario; write its log as CSV and its plots.
     Simulate(SimulateArgs),
@@ -40,9 +40,6 @@ pub struct ReportArgs {
     /// Directory the report is written into.
     #[arg(long, default_value = "out", value_parser = parse_directory)]
     pub out: PathBuf,
-    /// Also write `report.html` (MathJax renders the formulas).
-    #[arg(long)]
-    pub html: bool,
     /// Print the DH lengths as symbols (d1, d2, ...) in the formulas, as the
     /// study does, instead of their numbers.
     #[arg(long)]
@@ -350,5 +347,7 @@ mod tests {
             panic!("report")
         };
         assert_eq!(args.ik_target.map(|n| n.0), Some(vec![0.5, 0.0, 0.4]));
+        // The HTML page is always written: there is no flag asking for it.
+        assert!(Cli::try_parse_from(["symdyn", "report", "--html"]).is_err());
     }
 }

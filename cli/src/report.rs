@@ -111,8 +111,6 @@ pub fn run(args: &ReportArgs) -> Result<(), CliError> {
     let markdown = args.out.join("report.md");
     std::fs::write(&markdown, doc.to_markdown()).map_err(|e| CliError::io(&markdown, e))?;
     println!("wrote {}", markdown.display());
-    // The HTML page is always written (`--html` is kept for old scripts).
-    let _ = args.html;
     let html = args.out.join("report.html");
     std::fs::write(
         &html,

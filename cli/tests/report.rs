@@ -11,7 +11,7 @@ use common::{robot_file, scratch, symdyn, symdyn_in};
 #[test]
 fn the_study_report_has_every_section_and_every_plot_decodes() {
     let dir = scratch("report");
-    let run = symdyn_in(&dir, &["report", "--out", "study", "--html"]);
+    let run = symdyn_in(&dir, &["report", "--out", "study"]);
     let stdout = run.ok();
     assert!(stdout.contains("wrote study/report.md"), "{stdout}");
     let md = std::fs::read_to_string(dir.join("study/report.md")).expect("report.md");
