@@ -515,6 +515,10 @@ pub struct ContactSetup {
     pub predicted_z: f64,
     /// Desired contact force along z, for force control [N].
     pub desired_force: Option<f64>,
+    /// The stiffness with which the controller pulls the end effector
+    /// toward x_d along z: K_P of compliance control, K_Pt of admittance
+    /// control [N/m]; `None` for force control, which regulates the force.
+    pub controller_stiffness: Option<f64>,
 }
 
 /// The [`ContactSetup`] of the scenario `name`, `None` for a scenario
@@ -527,6 +531,7 @@ pub fn contact_setup(name: &str) -> Option<ContactSetup> {
             surface_z: s.point.z,
             predicted_z: (COMPLIANCE_KP * x_d.z + k * s.point.z) / (COMPLIANCE_KP + k),
             desired_force: None,
+            controller_stiffness: Some(COMPLIANCE_KP),
         })
     };
     let force = |f_e: f64| -> Option<ContactSetup> {
@@ -536,6 +541,7 @@ pub fn contact_setup(name: &str) -> Option<ContactSetup> {
             surface_z: s.point.z,
             predicted_z: s.point.z + f_e / FORCE_K,
             desired_force: Some(FORCE),
+            controller_stiffness: None,
         })
     };
     let proportional = FORCE_K * KF * FORCE / (1.0 + FORCE_K * KF);
@@ -555,6 +561,7 @@ pub fn contact_setup(name: &str) -> Option<ContactSetup> {
                 predicted_z: (ADMITTANCE_KPT * z_d + ADMITTANCE_K * s.point.z)
                     / (ADMITTANCE_KPT + ADMITTANCE_K),
                 desired_force: None,
+                controller_stiffness: Some(ADMITTANCE_KPT),
             })
         }
         "force-control-pi" | "parallel-force-position-pi" => force(FORCE),
