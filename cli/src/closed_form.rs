@@ -308,6 +308,17 @@ fn symbolize_links<const N: usize>(
     });
 }
 
+/// Whether `name` is one of the inertial symbols [`Symbols::Study`] makes
+/// (mass `m_i`, centre-of-mass offset `c_…`, inertia `I_…`, gravity `g0` or
+/// `g_x`…): the coefficients a hand derivation collects by, as opposed to
+/// the lengths and joint variables.
+pub fn is_inertial_symbol(name: &str) -> bool {
+    let mass = name
+        .strip_prefix('m')
+        .is_some_and(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()));
+    mass || name == "g0" || ["I_", "c_", "g_"].iter().any(|p| name.starts_with(p))
+}
+
 /// Number of graph nodes `e` is built of.
 fn node_count(e: Expr) -> usize {
     symdyn_expr::with_graph(|g| g.reachable(&[e.id()]).len())

@@ -48,10 +48,15 @@ pub fn section(doc: &mut Document, spec: &Spec, forms: &ClosedForms, study_arm: 
     );
     doc.math("B(q) = \\sum_{i=1}^{n} \\left( m_i J_P^{(i)T} J_P^{(i)} + J_O^{(i)T} R_i I_{C_i} R_i^T J_O^{(i)} \\right), \\qquad T(q, \\dot q) = \\frac12 \\dot q^T B(q)\\, \\dot q");
     doc.paragraph("($B$ is printed in section 3.1.) Expanded:");
-    doc.math(format!(
-        "T(q, \\dot q) = {}",
-        latex::expr(forms.kinetic_energy)
-    ));
+    // Written as ½ (q̇ᵀ B q̇), the way T is defined, so its coefficients
+    // are B's.
+    let twice = latex::expr(forms.kinetic_energy * symdyn_expr::Expr::int(2));
+    let kinetic = if twice.starts_with("\\text") {
+        twice
+    } else {
+        format!("\\frac{{1}}{{2}} \\left({twice}\\right)")
+    };
+    doc.math(format!("T(q, \\dot q) = {kinetic}"));
     doc.heading(3, "2.2 Potential energy");
     doc.paragraph("$U = -\\sum_i m_i g_0^T p_{C_i}$; with $g_0$ pointing down this is $+g_0 \\sum_i m_i z_{C_i}$ (erratum 5: the study's signs are reversed, its $g(q)$ is right).");
     doc.math(format!("U(q) = {}", latex::expr(forms.potential_energy)));

@@ -22,11 +22,15 @@ pub fn expr(e: Expr) -> String {
             MAX_ENTRY_CHARS / 4
         );
     }
-    // `\sin{\left(q_{1} \right)}` reads as `\sin(q_{1})`: function
-    // arguments need no stretchy parentheses.
-    let text = round_decimals(&symdyn_expr::latex(e))
-        .replace("{\\left(", "(")
-        .replace(" \\right)}", ")");
+    // Collected like a hand derivation when it expands to a readable size;
+    // else the engine's form, where `\sin{\left(q_{1} \right)}` reads as
+    // `\sin(q_{1})`: function arguments need no stretchy parentheses.
+    let text = match crate::hand_form::latex(e) {
+        Some(text) => text,
+        None => round_decimals(&symdyn_expr::latex(e))
+            .replace("{\\left(", "(")
+            .replace(" \\right)}", ")"),
+    };
     if text.len() <= MAX_ENTRY_CHARS {
         text
     } else {
@@ -92,8 +96,21 @@ fn round_decimals(latex: &str) -> String {
             }
         }
         let literal = &latex[start..end];
-        match literal.parse::<f64>() {
-            Ok(v) if literal.contains('.') => out.push_str(&number(v)),
+        // The engine writes `9.99999 \cdot 10^{-5}`: the mantissa is rounded
+        // with its power, so it cannot become `10 \cdot 10^{-5}`.
+        let power = latex[end..].strip_prefix(" \\cdot 10^{").and_then(|rest| {
+            let close = rest.find('}')?;
+            let exponent: i32 = rest[..close].parse().ok()?;
+            Some((exponent, " \\cdot 10^{".len() + close + 1))
+        });
+        match (literal.parse::<f64>(), power) {
+            (Ok(v), Some((exponent, skip))) => {
+                out.push_str(&crate::hand_form::number(v * 10f64.powi(exponent)));
+                for _ in 0..latex[end..end + skip].chars().count() {
+                    chars.next();
+                }
+            }
+            (Ok(v), None) if literal.contains('.') => out.push_str(&number(v)),
             _ => out.push_str(literal),
         }
     }
@@ -270,6 +287,10 @@ mod tests {
             "\\dot{q}_{12}^{2} + 3 x2"
         );
         assert_eq!(round_decimals("1.5 \\cdot 10^{-7}"), "1.5 \\cdot 10^{-7}");
+        assert_eq!(
+            round_decimals("2 q_{1} + 9.9999999999 \\cdot 10^{-5} q_{2}"),
+            "2 q_{1} + 10^{-4} q_{2}"
+        );
     }
 
     #[test]

@@ -19,6 +19,7 @@ mod eval;
 mod figures;
 mod fixture;
 mod generate;
+mod hand_form;
 mod html;
 mod ik;
 mod latex;

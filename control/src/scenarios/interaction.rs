@@ -495,7 +495,7 @@ pub(super) const PARALLEL_PI: Scenario = Scenario {
 
 pub(super) const PARALLEL_P: Scenario = Scenario {
     name: "parallel-force-position-p",
-    figure: "Figure 54",
+    figure: "Figures 54-55",
     claim: "With P force action the parallel controller settles at $f_e = K (n^T (x_d - x_r) + K_F f_d) / (1 + K_F K)$, a non-zero force error.",
     parameters: "as parallel-force-position-pi with $K_I = 0$.",
     run: |sampling| run_parallel(sampling, false),
