@@ -281,21 +281,69 @@ fn basis_order(g: &Graph, basis: &Monomial) -> BasisKey {
 /// The entry `e` written like a hand derivation, or `None` when it is too
 /// large to expand (the caller prints it as the engine does).
 pub fn latex(e: Expr) -> Option<String> {
+    symdyn_expr::with_graph(|g| Some(print(g, &arranged(g, e)?)))
+}
+
+/// One term of an entry as [`latex`] writes it: what multiplies the
+/// coefficient (velocities, lengths, sines and cosines), the coefficient,
+/// and the coefficient's value with the parameters of `env`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Term {
+    /// The velocity and configuration part, LaTeX (empty for a constant).
+    pub basis: String,
+    /// The coefficient with its sign, LaTeX.
+    pub coefficient: String,
+    /// The coefficient's value; `None` if a parameter is missing from `env`.
+    pub value: Option<f64>,
+}
+
+/// The terms of `e` in [`latex`]'s grouping, or `None` when it is too large.
+pub fn terms(e: Expr, env: &symdyn_expr::Env) -> Option<Vec<Term>> {
     symdyn_expr::with_graph(|g| {
-        let expanded = expand(g, e.id(), &mut HashMap::new())?;
-        let mut outers = arrange(g, &expanded);
-        // cos² = 1 − sin² where it leaves fewer terms, on exact coefficients
-        // only: on floats it would trade two terms for a rounding residue.
-        if expanded.is_exact()
-            && let Some(rewritten) = pythagorean(g, &expanded)
-        {
-            let alternative = arrange(g, &rewritten);
-            if group_count(&alternative) <= group_count(&outers) {
-                outers = alternative;
+        let outers = arranged(g, e)?;
+        let mut out = Vec::new();
+        for outer in &outers {
+            for grp in &outer.groups {
+                let basis = monomial_product(&outer.velocity, &grp.basis);
+                let (negative, text) = print_coefficient(g, &grp.coefficient, false, true);
+                let text = if text.is_empty() { "1".into() } else { text };
+                let value = grp.coefficient.0.iter().try_fold(0.0, |sum, (m, c)| {
+                    let product = m.iter().try_fold(c.to_f64(), |p, &(id, e)| {
+                        let v = match g.node(id) {
+                            Node::Sym(s) => env.get(g.name(*s))?,
+                            Node::Pi => std::f64::consts::PI,
+                            _ => return None,
+                        };
+                        Some(p * v.powi(e))
+                    })?;
+                    Some(sum + product)
+                });
+                out.push(Term {
+                    basis: factors(g, &basis),
+                    coefficient: if negative { format!("-{text}") } else { text },
+                    value,
+                });
             }
         }
-        Some(print(g, &outers))
+        Some(out)
     })
+}
+
+/// `e` expanded and grouped; `cos² = 1 − sin²` where it leaves no more
+/// terms, on exact coefficients only (on floats it would trade two terms
+/// for a rounding residue).
+fn arranged(g: &Graph, e: Expr) -> Option<Vec<Outer>> {
+    let expanded = expand(g, e.id(), &mut HashMap::new())?;
+    let outers = arrange(g, &expanded);
+    if expanded.is_exact()
+        && let Some(rewritten) = pythagorean(g, &expanded)
+    {
+        let alternative = arrange(g, &rewritten);
+        if group_count(&alternative) <= group_count(&outers) {
+            return Some(alternative);
+        }
+    }
+    Some(outers)
 }
 
 fn group_count(outers: &[Outer]) -> usize {
@@ -528,7 +576,11 @@ fn scaled(g: &Graph, c: Num, m: &Monomial) -> String {
 /// 1e-4 ≤ |x| < 1e6 with the mantissa rounded before it is normalised (no
 /// `10 \cdot 10^{-5}`).
 pub fn number(x: f64) -> String {
-    let text = latex::number(x);
+    let text = if x != 0.0 && x.is_finite() && !(1e-4..1e6).contains(&x.abs()) {
+        latex::scientific(x, 6)
+    } else {
+        latex::number(x)
+    };
     match text.split_once('e') {
         Some((mantissa, exponent)) => {
             let exponent = exponent.trim_start_matches('+');
@@ -661,7 +713,7 @@ mod tests {
     #[test]
     fn decimals_are_rounded_before_they_are_normalised() {
         assert_eq!(number(9.999999999e-5), "10^{-4}");
-        assert_eq!(number(5.8464e-5), "5.85 \\cdot 10^{-5}");
+        assert_eq!(number(5.8464e-5), "5.8464 \\cdot 10^{-5}");
         assert_eq!(number(0.00020216), "0.00020216");
         assert_eq!(number(-2.5e7), "-2.5 \\cdot 10^{7}");
     }

@@ -30,6 +30,7 @@ mod report;
 mod robots;
 mod scenario;
 mod simulate;
+mod study_terms;
 mod theory;
 
 use std::process::ExitCode;

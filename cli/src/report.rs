@@ -90,7 +90,7 @@ pub fn run(args: &ReportArgs) -> Result<(), CliError> {
     ik_section(&mut doc, &robot.spec, ik_target)?;
     jacobian_sections(&mut doc, &forms, study_arm);
     energy::section(&mut doc, &robot.spec, &forms, study_arm);
-    lagrange_section(&mut doc, &forms);
+    lagrange_section(&mut doc, &forms, study_arm);
     doc.heading(2, "4 Newton–Euler formulation");
     doc.heading(3, "4.1 The recursion and its uses");
     theory::newton_euler(&mut doc);
@@ -317,7 +317,7 @@ fn jacobian_sections(doc: &mut Document, forms: &ClosedForms, study_arm: bool) {
 }
 
 /// Section 3: B, C, g, the equation of motion and Ḃ − 2C.
-fn lagrange_section(doc: &mut Document, forms: &ClosedForms) {
+fn lagrange_section(doc: &mut Document, forms: &ClosedForms, study_arm: bool) {
     doc.heading(2, "3 Lagrangian dynamics");
     doc.paragraph("From $\\mathcal{L} = T - U$ (section 2), $\\frac{d}{dt} \\frac{\\partial \\mathcal{L}}{\\partial \\dot q} - \\frac{\\partial \\mathcal{L}}{\\partial q} = \\tau$ gives the equation of motion $B(q) \\ddot q + C(q, \\dot q) \\dot q + g(q) = \\tau$.");
     doc.heading(3, "3.1 Inertia matrix");
@@ -332,6 +332,9 @@ fn lagrange_section(doc: &mut Document, forms: &ClosedForms) {
     doc.heading(3, "3.3 Gravity");
     doc.paragraph("$g_i(q) = \\partial U / \\partial q_i = -\\sum_j m_j g_0^T \\partial p_{C_j} / \\partial q_i$:");
     doc.math(format!("g(q) = {}", latex::matrix(&forms.gravity)));
+    if study_arm {
+        crate::study_terms::section(doc, forms);
+    }
     doc.heading(
         3,
         "3.4 Equation of motion and the skew-symmetry of $\\dot B - 2C$",
