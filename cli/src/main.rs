@@ -16,6 +16,7 @@ mod dof;
 mod energy;
 mod error;
 mod eval;
+mod experiments;
 mod figures;
 mod fixture;
 mod generate;

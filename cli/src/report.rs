@@ -2,29 +2,22 @@
 //! data ([`Document`]) from the robot's spec, then written as Markdown (and
 //! HTML) beside the plot files and scenario logs.
 
-use std::io::IsTerminal;
-use std::path::Path;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
-use indicatif::{ProgressBar, ProgressStyle};
-use symdyn_control::scenarios::Scenario;
 use symdyn_model::{Geometry, JointKind, Spec};
 
 use crate::cli::ReportArgs;
 use crate::closed_form::{self, ClosedForms, Symbols};
 use crate::comparison;
-use crate::document::{self, Block, Document};
+use crate::document::{self, Document};
 use crate::dof::with_dof;
 use crate::energy;
 use crate::error::CliError;
-use crate::figures;
+use crate::experiments;
 use crate::ik;
 use crate::latex;
 use crate::op_counts;
-use crate::plot;
 use crate::robots::{self, Robot};
-use crate::scenario;
 use crate::theory;
 
 /// Runs `symdyn report`.
@@ -104,7 +97,7 @@ pub fn run(args: &ReportArgs) -> Result<(), CliError> {
         );
         Vec::new()
     } else {
-        scenarios_section(&mut doc, &robot.spec, &args.out)?
+        experiments::section(&mut doc, &robot.spec, &args.out)?
     };
     op_counts_section(&mut doc, &robot.spec)?;
 
@@ -370,182 +363,6 @@ fn comparison_section(doc: &mut Document, robot: &Robot) -> Result<(), CliError>
     });
     doc.blocks.extend(table.blocks);
     Ok(())
-}
-
-/// Sections 6–14: every scenario with its plots, under the study's section
-/// it reproduces; returns the scenarios whose check failed.
-fn scenarios_section(doc: &mut Document, spec: &Spec, out: &Path) -> Result<Vec<String>, CliError> {
-    let entries = scenario::all();
-    if spec.name != "rpr" {
-        doc.heading(2, "6–14 Control");
-        doc.paragraph(format!(
-            "The control experiments are the study's, on its arm (and a 1-DoF link for adaptive control); they are in the study arm's report, not repeated for '{}'.",
-            document::text(&spec.name)
-        ));
-        return Ok(Vec::new());
-    }
-    let progress = progress_bar(entries.len());
-    let results = run_in_parallel(entries, out, &progress);
-    progress.finish_and_clear();
-    let mut failures = Vec::new();
-    let mut current = 0;
-    let mut number = 0;
-    for (entry, result) in entries.iter().zip(results) {
-        let section = theory::study_section(entry.name());
-        if section != current {
-            current = section;
-            number = 0;
-            doc.heading(2, format!("{section} {}", theory::section_title(section)));
-            if section == 6 {
-                doc.paragraph("Each experiment is simulated with the numeric model of the arm as the plant and the generated closed-form code as the controller's model (perturbed where the experiment says so), so every experiment also checks the generated model against an independent plant. The controller is sampled like a real one: zero-order hold at the control rate, the plant integrated in between. In the plots desired signals are dashed and actual ones solid. Each experiment's check is the study's physical claim, measured on the simulation log against a prediction computed from the set-up, with a tolerance derived from the set-up (decay rates, sampling), never tuned to the result.");
-            }
-            theory::control_law(doc, section);
-        }
-        number += 1;
-        let origin = if section <= 14 {
-            format!(" (the study's {})", entry.figure())
-        } else {
-            String::new()
-        };
-        doc.heading(3, format!("{section}.{number} {}{origin}", entry.name()));
-        doc.paragraph(format!("**Claim.** {}", entry.claim_latex()));
-        doc.paragraph(format!("**Set-up.** {}", entry.parameters_latex()));
-        let section = result?;
-        if !section.passed {
-            failures.push(entry.name().to_string());
-        }
-        doc.blocks.extend(section.blocks);
-    }
-    Ok(failures)
-}
-
-/// One scenario's part of the report.
-struct ScenarioSection {
-    passed: bool,
-    blocks: Vec<Block>,
-}
-
-/// Runs every scenario (and draws its plots) on worker threads, one
-/// scenario at a time per worker; the results come back in `entries` order.
-fn run_in_parallel(
-    entries: &[Scenario],
-    out: &Path,
-    progress: &ProgressBar,
-) -> Vec<Result<ScenarioSection, CliError>> {
-    let next = AtomicUsize::new(0);
-    let workers = std::thread::available_parallelism()
-        .map_or(1, |n| n.get())
-        .clamp(1, 4);
-    let mut results: Vec<Option<Result<ScenarioSection, CliError>>> =
-        entries.iter().map(|_| None).collect();
-    std::thread::scope(|scope| {
-        let handles: Vec<_> = (0..workers)
-            .map(|_| {
-                scope.spawn(|| {
-                    let mut done = Vec::new();
-                    loop {
-                        let k = next.fetch_add(1, Ordering::Relaxed);
-                        let Some(entry) = entries.get(k) else { break };
-                        let section = scenario_section(entry, out);
-                        let verdict = match &section {
-                            Ok(s) if s.passed => "check passed".to_string(),
-                            Ok(_) => "check FAILED".to_string(),
-                            Err(e) => format!("error: {e}"),
-                        };
-                        progress.inc(1);
-                        progress.suspend(|| println!("scenario {:<34} {verdict}", entry.name()));
-                        done.push((k, section));
-                    }
-                    done
-                })
-            })
-            .collect();
-        for handle in handles {
-            // A worker that panicked leaves its scenarios as `None`, reported below.
-            if let Ok(done) = handle.join() {
-                for (k, section) in done {
-                    results[k] = Some(section);
-                }
-            }
-        }
-    });
-    results
-        .into_iter()
-        .zip(entries)
-        .map(|(r, entry)| {
-            r.unwrap_or_else(|| {
-                Err(CliError::Simulation {
-                    scenario: entry.name().to_string(),
-                    message: "the worker running it stopped".into(),
-                })
-            })
-        })
-        .collect()
-}
-
-/// Runs one scenario, writes its log and plots, and returns its blocks.
-fn scenario_section(entry: &Scenario, out: &Path) -> Result<ScenarioSection, CliError> {
-    let mut doc = Document::default();
-    let outcome = match scenario::run(entry) {
-        Ok(outcome) => outcome,
-        Err(e) => {
-            doc.paragraph(format!(
-                "The simulation stopped with an error: {e}. No plots."
-            ));
-            return Ok(ScenarioSection {
-                passed: false,
-                blocks: doc.blocks,
-            });
-        }
-    };
-    let passed = outcome.check.passed();
-    let log_path = out.join("logs").join(format!("{}.csv", entry.name()));
-    std::fs::write(&log_path, outcome.log.to_csv()).map_err(|e| CliError::io(&log_path, e))?;
-    doc.paragraph(format!(
-        "The check {}: every measured quantity below must satisfy its requirement, computed from the set-up. Log: [logs/{}.csv](logs/{1}.csv).",
-        if passed { "passed" } else { "FAILED" },
-        entry.name()
-    ));
-    doc.table(
-        ["quantity", "measured", "required", ""]
-            .map(String::from)
-            .to_vec(),
-        scenario::check_rows(&outcome.check),
-    );
-    for fig in figures::figures(entry.name(), &outcome.log, &outcome.kinds) {
-        let file = format!("{}_{}", entry.name(), fig.key);
-        plot::render(&fig.figure, &out.join("plots").join(&file))?;
-        doc.image(format!("plots/{file}.png"), fig.figure.title.clone());
-        let style = if fig.has_reference {
-            "solid lines are the simulated robot, dashed lines the reference; "
-        } else {
-            ""
-        };
-        doc.paragraph(format!(
-            "{}: {} ({style}[SVG](plots/{file}.svg)). The experiment's check {}.",
-            fig.figure.title,
-            fig.shows,
-            if passed { "passed" } else { "FAILED" }
-        ));
-    }
-    Ok(ScenarioSection {
-        passed,
-        blocks: doc.blocks,
-    })
-}
-
-/// A progress bar on stderr, hidden when stderr is not a terminal.
-pub fn progress_bar(len: usize) -> ProgressBar {
-    if !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(len as u64);
-    if let Ok(style) =
-        ProgressStyle::with_template("{spinner} scenarios [{bar:30}] {pos}/{len} {msg}")
-    {
-        bar.set_style(style.progress_chars("=> "));
-    }
-    bar
 }
 
 /// Appendix A: op counts of the generated functions.

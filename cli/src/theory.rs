@@ -142,6 +142,79 @@ pub fn study_section(scenario: &str) -> u8 {
     }
 }
 
+/// The title of a scenario's subsection, as the study names its cases
+/// (Markdown with math), and a plain-text one for plot titles; the
+/// scenario's own name for one the study does not have.
+pub fn scenario_title(scenario: &str) -> (&str, &str) {
+    match scenario {
+        "joint-pd-gravity" => ("Gravity compensation on", "gravity compensation on"),
+        "joint-pd-no-gravity" => ("Gravity compensation off", "gravity compensation off"),
+        "joint-pd-constant-gravity" => (
+            "Constant gravity compensation $g(q_d)$",
+            "constant gravity compensation g(q_d)",
+        ),
+        "joint-pd-sinusoid" => (
+            "Time-varying desired position $q_d(t) = \\bar q_d + \\Delta \\sin \\omega t$",
+            "time-varying desired position",
+        ),
+        "joint-inverse-dynamics-exact" => ("Correct model", "correct model"),
+        "joint-inverse-dynamics-perturbed" => (
+            "Wrong model: $\\hat B$, $\\hat C$, $\\hat g$ 20 % low",
+            "wrong model, B C g 20 % low",
+        ),
+        "joint-inverse-dynamics-wrong-link" => (
+            "Wrong model: link 3's mass 50 % high",
+            "wrong model, link 3's mass 50 % high",
+        ),
+        "joint-inverse-dynamics-fast" => ("Short settling time", "short settling time"),
+        "adaptive-sinusoid" => (
+            "Sinusoidal reference $q_d = A \\sin \\omega t$",
+            "sinusoidal reference",
+        ),
+        "adaptive-square-wave" => (
+            "Square-wave acceleration $\\ddot q_d$",
+            "square-wave acceleration",
+        ),
+        "adaptive-two-frequencies" => (
+            "Persistently exciting reference (two frequencies)",
+            "persistently exciting reference",
+        ),
+        "op-space-pd-gravity" => ("Gravity compensation on", "gravity compensation on"),
+        "op-space-pd-no-gravity" => ("Gravity compensation off", "gravity compensation off"),
+        "op-space-inverse-dynamics" => (
+            "Cubic trajectory in position and orientation",
+            "cubic trajectory",
+        ),
+        "compliance-stiff-environment" => (
+            "Stiff environment, $K \\gg K_P$",
+            "stiff environment, K = 500, K_P = 50",
+        ),
+        "compliance-equal-stiffness" => (
+            "Equal stiffness, $K = K_P$",
+            "equal stiffness, K = K_P = 50",
+        ),
+        "compliance-soft-environment" => (
+            "Soft environment, $K \\ll K_P$",
+            "soft environment, K = 1, K_P = 50",
+        ),
+        "admittance" => (
+            "Contact through the compliant reference $x_t$",
+            "admittance control, K_Pt = 50, K = 10",
+        ),
+        "force-control-pi" => (
+            "PI force controller $C_F = K_F + K_I / s$",
+            "PI force controller",
+        ),
+        "force-control-p" => ("P force controller $C_F = K_F$", "P force controller"),
+        "parallel-force-position-pi" => {
+            ("PI force action $C_F = K_F + K_I / s$", "PI force action")
+        }
+        "parallel-force-position-p" => ("P force action $C_F = K_F$", "P force action"),
+        "lqr-impulse" => ("Impulse rejection", "impulse rejection"),
+        other => (other, other),
+    }
+}
+
 /// The study's title of control section `section`.
 pub fn section_title(section: u8) -> &'static str {
     match section {

@@ -46,7 +46,7 @@ pub(super) fn figures(
             .collect();
         out.push(named(
             "force",
-            "the contact force the end effector exerts on the surface",
+            "the contact force $h_e$ the end effector exerts on the surface",
             title,
             "contact force",
             log,
@@ -80,12 +80,16 @@ fn force_balance(title: &str, log: &Log, c: ContactSetup) -> Option<NamedFigure>
     };
     let (other, shows) = match (c.desired_force, c.controller_stiffness) {
         (Some(f_d), _) => (
-            constant("K z_r + f_d", k * c.surface_z + f_d, log.len(), 5),
-            "K z_e against K z_r + f_d (the study's figures 49 and 51): they meet when the contact force equals f_d",
+            constant("K z_r + f_d", k * c.surface_z + f_d, log.len(), 1),
+            "$K z_e$ against $K z_r + f_d$ (the study's figures 49 and 51): they meet when the contact force equals $f_d$",
         ),
         (None, Some(k_p)) if log.x_d.width() >= 3 => (
             Series {
-                label: "K z_r + K_P (z_d - z_e)".into(),
+                label: if log.x_t.width() > 0 {
+                    "K z_r + K_Pt (z_d - z_e)".into()
+                } else {
+                    "K z_r + K_P (z_d - z_e)".into()
+                },
                 values: log
                     .x_d
                     .component(2)
@@ -93,9 +97,9 @@ fn force_balance(title: &str, log: &Log, c: ContactSetup) -> Option<NamedFigure>
                     .map(|(z_d, z_e)| k * c.surface_z + k_p * (z_d - z_e))
                     .collect(),
                 stroke: Stroke::Dashed,
-                colour: 5,
+                colour: 1,
             },
-            "K z_e against K z_r + K_P (z_d - z_e), both from the measured z_e (the analogue of the study's figures 49 and 51, the controller's spring force in place of f_d): they meet when the surface's force balances the controller's",
+            "$K z_e$ against $K z_r + K_P (z_d - z_e)$, both from the measured $z_e$ (the analogue of the study's figures 49 and 51, with the controller's spring force in place of $f_d$; $K_{Pt}$ and the same balance for admittance control): they meet where the surface's force balances the controller's",
         ),
         _ => return None,
     };
@@ -140,7 +144,8 @@ fn force_transient(title: &str, log: &Log) -> Option<NamedFigure> {
     Some(NamedFigure {
         has_reference: series.len() > 1,
         key: "force_transient",
-        shows: "the normal contact force over the first second of contact (zoomed)",
+        what: "contact force, first second of contact".into(),
+        shows: "the normal contact force $h_{e,z}$ over the first second of contact (zoomed)",
         figure: Figure {
             title: format!("{title}: contact force, first second of contact"),
             time: log.t[begin..end].to_vec(),

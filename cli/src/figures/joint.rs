@@ -51,7 +51,7 @@ pub(super) fn figures(title: &str, log: &Log, kinds: &[JointKind], out: &mut Vec
             .collect();
         out.push(named(
             "positions",
-            "the joint positions",
+            "the joint positions $q$",
             title,
             "joint positions",
             log,
@@ -87,7 +87,7 @@ pub(super) fn figures(title: &str, log: &Log, kinds: &[JointKind], out: &mut Vec
             .collect();
         out.push(named(
             "velocities",
-            "the joint velocities",
+            "the joint velocities $\\dot q$",
             title,
             "joint velocities",
             log,
@@ -115,7 +115,7 @@ pub(super) fn figures(title: &str, log: &Log, kinds: &[JointKind], out: &mut Vec
             .collect();
         out.push(named(
             "torques",
-            "the commanded joint torques and forces",
+            "the commanded joint torques and forces $\\tau$",
             title,
             "joint torques and forces",
             log,
@@ -164,9 +164,9 @@ pub(super) fn figures(title: &str, log: &Log, kinds: &[JointKind], out: &mut Vec
         out.push(named(
             "errors",
             if analytic.is_some() {
-                "the joint errors, measured (solid) and the analytic solution of the error dynamics (dashed)"
+                "the joint errors $e = q_d - q$, measured (solid) and the analytic solution of $\\ddot e + K_D \\dot e + K_P e = 0$ (dashed)"
             } else {
-                "the joint errors q_d - q"
+                "the joint errors $e = q_d - q$"
             },
             title,
             "joint errors",

@@ -24,8 +24,11 @@ pub struct NamedFigure {
     pub has_reference: bool,
     /// File-name suffix, e.g. `"positions"`.
     pub key: &'static str,
-    /// What the figure shows, for the report's sentence.
+    /// What the figure shows, for the report's caption (Markdown, math in
+    /// `$…$`).
     pub shows: &'static str,
+    /// What is plotted, for a plot title (`"joint positions"`).
+    pub what: String,
     /// The figure.
     pub figure: Figure,
 }
@@ -117,6 +120,7 @@ fn named(
             .any(|s| s.stroke == Stroke::Dashed),
         key,
         shows,
+        what: what.to_string(),
         figure: Figure {
             title: format!("{title}: {what}"),
             time: log.t.clone(),

@@ -42,7 +42,7 @@ pub(super) fn figures(
             .collect();
         out.push(named(
             "position_errors",
-            "the end-effector position errors x_d - x_e",
+            "the end-effector position errors $x_d - x_e$",
             title,
             "end-effector position errors",
             log,
@@ -90,7 +90,7 @@ pub(super) fn figures(
             .collect();
         out.push(named(
             "position",
-            "the end-effector position",
+            "the end-effector position $x_e$, with the surface $z_r$ and the predicted rest height in contact",
             title,
             "end-effector position",
             log,
@@ -130,7 +130,7 @@ pub(super) fn figures(
             .collect();
         out.push(named(
             "orientation",
-            "the end-effector orientation as ZYZ Euler angles (each sample drawn on the 2π-branch of its reference)",
+            "the end-effector orientation as ZYZ Euler angles $(\\varphi, \\vartheta, \\psi)$ (each sample drawn on the $2\\pi$-branch of its reference)",
             title,
             "end-effector orientation",
             log,
