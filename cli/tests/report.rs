@@ -119,10 +119,12 @@ fn the_study_report_has_every_section_and_every_plot_decodes() {
         .collect();
     assert!(scenarios.len() >= 20, "{scenarios:?}");
     for name in &scenarios {
-        // A heading "### 6.1 joint-pd-gravity (the study's Figure 17)".
+        // A subsection ("### 6.1 Gravity compensation on (the study's
+        // Figure 17)") that links the log and says how to run it alone.
         assert!(
-            md.lines()
-                .any(|l| l.starts_with("### ") && l.split_whitespace().nth(2) == Some(name)),
+            md.contains(&format!(
+                "Log: [logs/{name}.csv](logs/{name}.csv); run alone with `symdyn simulate {name}`."
+            )),
             "no section for scenario {name}"
         );
         assert!(
