@@ -25,6 +25,7 @@ mod html;
 mod ik;
 mod latex;
 mod list;
+mod notation;
 mod op_counts;
 mod plot;
 mod report;

@@ -75,7 +75,7 @@ pub fn check_rows(check: &CheckResult) -> Vec<Vec<String>> {
                 Relation::AtLeast(b) => format!("≥ {}", measured(b)),
             };
             vec![
-                q.name.clone(),
+                crate::notation::quantity(&q.name),
                 measured(q.measured),
                 required,
                 if q.holds() { "ok" } else { "FAIL" }.to_string(),
