@@ -219,8 +219,8 @@ fn check(log: &Log) -> CheckResult {
 pub(super) const IMPULSE: Scenario = Scenario {
     name: "lqr-impulse",
     figure: "LQR (issue 12)",
-    claim: "A discrete LQR designed on the ZOH-discretised linearisation about q* returns the arm to q* after an impulsive torque, with the error envelope decaying at the rate -ln(rho)/T that the closed-loop eigenvalues predict.",
-    parameters: "q* = (pi/6, 0.1, pi/3), impulse p = (0.5, 1.5, 0.05) N m s / N s at t = 0 (q(0) = q*, qd(0) = B(q*)^-1 p); Q = diag(1e4, 1e4, 1e4, 10, 10, 1), R = 1; designed at the control period on the generated Rpr; 4 s, RK4.",
+    claim: "A discrete LQR designed on the zero-order-hold discretisation of the linearisation about $q^*$ returns the arm to $q^*$ after an impulsive torque, with the error envelope decaying at the rate $-\\ln(\\rho)/T$ that the closed-loop eigenvalues predict.",
+    parameters: "$q^* = (\\pi/6, 0.1, \\pi/3)$, impulse $p = (0.5, 1.5, 0.05)$ N m s / N s at $t = 0$ ($q(0) = q^*$, $\\dot q(0) = B(q^*)^{-1} p$); $Q = \\mathrm{diag}(10^4, 10^4, 10^4, 10, 10, 1)$, $R = 1$; designed at the control period $T$ on the generated model; 4 s, RK4.",
     run,
     check,
 };

@@ -153,6 +153,7 @@ fn command(chars: &[char], i: &mut usize, out: &mut String) {
         "phi" => "φ",
         "tau" => "τ",
         "sigma" => "σ",
+        "rho" => "ρ",
         "times" => "×",
         "gg" => "≫",
         "ll" => "≪",
