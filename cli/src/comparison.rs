@@ -118,11 +118,14 @@ pub fn compare<const N: usize>(robot: &Robot, state: &FixtureState) -> Result<Do
     };
     let mut doc = Document::default();
     doc.paragraph(format!(
-        "At the state $q = ({})$, $\\dot q = ({})$, $\\ddot q = ({})$ (for the study arm, the study's state). Lagrange: the generated closed-form code, $\\tau = B\\ddot q + C\\dot q + g$. Newton–Euler: the numeric recursion, $B e_i = \\mathrm{{NE}}(q, 0, e_i, 0)$. Toolbox: {}.",
+        "At the state $q = ({})$, $\\dot q = ({})$, $\\ddot q = ({})$ (for the study arm, the study's state). Lagrange: the generated closed-form code, $\\tau = B\\ddot q + C\\dot q + g$. Newton–Euler: the numeric recursion, $B e_i = \\mathrm{{NE}}(q, 0, e_i, 0)$. Toolbox: the Robotics Toolbox for Python, the values written by the repository's pinned fixture script (its record of the model: `{}`).",
         join(q),
         join(qd),
         join(qdd),
-        document::text(robot.fixture.as_ref().map_or("", |f| f.source.as_str()))
+        robot
+            .fixture
+            .as_ref()
+            .map_or(String::new(), |f| f.source.replace('`', "'"))
     ));
     let Some(lag) = lag else {
         doc.paragraph(format!(

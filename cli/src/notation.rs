@@ -63,7 +63,11 @@ pub fn quantity(name: &str) -> String {
             } else {
                 (token, "")
             };
-            math.push(if is_formula(body) {
+            let after_number = math.last().is_some_and(|m| m.parse::<f64>().is_ok());
+            math.push(if after_number && ["s", "m", "rad"].contains(&body) {
+                // `t_s = 1 s`: a unit after a number, upright.
+                format!("\\,\\mathrm{{{body}}}")
+            } else if is_formula(body) {
                 latex(body)
             } else {
                 format!("\\text{{{body}}}")
@@ -157,6 +161,9 @@ fn latex(token: &str) -> String {
             }
             let word: String = chars[start..i].iter().collect();
             match GREEK.iter().find(|(g, _)| *g == word) {
+                // The joint rates as the terminal spells them.
+                _ if word == "qd" => out.push_str("\\dot q"),
+                _ if word == "qdd" => out.push_str("\\ddot q"),
                 Some((_, tex)) => {
                     out.push_str(tex);
                     out.push(' ');
@@ -248,6 +255,14 @@ mod tests {
         assert_eq!(
             quantity("e3 [rad] vs g3(q*)/K_P3"),
             "$e_{3}$ [rad] vs $g_{3}(q^*)/K_{P3}$"
+        );
+        assert_eq!(
+            quantity("|qd(T)| [rad/s, m/s]"),
+            "$\\lvert \\dot q(T) \\rvert$ [rad/s, m/s]"
+        );
+        assert_eq!(
+            quantity("peak |tau1 - n1|, t_s = 1 s over t_s = 2 s"),
+            "peak $\\lvert \\tau _{1} - n_{1} \\rvert$, $t_{s} = 1 \\,\\mathrm{s}$ over $t_{s} = 2 \\,\\mathrm{s}$"
         );
         assert_eq!(
             quantity("max |e1 - e1_analytic|"),
