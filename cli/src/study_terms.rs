@@ -15,6 +15,7 @@ enum Matrix {
     Inertia,
     Coriolis,
     Gravity,
+    Potential,
 }
 
 /// One term the study prints: entry (row, column, 1-based), the term's
@@ -50,7 +51,7 @@ const fn term(
 /// The study's sections 3.2–3.4, its `sin(2 q_3)` written as
 /// `2 sin q_3 cos q_3` (so its 0.603 is 1.206 here, resolution doubled).
 const STUDY: &[StudyTerm] = {
-    use Matrix::{Coriolis as C, Gravity as G, Inertia as B};
+    use Matrix::{Coriolis as C, Gravity as G, Inertia as B, Potential as U};
     &[
         term(B, 1, 1, "d_{1}^{2}", 6.33, 0.005),
         term(B, 1, 1, "d_{1} d_{3} \\sin q_{3}", -2.41, 0.005),
@@ -88,6 +89,9 @@ const STUDY: &[StudyTerm] = {
         term(C, 2, 3, "d_{3} \\dot{q}_{3} \\cos q_{3}", -1.21, 0.005),
         term(G, 2, 1, "", 45.0, 0.05),
         term(G, 3, 1, "d_{3} \\sin q_{3}", -12.0, 0.05),
+        term(U, 1, 1, "d_{2}", -34.3, 0.05),
+        term(U, 1, 1, "d_{3} \\cos q_{3}", -11.8, 0.05),
+        term(U, 1, 1, "q_{2}", -44.9, 0.05),
     ]
 };
 
@@ -101,6 +105,7 @@ const ENTRIES: &[(Matrix, usize, usize)] = &[
     (Matrix::Coriolis, 2, 3),
     (Matrix::Gravity, 2, 1),
     (Matrix::Gravity, 3, 1),
+    (Matrix::Potential, 1, 1),
 ];
 
 fn entry(forms: &ClosedForms, matrix: Matrix, row: usize, col: usize) -> (String, Expr) {
@@ -114,6 +119,7 @@ fn entry(forms: &ClosedForms, matrix: Matrix, row: usize, col: usize) -> (String
             forms.coriolis.get(row - 1, col - 1),
         ),
         Matrix::Gravity => (format!("g_{{{row}}}"), forms.gravity.get(row - 1, 0)),
+        Matrix::Potential => ("U".into(), forms.potential_energy),
     }
 }
 
@@ -149,6 +155,7 @@ pub fn section(doc: &mut Document, forms: &ClosedForms) {
             let value = ours.and_then(|t| t.value);
             let verdict = match (value, theirs) {
                 (Some(v), Some(t)) if (v - t.value).abs() <= t.resolution => "agrees",
+                (Some(v), Some(t)) if (v + t.value).abs() <= t.resolution => "opposite sign",
                 (Some(_), Some(_)) => "differs",
                 (None, Some(_)) => "not in the derivation",
                 (_, None) => "not in the study",
@@ -167,7 +174,7 @@ pub fn section(doc: &mut Document, forms: &ClosedForms) {
             ]);
         }
     }
-    doc.paragraph("**Term by term against the study.** Each entry of $B$, $C$ and $g$ above, one row per product of lengths, velocities, sines and cosines, with its coefficient as derived, that coefficient's value for this arm, and the number the study prints for the same product (its $\\sin 2q_3$ written as $2 \\sin q_3 \\cos q_3$, so its 0.603 is 1.206 here). A value agrees when it rounds to the study's printed digits. The $d_1 d_3$ terms and $B_{22}$, $B_{23}$ and $C_{23}$ agree; the $d_1^2$ and $d_3^2$ terms differ by the parallel-axis term counted twice (erratum 4: the study's $6.33 = m_1/2 + m_2 + m_3$, its $1.21 = m_3/2$ where $m_3/4$ is right); the terms with inertias alone ($\\sin^2 q_3$ and the constant) differ because the study's link geometry is lost with its figures (these inertias are those of the boxes of section 2.1); and the study rounds $(m_2 + m_3) g_0 = 44.8$ to 45.0 in $g_2$ and $m_3 g_0 / 2 = 11.8$ to 12.0 in $g_3$ (its own $U$ has 44.9 and 11.8). The one grouping the engine does not make is the study's $\\sin 2q_3$: products of sines and cosines stay products.");
+    doc.paragraph("**Term by term against the study.** Each entry of $B$, $C$ and $g$ above, and $U$ of section 2.2, one row per product of lengths, velocities, sines and cosines, with its coefficient as derived, that coefficient's value for this arm, and the number the study prints for the same product (its $\\sin 2q_3$ written as $2 \\sin q_3 \\cos q_3$, so its 0.603 is 1.206 here). A value agrees when it rounds to the study's printed digits. The $d_1 d_3$ terms and $B_{22}$, $B_{23}$ and $C_{23}$ agree; the $d_1^2$ and $d_3^2$ terms differ by the parallel-axis term counted twice (erratum 4: the study's $6.33 = m_1/2 + m_2 + m_3$, its $1.21 = m_3/2$ where $m_3/4$ is right); the terms with inertias alone ($\\sin^2 q_3$ and the constant) differ because the study's link geometry is lost with its figures (these inertias are those of the boxes of section 2.1); the study rounds $(m_2 + m_3) g_0 = 44.8$ to 45.0 in $g_2$ and $m_3 g_0 / 2 = 11.8$ to 12.0 in $g_3$; and its $U$ has every sign reversed (erratum 5), its $d_2$ and $q_2$ coefficients 0.06 off in the last digit, and no constant $d_b$ term (which no force depends on). The one grouping the engine does not make is the study's $\\sin 2q_3$: products of sines and cosines stay products.");
     doc.table(
         [
             "entry",
