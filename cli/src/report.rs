@@ -272,7 +272,7 @@ fn kinematics_section(doc: &mut Document, spec: &Spec, forms: &ClosedForms, stud
         doc.math(format!("T_E^B = {}", latex::matrix(&forms.end_effector)));
     }
     doc.paragraph(if study_arm {
-        "The end-effector position (the study's $p_E^B$, which it factors as $\\cos q_1 (d_1 - d_3 \\sin q_3)$):"
+        "The end-effector position, the study's $p_E^B$ with its factor $\\cos q_1 (d_1 - d_3 \\sin q_3)$ (the study's $\\cos(q_3 + \\pi/2) = -\\sin q_3$):"
     } else {
         "The end-effector position:"
     });
