@@ -8,10 +8,29 @@ use std::fmt::Write;
 use pulldown_latex::config::DisplayMode;
 use pulldown_latex::{Parser, RenderConfig, Storage, push_mathml};
 
+/// `\sin^{2}` as `\,{\sin^{2}}\,`: the MathML converter binds the power
+/// of an operator name after another factor to the space it inserts
+/// (`<msup>` of three children, the 2 drawn as a subscript); as a group it
+/// is one `<msup>`, with the spacing written out.
+fn grouped_powers(latex: &str) -> String {
+    let mut out = latex.to_string();
+    for name in ["sin", "cos"] {
+        for e in 2..=16 {
+            let grouped = format!("\\,{{\\{name}^{{{e}}}}}\\,");
+            out = out.replace(&format!("\\{name}^{{{e}}}"), &grouped);
+            if e < 10 {
+                out = out.replace(&format!("\\{name}^{e}"), &grouped);
+            }
+        }
+    }
+    out
+}
+
 /// MathML of one formula; `Err` names what the converter rejected.
 pub fn mathml(latex: &str, block: bool) -> Result<String, String> {
+    let latex = grouped_powers(latex);
     let storage = Storage::new();
-    let events: Vec<_> = Parser::new(latex, &storage).collect();
+    let events: Vec<_> = Parser::new(&latex, &storage).collect();
     if let Some(Err(e)) = events.iter().find(|e| e.is_err()) {
         return Err(e.to_string());
     }
@@ -186,5 +205,22 @@ mod tests {
         // A link to anywhere but the report's own files keeps only its text.
         let h = inline("[x](javascript:alert(1))");
         assert!(!h.contains("href") && !h.contains("javascript"), "{h}");
+    }
+
+    #[test]
+    fn powers_of_sines_become_one_mathml_superscript() {
+        let grouped = grouped_powers("d_{3}^{2} \\sin^{2} q_{3}");
+        assert_eq!(grouped, "d_{3}^{2} \\,{\\sin^{2}}\\, q_{3}");
+        // The power is a superscript of `sin` itself, not of a space,
+        // with or without braces around the exponent.
+        for formula in ["d_{3}^{2} \\sin^{2} q_{3}", "x + \\cos^2 q"] {
+            let converted = mathml(formula, false).expect("converts");
+            assert!(
+                converted.contains("<msup><mi>sin</mi><mrow><mn>2</mn></mrow></msup>")
+                    || converted.contains("<msup><mi>cos</mi><mrow><mn>2</mn></mrow></msup>"),
+                "{converted}"
+            );
+            assert!(!converted.contains("<msup><mspace"), "{converted}");
+        }
     }
 }
