@@ -122,6 +122,27 @@ pub fn inline(text: &str) -> String {
                     i += 1;
                 }
             },
+            // `**strong**` and `*emphasis*`, when they close on the line.
+            '*' => {
+                let strong = chars.get(i + 1) == Some(&'*');
+                let from = if strong { i + 2 } else { i + 1 };
+                let close = find(&chars, from, '*')
+                    .filter(|&end| !strong || chars.get(end + 1) == Some(&'*'))
+                    .filter(|&end| end > from);
+                match close {
+                    Some(end) => {
+                        flush(&mut plain, &mut out);
+                        let inner: String = chars[from..end].iter().collect();
+                        let tag = if strong { "strong" } else { "em" };
+                        let _ = write!(out, "<{tag}>{}</{tag}>", inline(&inner));
+                        i = end + if strong { 2 } else { 1 };
+                    }
+                    None => {
+                        plain.push('*');
+                        i += 1;
+                    }
+                }
+            }
             '[' => {
                 let link = find(&chars, i + 1, ']').and_then(|close| {
                     (chars.get(close + 1) == Some(&'('))
@@ -205,6 +226,13 @@ mod tests {
         // A link to anywhere but the report's own files keeps only its text.
         let h = inline("[x](javascript:alert(1))");
         assert!(!h.contains("href") && !h.contains("javascript"), "{h}");
+        // Strong and emphasis, with math inside; a lone or escaped star is text.
+        let h = inline("**Claim.** *Figure 6.1a.* The $q^*$ star * and \\*x\\*");
+        assert!(
+            h.starts_with("<strong>Claim.</strong> <em>Figure 6.1a.</em> The <math"),
+            "{h}"
+        );
+        assert!(h.ends_with(" star * and *x*"), "{h}");
     }
 
     #[test]
