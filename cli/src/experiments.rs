@@ -62,15 +62,9 @@ pub fn section(doc: &mut Document, spec: &Spec, out: &Path) -> Result<Vec<String
         };
         let (title, _) = theory::scenario_title(entry.name());
         doc.heading(3, format!("{label} {title}{origin}"));
-        doc.paragraph(format!("**Claim.** {}", entry.claim_latex()));
-        let mut setup = entry.parameters_latex().to_string();
-        for (other, other_label) in entries.iter().zip(&labels) {
-            let (other_title, _) = theory::scenario_title(other.name());
-            setup = setup.replace(
-                &format!("as {}", other.name()),
-                &format!("as in {other_label} ({})", lower_first(other_title)),
-            );
-        }
+        let refer = |text: &str| cross_references(text, entries, &labels);
+        doc.paragraph(format!("**Claim.** {}", refer(entry.claim_latex())));
+        let setup = refer(entry.parameters_latex());
         doc.paragraph(format!("**Set-up.** {setup}"));
         let section = result?;
         if !section.passed {
@@ -235,4 +229,36 @@ fn lower_first(text: &str) -> String {
         }
         _ => text.to_string(),
     }
+}
+
+/// `text` with every experiment it names (`as compliance-stiff-environment
+/// with …`, `see adaptive-two-frequencies`) replaced by its subsection and
+/// title, longer names first (`force-control-pi` before `force-control-p`).
+fn cross_references(text: &str, entries: &[Scenario], labels: &[String]) -> String {
+    let mut named: Vec<(&str, &String)> = entries.iter().map(|e| e.name()).zip(labels).collect();
+    named.sort_by_key(|(name, _)| std::cmp::Reverse(name.len()));
+    let mut out = text.to_string();
+    for (name, label) in named {
+        let (title, _) = theory::scenario_title(name);
+        let mut rewritten = String::new();
+        let mut rest = out.as_str();
+        while let Some(at) = rest.find(name) {
+            let after = rest[at + name.len()..].chars().next();
+            let whole = !after.is_some_and(|c| c.is_ascii_alphanumeric() || c == '-');
+            rewritten.push_str(&rest[..at]);
+            if whole {
+                let before = rewritten.ends_with("as ");
+                if before {
+                    rewritten.push_str("in ");
+                }
+                rewritten.push_str(&format!("{label} ({})", lower_first(title)));
+            } else {
+                rewritten.push_str(name);
+            }
+            rest = &rest[at + name.len()..];
+        }
+        rewritten.push_str(rest);
+        out = rewritten;
+    }
+    out
 }

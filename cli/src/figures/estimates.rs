@@ -71,7 +71,7 @@ pub(super) fn figures(title: &str, log: &Log, out: &mut Vec<NamedFigure>) {
         out.push(named(
             "estimates",
             if one_link {
-                "the adaptive controller's parameter estimates $\\hat\\pi = (\\hat I, \\hat F, \\hat G)$ (dashed: the true values)"
+                "the adaptive controller's parameter estimates $\\hat\\pi = (\\hat I, \\hat F, \\hat G)$ and the true values"
             } else {
                 "the adaptive controller's parameter estimates"
             },
