@@ -3,20 +3,20 @@
 use nalgebra::{Matrix4, SMatrix, SVector};
 
 use crate::chain::{Chain, ChainLink, PARAMS_PER_LINK};
-use crate::dual::Dual;
 use crate::error::ModelError;
+use crate::kinematic_model::KinematicModel;
 use crate::kinematics::{Kinematics, forward_kinematics};
 use crate::robot_model::{RegressorModel, RobotModel};
 use crate::spec::Spec;
-use crate::{aba, coriolis, crba, energy, jacobian, rne};
+use crate::{aba, cholesky, coriolis, crba, energy, jacobian, rne, rnea_derivatives};
 
 /// An `N`-joint robot evaluated numerically. Built once from a [`Spec`]
 /// (validated); every method is fixed-size and allocation-free.
 #[derive(Clone, Debug)]
 pub struct NumericModel<const N: usize> {
     chain: Chain<f64, N>,
-    /// The same chain over dual numbers with `N` directions, for the derivatives.
-    dual: Chain<Dual<N>, N>,
+    /// The chain's constant placements, compiled for FK and the Jacobian.
+    kinematic: KinematicModel<N>,
     spec: Spec,
 }
 
@@ -25,9 +25,10 @@ impl<const N: usize> NumericModel<N> {
     /// not its DOF.
     pub fn new(spec: &Spec) -> Result<Self, ModelError> {
         spec.validate()?;
+        let chain = Chain::from_spec(spec)?;
         Ok(NumericModel {
-            chain: Chain::from_spec(spec)?,
-            dual: Chain::from_spec(spec)?,
+            kinematic: KinematicModel::new(&chain),
+            chain,
             spec: spec.clone(),
         })
     }
@@ -81,33 +82,27 @@ impl<const N: usize> NumericModel<N> {
     }
 
     /// `B(q)⁻¹`, by the composite-rigid-body algorithm and a Cholesky
-    /// factorisation. `B` of a validated spec is positive definite at every
-    /// finite `q`; where it is not (a non-finite `q`) every entry is NaN.
+    /// factorisation ([`cholesky::spd_inverse`]). `B` of a validated spec is
+    /// positive definite at every finite `q`; where it is not (a non-finite
+    /// `q`) every entry is NaN.
     pub fn mass_matrix_inverse(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-        match crba::mass_matrix(&self.chain, q).cholesky() {
-            Some(chol) => chol.inverse(),
-            None => SMatrix::from_element(f64::NAN),
-        }
+        cholesky::spd_inverse(&crba::mass_matrix(&self.chain, q))
+            .unwrap_or(SMatrix::from_element(f64::NAN))
     }
 
     /// `(∂τ/∂q, ∂τ/∂q̇)` of [`RobotModel::inverse_dynamics`] at `(q, q̇, q̈)`
-    /// (`∂τ/∂q̈` is `B`), exact: the RNE run on dual numbers seeded with the
-    /// `N` joint positions, then the `N` velocities. Friction contributes
-    /// its viscous term to `∂τ/∂q̇`; its Coulomb term is constant away from
-    /// `q̇_i = 0`, where it jumps, and is taken as constant there too.
+    /// (`∂τ/∂q̈` is `B`), exact, by the analytical RNEA derivatives
+    /// ([`rnea_derivatives::rnea_derivatives`], Carpentier & Mansard, RSS 2018).
+    /// Friction contributes its viscous term to `∂τ/∂q̇`; its Coulomb term is
+    /// constant away from `q̇_i = 0`, where it jumps, and is taken as constant
+    /// there too.
     pub fn inverse_dynamics_derivatives(
         &self,
         q: &SVector<f64, N>,
         qd: &SVector<f64, N>,
         qdd: &SVector<f64, N>,
     ) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
-        let seeded =
-            |x: &SVector<f64, N>| SVector::<Dual<N>, N>::from_fn(|i, _| Dual::variable(x[i], i));
-        let constant = |x: &SVector<f64, N>| x.map(Dual::constant);
-        let by_q = rne::rne(&self.dual, &seeded(q), &constant(qd), &constant(qdd), true);
-        let by_qd = rne::rne(&self.dual, &constant(q), &seeded(qd), &constant(qdd), true);
-        let d_q = SMatrix::from_fn(|i, j| by_q[i].eps[j]);
-        let mut d_qd = SMatrix::from_fn(|i, j| by_qd[i].eps[j]);
+        let (_, d_q, mut d_qd) = rnea_derivatives::rnea_derivatives(&self.chain, q, qd, qdd);
         for (i, drive) in self.chain.drives.iter().enumerate() {
             d_qd[(i, i)] += drive.viscous;
         }
@@ -117,7 +112,9 @@ impl<const N: usize> NumericModel<N> {
     /// `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ)` of [`RobotModel::forward_dynamics`] at
     /// `(q, q̇, τ)`. Differentiating `ID(q, q̇, FD(q, q̇, τ)) = τ` gives
     /// `∂q̈/∂x = −B⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)` and `∂q̈/∂τ = B⁻¹`
-    /// (Carpentier & Mansard, RSS 2018, §III-B). Friction as in
+    /// (Carpentier & Mansard, RSS 2018, §III-B); `q̈` is taken as
+    /// `B⁻¹ (τ − τ_f − C q̇ − g)` with the `B⁻¹` returned (the same `FD` as
+    /// the ABA, cheaper once `B⁻¹` is computed). Friction as in
     /// [`Self::inverse_dynamics_derivatives`]; NaN where `B` is not positive
     /// definite (see [`Self::mass_matrix_inverse`]).
     pub fn forward_dynamics_derivatives(
@@ -126,20 +123,22 @@ impl<const N: usize> NumericModel<N> {
         qd: &SVector<f64, N>,
         tau: &SVector<f64, N>,
     ) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
-        let qdd = self.aba(q, qd, &(tau - self.friction(qd)));
-        let (d_q, d_qd) = self.inverse_dynamics_derivatives(q, qd, &qdd);
+        // B⁻¹ is needed anyway, so q̈ = B⁻¹ (τ − τ_f − C q̇ − g) is cheaper than the ABA.
         let b_inv = self.mass_matrix_inverse(q);
+        let bias = rne::rne(&self.chain, q, qd, &SVector::zeros(), true);
+        let qdd = b_inv * (tau - self.friction(qd) - bias);
+        let (d_q, d_qd) = self.inverse_dynamics_derivatives(q, qd, &qdd);
         (-(b_inv * d_q), -(b_inv * d_qd), b_inv)
     }
 }
 
 impl<const N: usize> RobotModel<N> for NumericModel<N> {
     fn fkine(&self, q: &SVector<f64, N>) -> Matrix4<f64> {
-        self.kinematics(q).end_effector.to_homogeneous()
+        self.kinematic.fkine(q)
     }
 
     fn jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, 6, N> {
-        jacobian::jacobian(&self.chain, q)
+        self.kinematic.jacobian(q)
     }
 
     fn jacobian_dot(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> SMatrix<f64, 6, N> {
