@@ -89,6 +89,23 @@ fn the_study_report_has_every_section_and_every_plot_decodes() {
         !c_line.contains("10^{") && !c_line.contains('.'),
         "float residue in C: {c_line}"
     );
+    // The closed forms are collected like the study's hand derivation: B_11
+    // by the lengths with its inertial coefficients, p_E with cos q_1 in front.
+    assert!(
+        md.contains("\\left(\\frac{m_{1}}{4} + m_{2} + m_{3}\\right) d_{1}^{2} - m_{3} d_{1} d_{3} \\sin q_{3}"),
+        "B_11 is not collected by lengths"
+    );
+    assert!(md.contains("\\cos q_{1} \\left(d_{1} - d_{3} \\sin q_{3}\\right)"));
+    // Term by term, the terms the study's double-counted Steiner term does
+    // not touch agree with its hand-computed numbers (m_3 = 2.41 as its
+    // d_1 d_3 sin q_3 coefficient, m_2 + m_3 = 4.57 as B_22).
+    for row in [
+        "| $B_{11}$ | $d_{1} d_{3} \\sin q_{3}$ | $-m_{3}$ | $-2.41$ | $-2.41$ | agrees |",
+        "| $B_{22}$ | $1$ | $m_{2} + m_{3}$ | $4.57$ | $4.57$ | agrees |",
+        "| $B_{33}$ | $d_{3}^{2}$ | $\\frac{m_{3}}{4}$ | $0.6025$ | $1.21$ | differs |",
+    ] {
+        assert!(md.contains(row), "term table lacks {row}");
+    }
     // Ḃ − 2C was shown skew-symmetric by the computation, not assumed.
     assert!(md.contains("every entry of $N + N^T$ simplifies to exactly 0"));
     // Section 4.2 at the study's state: ERRATA's reference values (an
