@@ -271,6 +271,12 @@ mod tests {
             latex(c23).expect("small"),
             "-\\frac{m_{3}}{2} d_{3} \\dot{q}_{3} \\cos q_{3}"
         );
+        // A number every term shares goes in front, like a factor.
+        let g5 = (q1.cos() * q3.sin() + q1.sin()) * -0.0282528;
+        assert_eq!(
+            latex(g5).expect("small"),
+            "-0.0282528 \\left(\\sin q_{1} + \\cos q_{1} \\sin q_{3}\\right)"
+        );
         assert_eq!(latex(Expr::int(0)).expect("small"), "0");
         assert_eq!(latex(Expr::int(1)).expect("small"), "1");
     }

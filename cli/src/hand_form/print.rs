@@ -6,7 +6,7 @@ use std::cmp::Reverse;
 use symdyn_expr::{Graph, Id, Node, Num, latex_name};
 
 use super::poly::{Monomial, Poly, common_factor, divided, inverse, monomial_product};
-use super::{Class, Outer, class};
+use super::{Class, Group, Outer, class};
 use crate::latex;
 
 pub(super) fn print(g: &Graph, outers: &[Outer]) -> String {
@@ -49,7 +49,20 @@ pub(super) fn print_outer(g: &Graph, outer: &Outer) -> (bool, String) {
         &monomial_product(&outer.velocity, &common),
         &common_parameters,
     );
-    let lead_negative = !front.is_empty()
+    // One number every term has (`-0.0282528 (cos q_5 … + …)` of a numeric
+    // robot): each coefficient a single term of that magnitude.
+    let magnitude = |grp: &Group| match &grp.coefficient.0.values().collect::<Vec<_>>()[..] {
+        [c] => Some(c.abs()),
+        _ => None,
+    };
+    let shared = outer
+        .groups
+        .iter()
+        .map(magnitude)
+        .reduce(|a, b| a.filter(|&a| Some(a) == b))
+        .flatten()
+        .filter(|c| !c.is_one());
+    let lead_negative = (!front.is_empty() || shared.is_some())
         && outer.groups[0]
             .coefficient
             .0
@@ -57,7 +70,16 @@ pub(super) fn print_outer(g: &Graph, outer: &Outer) -> (bool, String) {
             .all(|c| c.is_negative());
     let mut inner = String::new();
     for (i, grp) in outer.groups.iter().enumerate() {
-        let coefficient = divided(&grp.coefficient, &common_parameters);
+        let mut coefficient = divided(&grp.coefficient, &common_parameters);
+        if shared.is_some() {
+            for c in coefficient.0.values_mut() {
+                *c = if c.is_negative() {
+                    Num::MINUS_ONE
+                } else {
+                    Num::ONE
+                };
+            }
+        }
         let basis = monomial_product(&grp.basis, &inverse(&common));
         let (negative, coefficient) =
             print_coefficient(g, &coefficient, lead_negative, basis.is_empty());
@@ -69,12 +91,16 @@ pub(super) fn print_outer(g: &Graph, outer: &Outer) -> (bool, String) {
             if text.is_empty() { "1" } else { &text },
         );
     }
-    if front.is_empty() {
+    if front.is_empty() && shared.is_none() {
         return (false, inner);
     }
+    let number = shared.map_or(String::new(), |c| scaled(g, c, &Vec::new()));
     (
         lead_negative,
-        format!("{} \\left({inner}\\right)", factors(g, &front)),
+        format!(
+            "{} \\left({inner}\\right)",
+            join_factors(&[number, factors(g, &front)])
+        ),
     )
 }
 
