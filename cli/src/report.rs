@@ -135,7 +135,7 @@ fn robot_section(doc: &mut Document, spec: &Spec, forms: &ClosedForms) {
         symdyn_model::Convention::Modified => "modified (Craig)",
     };
     doc.paragraph(format!(
-        "{} joints, {} Denavit–Hartenberg convention. Gravity in the world frame B: $g_0 = ({})$ m/s².",
+        "{} joints, {} Denavit–Hartenberg convention. Gravity in the world frame B: $g_0 = ({})$ m/s². The frames are those of the DH rows below (the study draws them in its Figure 1; here the transforms of section 1.2 place them).",
         spec.dof(),
         convention,
         spec.gravity.map(latex::number).join(", ")
