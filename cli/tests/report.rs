@@ -11,7 +11,7 @@ use common::{robot_file, scratch, symdyn, symdyn_in};
 #[test]
 fn the_study_report_has_every_section_and_every_plot_decodes() {
     let dir = scratch("report");
-    let run = symdyn_in(&dir, &["report", "--out", "study", "--html"]);
+    let run = symdyn_in(&dir, &["report", "--out", "study"]);
     let stdout = run.ok();
     assert!(stdout.contains("wrote study/report.md"), "{stdout}");
     let md = std::fs::read_to_string(dir.join("study/report.md")).expect("report.md");
@@ -89,6 +89,23 @@ fn the_study_report_has_every_section_and_every_plot_decodes() {
         !c_line.contains("10^{") && !c_line.contains('.'),
         "float residue in C: {c_line}"
     );
+    // The closed forms are collected like the study's hand derivation: B_11
+    // by the lengths with its inertial coefficients, p_E with cos q_1 in front.
+    assert!(
+        md.contains("\\left(\\frac{m_{1}}{4} + m_{2} + m_{3}\\right) d_{1}^{2} - m_{3} d_{1} d_{3} \\sin q_{3}"),
+        "B_11 is not collected by lengths"
+    );
+    assert!(md.contains("\\cos q_{1} \\left(d_{1} - d_{3} \\sin q_{3}\\right)"));
+    // Term by term, the terms the study's double-counted Steiner term does
+    // not touch agree with its hand-computed numbers (m_3 = 2.41 as its
+    // d_1 d_3 sin q_3 coefficient, m_2 + m_3 = 4.57 as B_22).
+    for row in [
+        "| $B_{11}$ | $d_{1} d_{3} \\sin q_{3}$ | $-m_{3}$ | $-2.41$ | $-2.41$ | agrees |",
+        "| $B_{22}$ | $1$ | $m_{2} + m_{3}$ | $4.57$ | $4.57$ | agrees |",
+        "| $B_{33}$ | $d_{3}^{2}$ | $\\frac{m_{3}}{4}$ | $0.6025$ | $1.21$ | differs |",
+    ] {
+        assert!(md.contains(row), "term table lacks {row}");
+    }
     // Ḃ − 2C was shown skew-symmetric by the computation, not assumed.
     assert!(md.contains("every entry of $N + N^T$ simplifies to exactly 0"));
     // Section 4.2 at the study's state: ERRATA's reference values (an
@@ -119,10 +136,12 @@ fn the_study_report_has_every_section_and_every_plot_decodes() {
         .collect();
     assert!(scenarios.len() >= 20, "{scenarios:?}");
     for name in &scenarios {
-        // A heading "### 6.1 joint-pd-gravity (the study's Figure 17)".
+        // A subsection ("### 6.1 Gravity compensation on (the study's
+        // Figure 17)") that links the log and says how to run it alone.
         assert!(
-            md.lines()
-                .any(|l| l.starts_with("### ") && l.split_whitespace().nth(2) == Some(name)),
+            md.contains(&format!(
+                "Log: [logs/{name}.csv](logs/{name}.csv); run alone with `symdyn simulate {name}`."
+            )),
             "no section for scenario {name}"
         );
         assert!(
