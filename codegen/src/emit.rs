@@ -136,11 +136,6 @@ fn fresh_names(d: &Descriptor, n: usize) -> Names {
 /// Largest robot whose outputs are also tried simplified.
 const SIMPLIFY_MAX_DOF: usize = 3;
 
-/// The cost a schedule is chosen by: the arithmetic of the emitted code.
-fn cost(ops: Ops) -> u32 {
-    ops.mul + ops.add + ops.div
-}
-
 /// One function and its op count.
 fn function(d: &Descriptor, out: &Outputs) -> Result<(TokenStream, Ops), Error> {
     let n = out.dof;
@@ -245,7 +240,7 @@ fn cheapest(
     let mut best: Option<(u32, Body, Vec<usize>)> = None;
     for (k, (_, outputs)) in forms.iter().enumerate() {
         let body = lower(outputs, names, &mut fresh_names(d, n))?;
-        let c = cost(body.op_count());
+        let c = body.op_count().cost();
         if best.as_ref().is_none_or(|b| c < b.0) {
             best = Some((c, body, vec![k; outputs.len()]));
         }
@@ -253,10 +248,7 @@ fn cheapest(
     let entries = forms[0].1.len();
     if forms.len() > 1 && entries > 1 {
         let alone = |e: Expr| {
-            Schedule::new(&[e]).map_or(u32::MAX, |s| {
-                let o = s.op_count();
-                o.mul + o.add + o.div
-            })
+            Schedule::new(&[e]).map_or(u32::MAX, |s| s.op_count().cost())
         };
         let pick: Vec<usize> = (0..entries)
             .map(|e| {
@@ -272,7 +264,7 @@ fn cheapest(
                 .map(|(e, &k)| forms[k].1[e])
                 .collect();
             let body = lower(&mixed, names, &mut fresh_names(d, n))?;
-            let c = cost(body.op_count());
+            let c = body.op_count().cost();
             if best.as_ref().is_none_or(|b| c < b.0) {
                 best = Some((c, body, pick));
             }
@@ -523,13 +515,12 @@ mod tests {
         let (body, note, exprs) = cheapest(gravity, &forms, &names, 2).unwrap();
         assert_eq!(exprs, vec![cheap_a, cheap_b]);
         let whole = |k: usize| {
-            cost(
-                lower(&forms[k].1, &names, &mut fresh_names(gravity, 2))
-                    .unwrap()
-                    .op_count(),
-            )
+            lower(&forms[k].1, &names, &mut fresh_names(gravity, 2))
+                .unwrap()
+                .op_count()
+                .cost()
         };
-        assert!(cost(body.op_count()) <= whole(0).min(whole(1)));
+        assert!(body.op_count().cost() <= whole(0).min(whole(1)));
         let note = note.unwrap();
         assert!(
             note.contains(Algorithm::RneColumns.describe())
