@@ -8,7 +8,7 @@ use std::fmt::Write;
 use crate::graph::{Graph, with_graph};
 use crate::handle::Expr;
 use crate::node::{Id, Node};
-use crate::num::Num;
+use crate::num::{Num, Written};
 
 const GREEK: &[&str] = &[
     "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
@@ -147,11 +147,11 @@ impl Graph {
     }
 
     fn latex_number(&self, n: Num, out: &mut String) {
-        match n {
-            Num::Rat(p, 1) => {
+        match n.written() {
+            Written::Int(p) => {
                 let _ = write!(out, "{p}");
             }
-            Num::Rat(p, q) => {
+            Written::Fraction(p, q) => {
                 let _ = write!(
                     out,
                     "{}\\frac{{{}}}{{{q}}}",
@@ -159,7 +159,7 @@ impl Graph {
                     p.abs()
                 );
             }
-            Num::Float(v) => out.push_str(&latex_num(v)),
+            Written::Decimal(v) => out.push_str(&latex_num(v)),
         }
     }
 
@@ -189,9 +189,9 @@ impl Graph {
     /// `c · Π fᵢ^eᵢ` for `c > 0`: factors by juxtaposition, negative powers
     /// (and a rational coefficient's denominator) under one `\frac`.
     fn latex_product(&self, c: Num, fs: &[(Id, i32)], out: &mut String) {
-        let (c_num, c_den) = match c {
-            Num::Rat(p, q) => (Num::int(p), q),
-            Num::Float(_) => (c, 1),
+        let (c_num, c_den) = match c.written() {
+            Written::Fraction(p, q) => (Num::int(p), q),
+            _ => (c, 1),
         };
         let num: Vec<(Id, i32)> = fs.iter().copied().filter(|f| f.1 > 0).collect();
         let den: Vec<(Id, i32)> = fs

@@ -19,6 +19,23 @@ pub enum Num {
     Float(f64),
 }
 
+/// How the printers write a constant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Written {
+    /// An integer.
+    Int(i64),
+    /// `p / q`, `q > 1`: a denominator that is a power of two (`x/2`) or a
+    /// small one whose decimal does not terminate (`x/3`, `x/12`).
+    Fraction(i64, i64),
+    /// The shortest decimal that round-trips this `f64`: floats, and the
+    /// rationals the spec's decimals make (`0.45`, not `9/20`).
+    Decimal(f64),
+}
+
+/// Largest non-decimal denominator printed as a fraction rather than as a
+/// decimal.
+const MAX_PRINTED_DENOMINATOR: i64 = 1000;
+
 fn gcd(mut a: i128, mut b: i128) -> i128 {
     a = a.abs();
     b = b.abs();
@@ -55,20 +72,25 @@ impl Num {
     }
 
     fn from_i128(p: i128, q: i128) -> Num {
+        Num::exact(p, q).unwrap_or_else(|| Num::normalize_float(p as f64 / q as f64))
+    }
+
+    /// `p / q` (`q ≠ 0`) in lowest terms, `None` when that overflows `i64`.
+    fn exact(p: i128, q: i128) -> Option<Num> {
         let g = gcd(p, q).max(1);
         let (mut p, mut q) = (p / g, q / g);
         if q < 0 {
             p = -p;
             q = -q;
         }
-        match (i64::try_from(p), i64::try_from(q)) {
-            (Ok(p), Ok(q)) => Num::Rat(p, q),
-            _ => Num::normalize_float(p as f64 / q as f64),
-        }
+        Some(Num::Rat(i64::try_from(p).ok()?, i64::try_from(q).ok()?))
     }
 
-    /// The constant for an `f64`, exact when `v` is an integer or a multiple
-    /// of 1/1024 of moderate size. `None` for NaN and infinities.
+    /// The constant for an `f64`, exact when `v` is an integer, a multiple
+    /// of 1/1024 of moderate size, or a short decimal (its shortest
+    /// round-trip decimal has at most `SHORT_DECIMAL_DIGITS` (15) significant
+    /// digits and fits `p / 10ᵏ`), so that spec constants such as `0.15`
+    /// add and multiply exactly. `None` for NaN and infinities.
     pub fn float(v: f64) -> Option<Num> {
         if !v.is_finite() {
             return None;
@@ -77,7 +99,7 @@ impl Num {
         if scaled.fract() == 0.0 && scaled.abs() < 9.0e15 {
             return Some(Num::from_i128(scaled as i128, 1024));
         }
-        Some(Num::Float(v))
+        Some(short_decimal(v).unwrap_or(Num::Float(v)))
     }
 
     /// The value as `f64`.
@@ -85,6 +107,27 @@ impl Num {
         match self {
             Num::Rat(p, q) => p as f64 / q as f64,
             Num::Float(v) => v,
+        }
+    }
+
+    /// The printed form (see [`Written`]).
+    pub(crate) fn written(self) -> Written {
+        match self {
+            Num::Rat(p, 1) => Written::Int(p),
+            Num::Rat(p, q) => {
+                let odd = q >> q.trailing_zeros();
+                let mut rest = odd;
+                while rest % 5 == 0 {
+                    rest /= 5;
+                }
+                let decimal = odd > 1 && (rest == 1 || q > MAX_PRINTED_DENOMINATOR);
+                if decimal {
+                    Written::Decimal(self.to_f64())
+                } else {
+                    Written::Fraction(p, q)
+                }
+            }
+            Num::Float(v) => Written::Decimal(v),
         }
     }
 
@@ -179,6 +222,35 @@ impl Num {
     }
 }
 
+/// The most significant digits a float may have to be taken as the exact
+/// decimal it prints as. Spec constants have far fewer; a float computed
+/// by inexact arithmetic has 16 or 17.
+const SHORT_DECIMAL_DIGITS: usize = 15;
+
+/// `v` as the exact rational `p / 10ᵏ` of its shortest round-trip decimal,
+/// when that decimal is short and the rational's nearest `f64` is `v`.
+fn short_decimal(v: f64) -> Option<Num> {
+    // `{:e}` prints the shortest decimal that round-trips: `4.5e-1`.
+    let text = format!("{v:e}");
+    let (mantissa, exponent) = text.split_once('e')?;
+    let exponent: i32 = exponent.parse().ok()?;
+    let (int_part, frac_part) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+    let digits = int_part.trim_start_matches('-').len() + frac_part.len();
+    if digits > SHORT_DECIMAL_DIGITS {
+        return None;
+    }
+    let significand: i128 = format!("{int_part}{frac_part}").parse().ok()?;
+    // v = significand · 10^(exponent − fraction digits)
+    let power = exponent - frac_part.len() as i32;
+    let ten = |k: i32| 10i128.checked_pow(u32::try_from(k).ok()?);
+    let (p, q) = if power >= 0 {
+        (significand.checked_mul(ten(power)?)?, 1)
+    } else {
+        (significand, ten(-power)?)
+    };
+    Num::exact(p, q).filter(|n| n.to_f64() == v)
+}
+
 fn isqrt(n: i64) -> Option<i64> {
     if n < 0 {
         return None;
@@ -267,10 +339,10 @@ impl PartialOrd for Num {
 
 impl std::fmt::Display for Num {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Num::Rat(p, 1) => write!(f, "{p}"),
-            Num::Rat(p, q) => write!(f, "{p}/{q}"),
-            Num::Float(v) => write!(f, "{v:?}"),
+        match self.written() {
+            Written::Int(p) => write!(f, "{p}"),
+            Written::Fraction(p, q) => write!(f, "{p}/{q}"),
+            Written::Decimal(v) => write!(f, "{v:?}"),
         }
     }
 }
@@ -294,8 +366,41 @@ mod tests {
         assert_eq!(Num::float(0.5), Some(Num::Rat(1, 2)));
         assert_eq!(Num::float(-3.0), Some(Num::int(-3)));
         assert_eq!(Num::float(0.0), Some(Num::ZERO));
-        assert!(matches!(Num::float(0.1), Some(Num::Float(_))));
+        assert!(matches!(Num::float(0.1 + 0.2), Some(Num::Float(_))));
         assert_eq!(Num::float(f64::NAN), None);
+    }
+
+    #[test]
+    fn short_decimals_are_exact_and_keep_their_value() {
+        assert_eq!(Num::float(0.15), Some(Num::Rat(3, 20)));
+        assert_eq!(Num::float(-0.0009), Some(Num::Rat(-9, 10_000)));
+        assert_eq!(Num::float(1.5e-12), Some(Num::Rat(3, 2_000_000_000_000)));
+        assert_eq!(Num::float(2.5e20), Some(Num::Float(2.5e20)));
+        // 0.15 + 0.30 is 0.45 exactly, where the floats give 0.44999999999999996.
+        let sum = Num::float(0.15).unwrap().add(Num::float(0.30).unwrap());
+        assert_eq!(sum, Num::Rat(9, 20));
+        assert_eq!(sum.to_f64().to_string(), "0.45");
+        assert_ne!(0.15f64 + 0.30, 0.45);
+        // Sixteen significant digits (π/4) stay a float.
+        let quarter_pi = std::f64::consts::FRAC_PI_4;
+        assert_eq!(Num::float(quarter_pi), Some(Num::Float(quarter_pi)));
+        // Every short decimal keeps its f64 value.
+        for v in [0.1, 0.7, 1.0e-7, 123.456, 4.71238898038469, 9.87654321012345e-3] {
+            let n = Num::float(v).unwrap();
+            assert!(n.is_exact(), "{v}");
+            assert_eq!(n.to_f64(), v);
+        }
+    }
+
+    #[test]
+    fn decimals_print_as_decimals_and_other_fractions_as_fractions() {
+        assert_eq!(Num::Rat(9, 20).to_string(), "0.45");
+        assert_eq!(Num::Rat(-3, 1000).to_string(), "-0.003");
+        assert_eq!(Num::Rat(1, 2).to_string(), "1/2");
+        assert_eq!(Num::Rat(-1, 12).to_string(), "-1/12");
+        assert_eq!(Num::Rat(7, 30_000).to_string(), "0.00023333333333333333");
+        assert_eq!(Num::int(-4).to_string(), "-4");
+        assert_eq!(Num::Float(0.1 + 0.2).to_string(), "0.30000000000000004");
     }
 
     #[test]

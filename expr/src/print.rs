@@ -8,7 +8,7 @@ use std::fmt::Write;
 
 use crate::graph::Graph;
 use crate::node::{Id, Node};
-use crate::num::Num;
+use crate::num::{Num, Written};
 
 /// Binding strength of the printed form, loosest first.
 #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -29,8 +29,8 @@ impl Graph {
 
     fn prec(&self, id: Id) -> Prec {
         match self.node(id) {
-            Node::Num(Num::Rat(p, q)) if *p < 0 || *q != 1 => Prec::Sum,
             Node::Num(n) if n.is_negative() => Prec::Sum,
+            Node::Num(n) if matches!(n.written(), Written::Fraction(..)) => Prec::Sum,
             Node::Add(..) => Prec::Sum,
             Node::Mul(c, _) if c.is_negative() => Prec::Sum,
             Node::Mul(c, fs) if !c.is_one() || fs.len() > 1 || fs[0].1 < 0 => Prec::Product,
@@ -113,9 +113,9 @@ impl Graph {
 
     /// `c · Π fᵢ^eᵢ` for a positive `c`, negative powers after one `/`.
     fn write_product(&self, c: Num, fs: &[(Id, i32)], out: &mut String) {
-        let (c_num, c_den) = match c {
-            Num::Rat(p, q) => (Num::int(p), q),
-            Num::Float(_) => (c, 1),
+        let (c_num, c_den) = match c.written() {
+            Written::Fraction(p, q) => (Num::int(p), q),
+            _ => (c, 1),
         };
         let num: Vec<(Id, i32)> = fs.iter().copied().filter(|f| f.1 > 0).collect();
         let den: Vec<(Id, i32)> = fs
@@ -205,5 +205,13 @@ mod tests {
         let one = g.num(Num::ONE);
         let c = g.add(sx, one);
         assert_eq!(g.to_text(c), "sin(x) + 1");
+        // Spec decimals stay decimals: 0.15 + 0.30 is the exact 0.45.
+        let base = g.num(Num::float(0.15).unwrap());
+        let offset = g.num(Num::float(0.30).unwrap());
+        let d = g.add(base, offset);
+        let d = g.add(x, d);
+        assert_eq!(g.to_text(d), "x + 0.45");
+        let scaled = g.mul_num(x, Num::float(0.45).unwrap());
+        assert_eq!(g.to_text(scaled), "0.45*x");
     }
 }

@@ -26,6 +26,16 @@ struct Angle {
     k: Num,
 }
 
+/// `m` when `v` is within [`SNAP_ULPS`] of `m·π/12`.
+fn twelfths_of_pi(v: f64) -> Option<i64> {
+    if v.abs() >= 1.0e6 {
+        return None;
+    }
+    let step = PI / 12.0;
+    let m = (v / step).round();
+    (m.abs() < 1.0e7 && (v - m * step).abs() <= SNAP_ULPS * v.abs().max(1.0)).then_some(m as i64)
+}
+
 impl Graph {
     /// `sin(a)`.
     pub fn sin(&mut self, a: Id) -> Id {
@@ -73,18 +83,20 @@ impl Graph {
             }
             _ => angle.rest.push((a, Num::ONE)),
         }
-        if float_part != 0.0 && float_part.abs() < 1.0e6 {
-            let step = PI / 12.0;
-            let m = (float_part / step).round();
-            if m.abs() < 1.0e7
-                && (float_part - m * step).abs() <= SNAP_ULPS * float_part.abs().max(1.0)
-            {
-                angle.k = angle.k.add(Num::Rat(m as i64, 12));
-            } else {
-                angle.constant = angle.constant.add(Num::Float(float_part));
+        if float_part != 0.0 {
+            match twelfths_of_pi(float_part) {
+                Some(m) => angle.k = angle.k.add(Num::Rat(m, 12)),
+                None => angle.constant = angle.constant.add(Num::Float(float_part)),
             }
-        } else if float_part != 0.0 {
-            angle.constant = angle.constant.add(Num::Float(float_part));
+        }
+        // A spec's decimal rounding of a multiple of π (`4.71238898038469`)
+        // is an exact short decimal, yet means that multiple.
+        if angle.constant.is_exact()
+            && !angle.constant.is_zero()
+            && let Some(m) = twelfths_of_pi(angle.constant.to_f64())
+        {
+            angle.k = angle.k.add(Num::Rat(m, 12));
+            angle.constant = Num::ZERO;
         }
         angle
     }
@@ -230,6 +242,13 @@ mod tests {
         let generic = g.num(Num::Float(0.3));
         let sg = g.sin(generic);
         assert_eq!(g.as_num(sg), Some(Num::Float(0.3f64.sin())));
+        // 3π/2 rounded to 15 digits is an exact short decimal, still 3π/2.
+        let x = g.sym("x");
+        let three_halves = g.num(Num::float(4.71238898038469).unwrap());
+        assert!(g.as_num(three_halves).unwrap().is_exact());
+        let shifted = g.add(x, three_halves);
+        let sx = g.sin(x);
+        assert_eq!(g.cos(shifted), sx);
     }
 
     #[test]
