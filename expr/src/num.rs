@@ -95,11 +95,11 @@ impl Num {
         if !v.is_finite() {
             return None;
         }
-        let scaled = v * 1024.0;
-        if scaled.fract() == 0.0 && scaled.abs() < 9.0e15 {
-            return Some(Num::from_i128(scaled as i128, 1024));
-        }
-        Some(short_decimal(v).unwrap_or(Num::Float(v)))
+        Some(
+            short_binary(v)
+                .or_else(|| short_decimal(v))
+                .unwrap_or(Num::Float(v)),
+        )
     }
 
     /// The value as `f64`.
@@ -165,9 +165,11 @@ impl Num {
     }
 
     fn normalize_float(v: f64) -> Num {
-        // A float result that happens to be a short exact fraction (0, ±1,
-        // 1/2, …) is that fraction, so `x·(0.5·2.0)` folds to `x`.
-        Num::float(v).unwrap_or(Num::Float(v))
+        // A float result that happens to be a short binary fraction (0, ±1,
+        // 1/2, …) is that fraction, so `x·(0.5·2.0)` folds to `x`. (Not the
+        // decimal test: inexact results rarely are short decimals, and this
+        // runs on every float operation of a derivation.)
+        short_binary(v).unwrap_or(Num::Float(v))
     }
 
     /// Reciprocal; `None` for zero.
@@ -226,6 +228,12 @@ impl Num {
 /// decimal it prints as. Spec constants have far fewer; a float computed
 /// by inexact arithmetic has 16 or 17.
 const SHORT_DECIMAL_DIGITS: usize = 15;
+
+/// `v` as an exact multiple of 1/1024 of moderate size.
+fn short_binary(v: f64) -> Option<Num> {
+    let scaled = v * 1024.0;
+    (scaled.fract() == 0.0 && scaled.abs() < 9.0e15).then(|| Num::from_i128(scaled as i128, 1024))
+}
 
 /// `v` as the exact rational `p / 10ᵏ` of its shortest round-trip decimal,
 /// when that decimal is short and the rational's nearest `f64` is `v`.
