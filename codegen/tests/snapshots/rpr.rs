@@ -179,11 +179,11 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::forward_dynamics`], counted on the emitted code: 35 mul, 16 add, 10 div, 1 sin/cos.
+    /// Operations of [`Self::forward_dynamics`], counted on the emitted code: 36 mul, 21 add, 6 div, 1 sin/cos.
     pub const FORWARD_DYNAMICS_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 16,
-        mul: 35,
-        div: 10,
+        add: 21,
+        mul: 36,
+        div: 6,
         trig: 1,
         sqrt: 0,
         atan2: 0,
@@ -206,11 +206,11 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::forward_dynamics_derivatives`], counted on the emitted code: 114 mul, 38 add, 23 div, 1 sin/cos.
+    /// Operations of [`Self::forward_dynamics_derivatives`], counted on the emitted code: 101 mul, 57 add, 18 div, 1 sin/cos.
     pub const FORWARD_DYNAMICS_DERIVATIVES_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 38,
-        mul: 114,
-        div: 23,
+        add: 57,
+        mul: 101,
+        div: 18,
         trig: 1,
         sqrt: 0,
         atan2: 0,
@@ -240,7 +240,7 @@ impl Rpr {
         let t23 = -c1;
         let t14 = 0.4 * c1 - 0.24 * c1 * s3;
         let t24 = 0.4 * s1 - 0.24 * s1 * s3;
-        let t34 = q2 + 0.24 * c3 + 0.44999999999999996;
+        let t34 = q2 + 0.24 * c3 + 0.45;
         ::symdyn::from_columns([
             [t11, t21, c3, 0.0],
             [t12, t22, t32, 0.0],
@@ -260,7 +260,7 @@ impl Rpr {
         let f1_24 = 0.4 * s1;
         let f1_12 = -s1;
         let f2_23 = -c1;
-        let f2_34 = q2 + 0.44999999999999996;
+        let f2_34 = q2 + 0.45;
         let f3_11 = -(c1 * s3);
         let f3_21 = -(s1 * s3);
         let f3_12 = -(c1 * c3);
@@ -269,7 +269,7 @@ impl Rpr {
         let f3_23 = -c1;
         let f3_14 = 0.4 * c1 - 0.24 * c1 * s3;
         let f3_24 = 0.4 * s1 - 0.24 * s1 * s3;
-        let f3_34 = q2 + 0.24 * c3 + 0.44999999999999996;
+        let f3_34 = q2 + 0.24 * c3 + 0.45;
         [
             ::symdyn::from_columns([
                 [c1, s1, 0.0, 0.0],
@@ -442,7 +442,7 @@ impl Rpr {
     ) -> ::symdyn::nalgebra::SMatrix<f64, 3, 3> {
         let [_, _, q3] = q.data.0[0];
         let s3 = ::symdyn::math::sin(q3);
-        let b11 = 0.04576991666666667 * s3 * s3 - 0.23136 * s3 + 0.9214958750000003;
+        let b11 = 0.04576991666666667 * s3 * s3 - 0.23136 * s3 + 0.9214958750000001;
         let b23 = -(0.2892 * s3);
         ::symdyn::from_columns([
             [b11, 0.0, 0.0],
@@ -507,8 +507,8 @@ impl Rpr {
         q: &::symdyn::nalgebra::SVector<f64, 3>,
     ) -> ::symdyn::nalgebra::SVector<f64, 3> {
         let [_, _, q3] = q.data.0[0];
-        let g3 = -(2.8370520000000004 * ::symdyn::math::sin(q3));
-        ::symdyn::vector([0.0, 44.831700000000005, g3])
+        let g3 = -(2.837052 * ::symdyn::math::sin(q3));
+        ::symdyn::vector([0.0, 44.8317, g3])
     }
     /// Drive friction `τ_f(q̇) = F_v q̇ + τ_c(sign q̇)` (viscous, then Coulomb `τ_c⁺` for `q̇ > 0`, `τ_c⁻` for `q̇ < 0`, 0 at rest), included in [`Self::inverse_dynamics`]; zero for joints without drive parameters.
     #[inline]
@@ -533,12 +533,11 @@ impl Rpr {
         let t1 = qd1 * qd3 * c3;
         let t2 = qdd1 * s3;
         let t3 = qd1 * qd1 * c3;
-        let tau1 = 0.9214958750000003 * qdd1 - 0.23136 * (t1 + t2)
+        let tau1 = 0.9214958750000001 * qdd1 - 0.23136 * (t1 + t2)
             + 0.09153983333333332 * t1 * s3 + 0.04576991666666667 * t2 * s3;
-        let tau2 = 4.57 * qdd2 - 0.2892 * (qd3 * qd3 * c3 + qdd3 * s3)
-            + 44.831700000000005;
+        let tau2 = 4.57 * qdd2 - 0.2892 * (qd3 * qd3 * c3 + qdd3 * s3) + 44.8317;
         let tau3 = 0.046774083333333334 * qdd3 + 0.11568 * t3
-            - 0.04576991666666667 * t3 * s3 - s3 * (0.2892 * qdd2 + 2.8370520000000004);
+            - 0.04576991666666667 * t3 * s3 - s3 * (0.2892 * qdd2 + 2.837052);
         ::symdyn::vector([tau1, tau2, tau3])
     }
     /// Kinetic energy `T(q, q̇) = ½ q̇ᵀ B(q) q̇`. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of ½ q̇ᵀ RNE(q, 0, q̇).
@@ -552,7 +551,7 @@ impl Rpr {
         let [qd1, qd2, qd3] = qd.data.0[0];
         let s3 = ::symdyn::math::sin(q3);
         let t1 = qd1 * qd1;
-        let kinetic = 0.46074793750000015 * t1 + 0.022884958333333334 * t1 * s3 * s3
+        let kinetic = 0.46074793750000004 * t1 + 0.022884958333333334 * t1 * s3 * s3
             + 0.023387041666666667 * qd3 * qd3 + 2.285 * qd2 * qd2
             - s3 * (0.11568 * t1 + 0.2892 * qd2 * qd3);
         kinetic
@@ -562,11 +561,10 @@ impl Rpr {
     #[must_use]
     pub fn potential_energy(q: &::symdyn::nalgebra::SVector<f64, 3>) -> f64 {
         let [_, q2, q3] = q.data.0[0];
-        let potential = 44.831700000000005 * q2
-            + 2.8370520000000004 * ::symdyn::math::cos(q3) + 22.1734449;
+        let potential = 44.8317 * q2 + 2.837052 * ::symdyn::math::cos(q3) + 22.1734449;
         potential
     }
-    /// Forward dynamics: the `q̈` with `inverse_dynamics(q, q̇, q̈) = τ` (friction included exactly as there), `q̈ = B⁻¹ (τ − τ_f − C q̇ − g)` by an unrolled LDLᵀ factorisation of `B` (no pivoting: `B` is positive definite), straight-line and allocation-free. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
+    /// Forward dynamics: the `q̈` with `inverse_dynamics(q, q̇, q̈) = τ` (friction included exactly as there), `q̈ = B⁻¹ (τ − τ_f − C q̇ − g)` by an unrolled LDLᵀ factorisation of `B` (no pivoting: `B` is positive definite), straight-line and allocation-free.
     #[inline]
     #[must_use]
     pub fn forward_dynamics(
@@ -578,23 +576,25 @@ impl Rpr {
         let [qd1, _, qd3] = qd.data.0[0];
         let [tau1, tau2, tau3] = tau.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let t1 = s3 * s3;
-        let t2 = 0.23136 * s3 - 0.04576991666666667 * t1 - 0.9214958750000003;
-        let t3 = c3 * s3;
-        let t4 = 0.018301234135667397 * t1 - 0.046774083333333334;
-        let t5 = tau2 / t4;
-        let t6 = qd1 * qd1 / t4;
-        let t7 = qd3 * qd3 / t4;
-        let qdd1 = 0.09153983333333333 * (qd1 * qd3 * t3 / t2) - tau1 / t2
-            - 0.23136 * (qd1 * qd3 * c3 / t2);
-        let qdd2 = 0.2188183807439825 * tau2
-            + 0.06328227571115974 * (qd3 * qd3 * c3 - tau3 * (s3 / t4))
-            + 0.007320493654266958 * (qd1 * qd1 * t3 / t4)
-            - 0.004004646419183238 * t5 * t1
-            - t3 * s3 * (0.0028964244857768054 * t6 + 0.0011581437444277926 * t7) - 9.81;
-        let qdd3 = 0.11568 * (qd1 * qd1 * c3 / t4) - tau3 / t4
-            - 0.06328227571115974 * t5 * s3
-            - t3 * (0.04576991666666667 * t6 + 0.018301234135667397 * t7);
+        let t1 = 0.12 * s3 - 0.4;
+        let t2 = c3 * c3;
+        let t3 = qd1 * qd3 * c3;
+        let t4 = s3 * s3;
+        let t5 = 2.41 * (t2 + t4) + 2.16;
+        let t6 = qd1 * qd1 * s3;
+        let t7 = t6 * c3;
+        let t8 = 0.4 * qd1 * qd1 * c3 - 0.12 * t7;
+        let t9 = tau2 - 9.81 * t5
+            + 2.41 * (s3 * t8 - c3 * (0.4 * t6 - 0.12 * (t6 * s3 + qd3 * qd3)));
+        let t10 = s3 / t5;
+        let t11 = 0.08363664 * (t4 / t5) - 0.046774083333333334;
+        let t12 = tau3 + 2.837052 * s3 + 0.011065916666666667 * t7
+            - 0.2892 * (t8 - t10 * t9);
+        let qdd1 = (tau1 + 0.23136 * t3 - 0.09153983333333333 * t3 * s3)
+            / (s3 * (0.012070083333333334 * s3 + 0.2892 * t1)
+                + 0.0010041666666666669 * t2 - 0.964 * t1 + 0.5348917083333334);
+        let qdd2 = t9 / t5 - 0.2892 * (t10 * t12 / t11);
+        let qdd3 = -(t12 / t11);
         ::symdyn::vector([qdd1, qdd2, qdd3])
     }
     /// Inverse inertia matrix `B⁻¹(q) = L⁻ᵀ D⁻¹ L⁻¹` from the unrolled LDLᵀ factorisation of `B` (symmetric; each pair computed once). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
@@ -608,8 +608,8 @@ impl Rpr {
         let t1 = s3 * s3;
         let t2 = 0.018301234135667397 * t1 - 0.046774083333333334;
         let bi11 = -(1.0
-            / (0.23136 * s3 - 0.04576991666666667 * t1 - 0.9214958750000003));
-        let bi22 = 0.2188183807439825 - 0.004004646419183238 * (t1 / t2);
+            / (0.23136 * s3 - 0.04576991666666667 * t1 - 0.9214958750000001));
+        let bi22 = 0.2188183807439825 - 0.004004646419183237 * (t1 / t2);
         let bi23 = -(0.06328227571115974 * s3 / t2);
         let bi33 = -(1.0 / t2);
         ::symdyn::from_columns([[bi11, 0.0, 0.0], [0.0, bi22, bi23], [0.0, bi23, bi33]])
@@ -639,7 +639,7 @@ impl Rpr {
             + 0.09153983333333333 * t2 * s3;
         let dq23 = -(0.2892 * (qdd3 * c3 - qd3 * s3 * qd3));
         let dq33 = -(0.11568 * t5 + 0.04576991666666667 * (t3 * t3 - t5 * s3)
-            + c3 * (0.2892 * qdd2 + 2.8370520000000004));
+            + c3 * (0.2892 * qdd2 + 2.837052));
         let dqd11 = 0.09153983333333332 * t4 * s3 - 0.23136 * t4;
         let dqd31 = 0.23136 * t3 - 0.09153983333333333 * t6;
         let dqd13 = 0.09153983333333332 * t6 - 0.23136 * t3;
@@ -657,7 +657,7 @@ impl Rpr {
             ]),
         )
     }
-    /// Partial derivatives `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = B⁻¹)` of [`Self::forward_dynamics`]: `∂q̈/∂x = −B⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)` (differentiating `B q̈ + C q̇ + g + τ_f = τ`), the forward dynamics, `B⁻¹` and the differentiated Newton–Euler graph in one schedule. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
+    /// Partial derivatives `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = B⁻¹)` of [`Self::forward_dynamics`]: `∂q̈/∂x = −B⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)` (differentiating `B q̈ + C q̇ + g + τ_f = τ`), the forward dynamics, `B⁻¹` and the differentiated Newton–Euler graph in one schedule.
     #[inline]
     #[must_use]
     pub fn forward_dynamics_derivatives(
@@ -673,59 +673,70 @@ impl Rpr {
         let [qd1, _, qd3] = qd.data.0[0];
         let [tau1, tau2, tau3] = tau.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let t1 = s3 * s3;
-        let t2 = 0.23136 * s3 - 0.04576991666666667 * t1 - 0.9214958750000003;
-        let t3 = qd1 / t2;
-        let t4 = t3 * s3;
-        let t5 = qd1 * qd3;
-        let t6 = t5 * c3 * c3 / (t2 * t2);
-        let t7 = 0.018301234135667397 * t1 - 0.046774083333333334;
-        let t8 = c3 / t7;
-        let t9 = qd1 * t8;
-        let t10 = t9 * t9;
-        let t11 = tau3 * t8 / t7;
-        let t12 = tau2 * t8 / t7;
-        let t13 = qd1 * qd1 / t7;
-        let t14 = qd3 * qd3 / t7;
-        let t15 = c3 * c3 * s3;
-        let t16 = t15 * s3;
-        let t17 = qd1 * qd1 / (t7 * t7);
-        let t18 = qd3 * qd3 / (t7 * t7);
-        let t19 = 0.04576991666666667 * t13 + 0.018301234135667397 * t14;
-        let t20 = qd3 * c3;
-        let t21 = t9 * s3;
-        let t22 = 0.06328227571115974 * s3 / t7;
-        let dq13 = 0.23136 * (t4 * qd3 + tau1 * c3 / (t2 * t2))
-            - 0.09153983333333332 * t4 * qd3 * s3 - 0.04235731168000001 * t6 * s3
-            - 0.09153983333333333 * (tau1 * c3 * s3 / (t2 * t2))
-            + 0.008379541086694444 * t6 * t1
-            + c3 * c3
-                * (0.09153983333333332 * (t5 / t2)
-                    + 0.05352744960000001 * (t5 / (t2 * t2)));
-        let dq23 = 0.00732049365426696 * t9 * qd1 * c3
-            - 0.06328227571115974 * (qd3 * qd3 * s3 + tau3 * t8)
-            - 0.007320493654266958 * (qd1 * qd1 * t1 / t7)
-            - 0.008009292838366476 * tau2 * t8 * s3 - 0.00026794813671081406 * t10 * t1
-            + 0.002316287488855585 * t11 * t1 + 0.00014657994349606896 * t12 * t1 * s3
-            + t1 * s3 * (0.0028964244857768054 * t13 + 0.0011581437444277926 * t14)
-            + t16 * s3 * (0.00010601628534096273 * t17 + 0.00004239091965906314 * t18)
-            - t15 * (0.00579284897155361 * t13 + 0.0023162874888555847 * t14);
-        let dq33 = 0.036602468271334794 * t11 * s3 - 0.11568 * (qd1 * qd1 * s3 / t7)
-            - 0.06328227571115974 * tau2 * t8 - 0.004234173529628009 * t10 * s3
-            + 0.002316287488855585 * t12 * t1 + t1 * t19
-            + t16 * (0.0016752919225733042 * t17 + 0.0006698703417770352 * t18)
-            - c3 * c3 * t19;
-        let dqd11 = 0.09153983333333332 * (qd3 * s3 / t2) * c3 - 0.23136 * (t20 / t2);
-        let dqd21 = 0.014640987308533917 * t21 - 0.005792848971553611 * t9 * t1;
-        let dqd31 = 0.23136 * t9 - 0.09153983333333333 * t21;
-        let dqd13 = 0.09153983333333332 * t4 * c3 - 0.23136 * t3 * c3;
-        let dqd23 = 0.12656455142231948 * t20 - 0.002316287488855585 * (t20 * t1 / t7);
-        let dqd33 = -(0.036602468271334794 * t20 * s3 / t7);
-        let bi11 = -(1.0 / t2);
-        let bi22 = 0.2188183807439825 - 0.004004646419183238 * (t1 / t7);
-        let bi32 = -t22;
-        let bi23 = -t22;
-        let bi33 = -(1.0 / t7);
+        let t1 = 0.12 * s3 - 0.4;
+        let t2 = c3 * c3;
+        let t3 = s3 * (0.012070083333333334 * s3 + 0.2892 * t1)
+            + 0.0010041666666666669 * t2 - 0.964 * t1 + 0.5348917083333334;
+        let t4 = qd1 * c3;
+        let t5 = t4 * qd3;
+        let t6 = qd1 * s3;
+        let t7 = t6 * qd3;
+        let t8 = tau1 + 0.23136 * t5 - 0.09153983333333333 * t7 * c3;
+        let t9 = s3 * t8 / t3;
+        let t10 = t5 + t9;
+        let t11 = c3 * t8 / t3;
+        let t12 = 2.0 * t7 - t11;
+        let t13 = t7 - t11;
+        let t14 = s3 * s3;
+        let t15 = 2.41 * (t2 + t14) + 2.16;
+        let t16 = s3 / t15;
+        let t17 = 0.08363664 * (t14 / t15) - 0.046774083333333334;
+        let t18 = t16 / t17;
+        let bi22 = 1.0 / t15 - 0.08363664 * t18 * t16;
+        let t19 = t4 * qd1;
+        let t20 = t6 * qd1;
+        let t21 = t20 * c3;
+        let t22 = 0.4 * t19 - 0.12 * t21;
+        let t23 = t20 * s3;
+        let t24 = 0.4 * t20 - 0.12 * (t23 + qd3 * qd3);
+        let t25 = tau2 - 9.81 * t15 + 2.41 * (s3 * t22 - c3 * t24);
+        let t26 = tau3 + 2.837052 * s3 + 0.011065916666666667 * t21
+            - 0.2892 * (t22 - t16 * t25);
+        let t27 = t25 / t15 - 0.2892 * t18 * t26 + 9.81;
+        let t28 = 0.4 * t19 - s3 * t27;
+        let t29 = c3 * t27;
+        let t30 = t19 * c3 - t23;
+        let t31 = 0.4 * t20 + t29 + 0.12 * t30;
+        let t32 = 2.41
+            * (c3 * (t28 - 0.12 * (t21 + t26 / t17)) - s3 * t31 + s3 * (t24 + t29)
+                - c3 * (t28 - 0.24 * t21));
+        let t33 = 0.011065916666666667 * t30 + 0.2892 * t31;
+        let t34 = qd3 * c3;
+        let t35 = t34 * s3;
+        let t36 = t4 * s3;
+        let t37 = 0.8 * t4 - 0.24 * t36;
+        let t38 = 2.41 * (s3 * t37 - c3 * (0.8 * t6 - 0.24 * t6 * s3));
+        let t39 = 0.022131833333333333 * t36 - 0.2892 * t37;
+        let t40 = 0.2892 * t16 / t17;
+        let dq13 = -((c3
+            * (0.08047391666666666 * t5 + 0.012070083333333334 * t10
+                - 0.11568 * (t8 / t3) + 0.034704 * t9) + 0.11568 * t12
+            - s3
+                * (0.011065916666666667 * t7 + 0.034704 * t12
+                    + 0.012070083333333334 * t13)
+            + 0.0010041666666666669 * (s3 * t13 - c3 * t10)) / t3);
+        let dq23 = bi22 * t32 - 0.2892 * t18 * t33;
+        let dq33 = -(0.2892 * t18 * t32 + t33 / t17);
+        let dqd11 = (0.23136 * t34 - 0.09153983333333332 * t35) / t3;
+        let dqd21 = t38 * bi22 - 0.2892 * t18 * t39;
+        let dqd31 = -(0.2892 * t18 * t38 + t39 / t17);
+        let dqd13 = (0.23136 * t4 - 0.09153983333333332 * t36) / t3;
+        let dqd23 = 0.5784 * t34 * bi22;
+        let dqd33 = -(0.16727328 * t35 / (t15 * t17));
+        let bi11 = 1.0 / t3;
+        let bi32 = -t40;
+        let bi23 = -t40;
+        let bi33 = -(1.0 / t17);
         (
             ::symdyn::from_columns([
                 [0.0, 0.0, 0.0],
@@ -756,7 +767,7 @@ impl Rpr {
         let [qd1, _, qd3] = qd.data.0[0];
         let [qdd1, qdd2, qdd3] = qdd.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let y11 = 0.16000000000000003 * qdd1;
+        let y11 = 0.16 * qdd1;
         let y12 = 0.8 * qdd1;
         let y2_11 = qdd2 + 9.81;
         let t1 = qd1 * qd3;
@@ -775,12 +786,12 @@ impl Rpr {
         let t11 = 2.0 * (t2 * c3 - t4 * s3 + y3_27 * s3);
         let y1_27 = qdd3 * c3 - qd3 * qd3 * s3;
         let y3_26 = t10 * c3 - t8 * s3;
-        let y1_21 = 0.16000000000000003 * qdd1 - t3 + 0.0576 * y1_28;
+        let y1_21 = 0.16 * qdd1 - t3 + 0.0576 * y1_28;
         let y2_21 = qdd2 - 0.24 * t7 + 9.81;
         let y3_21 = t9 + 0.096 * t10 - s3 * (0.24 * qdd2 + 2.3544);
         let y1_22 = 0.48 * y1_28 - 4.166666666666667 * t3;
         let y2_22 = -t7;
-        let y3_22 = 8.333333333333332 * t9 + 0.4 * t10 - s3 * y2_11;
+        let y3_22 = 8.333333333333334 * t9 + 0.4 * t10 - s3 * y2_11;
         let y1_23 = 0.8 * (t4 - y3_27) + 0.24 * t11;
         let y2_23 = -y1_27;
         let y3_23 = -(0.4 * t8 + 0.24 * y3_26 + c3 * y2_11);
