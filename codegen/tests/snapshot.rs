@@ -74,3 +74,19 @@ fn the_generated_code_has_the_promised_shape() {
     assert!(source.contains("#[automatically_derived]"));
     assert!(!source.contains("unsafe"));
 }
+
+/// Constants that are sums and products of the spec's short decimals print
+/// as those decimals: the spec's numbers enter the engine as exact
+/// rationals, so `0.15 + 0.30` is `0.45`, not the float sum
+/// `0.44999999999999996`.
+#[test]
+fn sums_of_spec_decimals_print_as_short_decimals() {
+    let source = generate_source(&Spec::study_rpr(), &Options::new("Rpr")).unwrap();
+    // The prismatic column's height: base d_b = 0.15 plus the joint's offset 0.30.
+    assert!(source.contains("q2 + 0.45;"), "{source}");
+    // The gravity load on the prismatic joint: (m₂ + m₃)·g = 4.57 · 9.81 = 44.8317.
+    assert!(source.contains("44.8317 "), "{source}");
+    for long in ["0.4499999", "0.4500000", "44.8316999", "44.8317000"] {
+        assert!(!source.contains(long), "{long} in the generated source");
+    }
+}
