@@ -247,9 +247,7 @@ fn cheapest(
     }
     let entries = forms[0].1.len();
     if forms.len() > 1 && entries > 1 {
-        let alone = |e: Expr| {
-            Schedule::new(&[e]).map_or(u32::MAX, |s| s.op_count().cost())
-        };
+        let alone = |e: Expr| Schedule::new(&[e]).map_or(u32::MAX, |s| s.op_count().cost());
         let pick: Vec<usize> = (0..entries)
             .map(|e| {
                 (0..forms.len())

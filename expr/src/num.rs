@@ -393,7 +393,14 @@ mod tests {
         let quarter_pi = std::f64::consts::FRAC_PI_4;
         assert_eq!(Num::float(quarter_pi), Some(Num::Float(quarter_pi)));
         // Every short decimal keeps its f64 value.
-        for v in [0.1, 0.7, 1.0e-7, 123.456, 4.71238898038469, 9.87654321012345e-3] {
+        for v in [
+            0.1,
+            0.7,
+            1.0e-7,
+            123.456,
+            4.71238898038469,
+            9.87654321012345e-3,
+        ] {
             let n = Num::float(v).unwrap();
             assert!(n.is_exact(), "{v}");
             assert_eq!(n.to_f64(), v);
