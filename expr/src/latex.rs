@@ -9,6 +9,7 @@ use crate::graph::{Graph, with_graph};
 use crate::handle::Expr;
 use crate::node::{Id, Node};
 use crate::num::{Num, Written};
+use crate::print::Split;
 
 const GREEK: &[&str] = &[
     "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
@@ -189,16 +190,12 @@ impl Graph {
     /// `c · Π fᵢ^eᵢ` for `c > 0`: factors by juxtaposition, negative powers
     /// (and a rational coefficient's denominator) under one `\frac`.
     fn latex_product(&self, c: Num, fs: &[(Id, i32)], out: &mut String) {
-        let (c_num, c_den) = match c.written() {
-            Written::Fraction(p, q) => (Num::int(p), q),
-            _ => (c, 1),
-        };
-        let num: Vec<(Id, i32)> = fs.iter().copied().filter(|f| f.1 > 0).collect();
-        let den: Vec<(Id, i32)> = fs
-            .iter()
-            .map(|&(f, e)| (f, -e))
-            .filter(|f| f.1 > 0)
-            .collect();
+        let Split {
+            c_num,
+            c_den,
+            num,
+            den,
+        } = Split::of(c, fs);
         let mut numerator = String::new();
         if !c_num.is_one() || num.is_empty() {
             self.latex_number(c_num, &mut numerator);

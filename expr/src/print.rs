@@ -19,6 +19,39 @@ enum Prec {
     Atom,
 }
 
+/// A product `c · Π fᵢ^eᵢ` as the printers write it: `c_num · Π num / (c_den
+/// · Π den)`, every power in `num` and `den` positive.
+pub(crate) struct Split {
+    /// The coefficient's numerator (the coefficient itself unless it is
+    /// written as a fraction).
+    pub c_num: Num,
+    /// The coefficient's denominator when it is written as a fraction, else 1.
+    pub c_den: i64,
+    /// The factors with positive powers.
+    pub num: Vec<(Id, i32)>,
+    /// The factors with negative powers, negated.
+    pub den: Vec<(Id, i32)>,
+}
+
+impl Split {
+    pub(crate) fn of(c: Num, fs: &[(Id, i32)]) -> Split {
+        let (c_num, c_den) = match c.written() {
+            Written::Fraction(p, q) => (Num::int(p), q),
+            _ => (c, 1),
+        };
+        Split {
+            c_num,
+            c_den,
+            num: fs.iter().copied().filter(|f| f.1 > 0).collect(),
+            den: fs
+                .iter()
+                .map(|&(f, e)| (f, -e))
+                .filter(|f| f.1 > 0)
+                .collect(),
+        }
+    }
+}
+
 impl Graph {
     /// The plain-text form of `id`.
     pub fn to_text(&self, id: Id) -> String {
@@ -113,16 +146,12 @@ impl Graph {
 
     /// `c · Π fᵢ^eᵢ` for a positive `c`, negative powers after one `/`.
     fn write_product(&self, c: Num, fs: &[(Id, i32)], out: &mut String) {
-        let (c_num, c_den) = match c.written() {
-            Written::Fraction(p, q) => (Num::int(p), q),
-            _ => (c, 1),
-        };
-        let num: Vec<(Id, i32)> = fs.iter().copied().filter(|f| f.1 > 0).collect();
-        let den: Vec<(Id, i32)> = fs
-            .iter()
-            .map(|&(f, e)| (f, -e))
-            .filter(|f| f.1 > 0)
-            .collect();
+        let Split {
+            c_num,
+            c_den,
+            num,
+            den,
+        } = Split::of(c, fs);
         let mut items = 0;
         if !c_num.is_one() || num.is_empty() {
             let _ = write!(out, "{c_num}");

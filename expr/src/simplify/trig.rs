@@ -20,17 +20,26 @@ fn factors(g: &Graph, t: Id) -> Vec<(Id, i32)> {
     }
 }
 
-/// In a sum: `k·R·sin²x + k·R·cos²x → k·R`, `k·R − k·R·sin²x → k·R·cos²x`
-/// and `k·R − k·R·cos²x → k·R·sin²x` (R any common factor, possibly 1).
-pub fn pythagoras(g: &mut Graph, id: Id) -> Option<Id> {
-    let Node::Add(c, ts) = g.node(id).clone() else {
+/// A sum node's constant, its terms, and each term's position and
+/// coefficient by term (to find a partner term in one look-up).
+type IndexedSum = (Num, Vec<(Id, Num)>, FxHashMap<Id, (usize, Num)>);
+
+fn indexed_sum(g: &Graph, id: Id) -> Option<IndexedSum> {
+    let Node::Add(c, ts) = g.node(id) else {
         return None;
     };
-    let index: FxHashMap<Id, (usize, Num)> = ts
+    let index = ts
         .iter()
         .enumerate()
         .map(|(i, &(t, k))| (t, (i, k)))
         .collect();
+    Some((*c, ts.to_vec(), index))
+}
+
+/// In a sum: `k·R·sin²x + k·R·cos²x → k·R`, `k·R − k·R·sin²x → k·R·cos²x`
+/// and `k·R − k·R·cos²x → k·R·sin²x` (R any common factor, possibly 1).
+pub fn pythagoras(g: &mut Graph, id: Id) -> Option<Id> {
+    let (c, ts, index) = indexed_sum(g, id)?;
     for (i, &(t, k)) in ts.iter().enumerate() {
         let fs = factors(g, t);
         for (j, &(f, e)) in fs.iter().enumerate() {
@@ -100,14 +109,7 @@ pub fn pythagoras(g: &mut Graph, id: Id) -> Option<Id> {
 /// `sin a cos b − cos a sin b → sin(a − b)` (the serial-arm `cos q₂` out of
 /// `q₁` and `q₁ + q₂`).
 pub fn angle_sum(g: &mut Graph, id: Id) -> Option<Id> {
-    let Node::Add(c, ts) = g.node(id).clone() else {
-        return None;
-    };
-    let index: FxHashMap<Id, (usize, Num)> = ts
-        .iter()
-        .enumerate()
-        .map(|(i, &(t, k))| (t, (i, k)))
-        .collect();
+    let (c, ts, index) = indexed_sum(g, id)?;
     for (i, &(t, k)) in ts.iter().enumerate() {
         let fs = factors(g, t);
         for (ju, &(u, _)) in fs.iter().enumerate() {
