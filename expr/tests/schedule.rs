@@ -25,6 +25,19 @@ fn assert_same_values(outputs: &[Expr]) {
     }
 }
 
+/// The schedule of `outputs` costs `mul` multiplications, `add` additions
+/// and `div` divisions, and computes what the expressions do.
+fn assert_counts_and_values(outputs: &[Expr], mul: u32, add: u32, div: u32) {
+    let expected = OpCount {
+        mul,
+        add,
+        div,
+        ..OpCount::default()
+    };
+    assert_eq!(counts(outputs), expected);
+    assert_same_values(outputs);
+}
+
 fn syms() -> (Expr, Expr, Expr, Expr) {
     (
         Expr::sym("a"),
@@ -38,40 +51,17 @@ fn syms() -> (Expr, Expr, Expr, Expr) {
 fn a_shared_product_is_computed_once() {
     let (a, b, c, _) = syms();
     let outs = [a * b, a * b * c];
-    assert_eq!(
-        counts(&outs),
-        OpCount {
-            mul: 2,
-            ..OpCount::default()
-        }
-    );
-    assert_same_values(&outs);
+    assert_counts_and_values(&outs, 2, 0, 0);
 }
 
 #[test]
 fn equal_coefficients_factor_out_of_a_sum() {
     let (a, b, c, _) = syms();
     let outs = [2.5 * a + 2.5 * b + c];
-    assert_eq!(
-        counts(&outs),
-        OpCount {
-            mul: 1,
-            add: 2,
-            ..OpCount::default()
-        }
-    );
-    assert_same_values(&outs);
+    assert_counts_and_values(&outs, 1, 2, 0);
     // c·(a + b) costs one multiplication, however it was built.
     let outs = [3.0 * (a - b)];
-    assert_eq!(
-        counts(&outs),
-        OpCount {
-            mul: 1,
-            add: 1,
-            ..OpCount::default()
-        }
-    );
-    assert_same_values(&outs);
+    assert_counts_and_values(&outs, 1, 1, 0);
 }
 
 #[test]
@@ -82,15 +72,7 @@ fn a_sum_built_on_a_needed_sum_reuses_it() {
     let p3 = p2 - 2.0 * c;
     // p1: 1 mul + 1 add, p2 = p1 + d: 1 add, p3 = p2 − 2c: 1 mul + 1 add.
     let outs = [p1, p2, p3];
-    assert_eq!(
-        counts(&outs),
-        OpCount {
-            mul: 2,
-            add: 3,
-            ..OpCount::default()
-        }
-    );
-    assert_same_values(&outs);
+    assert_counts_and_values(&outs, 2, 3, 0);
 }
 
 #[test]
@@ -98,15 +80,7 @@ fn a_scaled_sum_read_once_merges_into_its_parent() {
     let (a, b, _, _) = syms();
     // 0.34a + 0.09(a − 0.032b) = 0.43a − 0.00288b: two multiplications, one addition.
     let outs = [0.34 * a + 0.09 * (a - 0.032 * b)];
-    assert_eq!(
-        counts(&outs),
-        OpCount {
-            mul: 2,
-            add: 1,
-            ..OpCount::default()
-        }
-    );
-    assert_same_values(&outs);
+    assert_counts_and_values(&outs, 2, 1, 0);
     // Read twice, the inner sum is computed once and scaled.
     let inner = a - 0.032 * b;
     let outs = [0.34 * a + 0.09 * inner, inner];
@@ -196,14 +170,7 @@ fn a_power_of_a_needed_product_reads_it() {
     let (a, b, c, _) = syms();
     // ab (1), a²b² = (ab)² (1), a²bc = (ab)·(ac)... with ac not needed: (ab)·a·c (2).
     let outs = [a * b, (a * b).powi(2), a * a * b * c];
-    assert_eq!(
-        counts(&outs),
-        OpCount {
-            mul: 4,
-            ..OpCount::default()
-        }
-    );
-    assert_same_values(&outs);
+    assert_counts_and_values(&outs, 4, 0, 0);
 }
 
 #[test]
@@ -212,15 +179,7 @@ fn exact_constants_fold_into_coefficients() {
     let (s, c) = (Expr::pi() / 4.0).sin_cos();
     // √2/2·a + √2/2·b = √2/2·(a + b): one multiplication, no square root call.
     let outs = [s * a + c * b];
-    assert_eq!(
-        counts(&outs),
-        OpCount {
-            mul: 1,
-            add: 1,
-            ..OpCount::default()
-        }
-    );
-    assert_same_values(&outs);
+    assert_counts_and_values(&outs, 1, 1, 0);
 }
 
 #[test]

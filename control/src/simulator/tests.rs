@@ -1,4 +1,3 @@
-
 use super::*;
 use crate::controllers::{Desired, GravityCompensation, JointPd, OpSpacePd, PerturbedModel};
 use crate::trajectory::Constant;

@@ -1,4 +1,3 @@
-
 use super::*;
 
 const RPR: &str = include_str!("../../../robots/rpr.toml");

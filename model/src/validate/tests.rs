@@ -1,4 +1,3 @@
-
 use super::*;
 use crate::spec::{Angle, Drive, Joint, JointKind, Limits, Link};
 
