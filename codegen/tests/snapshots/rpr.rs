@@ -116,10 +116,10 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::coriolis`], counted on the emitted code: 10 mul, 2 add, 1 sin/cos.
+    /// Operations of [`Self::coriolis`], counted on the emitted code: 11 mul, 1 add, 1 sin/cos.
     pub const CORIOLIS_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 2,
-        mul: 10,
+        add: 1,
+        mul: 11,
         div: 0,
         trig: 1,
         sqrt: 0,
@@ -179,20 +179,20 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::forward_dynamics`], counted on the emitted code: 36 mul, 21 add, 6 div, 1 sin/cos.
+    /// Operations of [`Self::forward_dynamics`], counted on the emitted code: 45 mul, 16 add, 2 div, 1 sin/cos.
     pub const FORWARD_DYNAMICS_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 21,
-        mul: 36,
-        div: 6,
+        add: 16,
+        mul: 45,
+        div: 2,
         trig: 1,
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::mass_matrix_inverse`], counted on the emitted code: 6 mul, 4 add, 4 div, 1 sin/cos.
+    /// Operations of [`Self::mass_matrix_inverse`], counted on the emitted code: 8 mul, 4 add, 2 div, 1 sin/cos.
     pub const MASS_MATRIX_INVERSE_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
         add: 4,
-        mul: 6,
-        div: 4,
+        mul: 8,
+        div: 2,
         trig: 1,
         sqrt: 0,
         atan2: 0,
@@ -206,11 +206,11 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::forward_dynamics_derivatives`], counted on the emitted code: 101 mul, 57 add, 18 div, 1 sin/cos.
+    /// Operations of [`Self::forward_dynamics_derivatives`], counted on the emitted code: 92 mul, 43 add, 2 div, 1 sin/cos.
     pub const FORWARD_DYNAMICS_DERIVATIVES_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 57,
-        mul: 101,
-        div: 18,
+        add: 43,
+        mul: 92,
+        div: 2,
         trig: 1,
         sqrt: 0,
         atan2: 0,
@@ -434,7 +434,7 @@ impl Rpr {
             euler,
         )
     }
-    /// Joint-space inertia matrix `B(q)` (symmetric positive definite; drive armature on the diagonal): `T = ½ q̇ᵀ B q̇`. Each symmetric pair is computed once. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of the Newton–Euler recursion, column j = RNE(q, 0, e_j) without gravity.
+    /// Joint-space inertia matrix `B(q)` (symmetric positive definite; drive armature on the diagonal): `T = ½ q̇ᵀ B q̇`. Each symmetric pair is computed once. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of the composite-rigid-body algorithm.
     #[inline]
     #[must_use]
     pub fn mass_matrix(
@@ -442,7 +442,7 @@ impl Rpr {
     ) -> ::symdyn::nalgebra::SMatrix<f64, 3, 3> {
         let [_, _, q3] = q.data.0[0];
         let s3 = ::symdyn::math::sin(q3);
-        let b11 = 0.04576991666666667 * s3 * s3 - 0.23136 * s3 + 0.9214958750000001;
+        let b11 = 0.04576991666666667 * s3 * s3 - 0.23136 * s3 + 0.921495875;
         let b23 = -(0.2892 * s3);
         ::symdyn::from_columns([
             [b11, 0.0, 0.0],
@@ -450,7 +450,7 @@ impl Rpr {
             [0.0, b23, 0.046774083333333334],
         ])
     }
-    /// Time derivative `Ḃ(q, q̇)` of the inertia matrix (symmetric; `Ḃ − 2C` is skew-symmetric). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of C + Cᵀ.
+    /// Time derivative `Ḃ(q, q̇)` of the inertia matrix (symmetric; `Ḃ − 2C` is skew-symmetric). Emitted form: the time derivative Σ_k ∂/∂q_k · q̇_k.
     #[inline]
     #[must_use]
     pub fn mass_matrix_dot(
@@ -460,12 +460,11 @@ impl Rpr {
         let [_, _, q3] = q.data.0[0];
         let [_, _, qd3] = qd.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let t1 = qd3 * c3;
-        let bd11 = 0.09153983333333333 * t1 * s3 - 0.23136 * t1;
+        let bd11 = -(qd3 * (0.23136 * c3 - 0.09153983333333333 * c3 * s3));
         let bd23 = -(0.2892 * qd3 * c3);
         ::symdyn::from_columns([[bd11, 0.0, 0.0], [0.0, 0.0, bd23], [0.0, bd23, 0.0]])
     }
-    /// Coriolis and centrifugal matrix `C(q, q̇)` of the Christoffel symbols `c_ijk = ½(∂b_ij/∂q_k + ∂b_ik/∂q_j − ∂b_jk/∂q_i)`, `C_ij = Σ_k c_ijk q̇_k`, so `Ḃ − 2C` is skew-symmetric. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of ½ ∂/∂q̇ of the Newton–Euler velocity torque RNE(q, q̇, 0).
+    /// Coriolis and centrifugal matrix `C(q, q̇)` of the Christoffel symbols `c_ijk = ½(∂b_ij/∂q_k + ∂b_ik/∂q_j − ∂b_jk/∂q_i)`, `C_ij = Σ_k c_ijk q̇_k`, so `Ḃ − 2C` is skew-symmetric. Emitted form: the Christoffel symbols of ∂B/∂q.
     #[inline]
     #[must_use]
     pub fn coriolis(
@@ -475,11 +474,10 @@ impl Rpr {
         let [_, _, q3] = q.data.0[0];
         let [qd1, _, qd3] = qd.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let t1 = qd3 * c3;
-        let t2 = qd1 * c3;
-        let c31 = 0.11568 * t2 - 0.04576991666666667 * t2 * s3;
-        let c11 = 0.04576991666666667 * t1 * s3 - 0.11568 * t1;
-        let c13 = -c31;
+        let t1 = 0.23136 * c3 - 0.09153983333333333 * c3 * s3;
+        let c11 = -(0.5 * qd3 * t1);
+        let c31 = 0.5 * qd1 * t1;
+        let c13 = -(0.5 * qd1 * t1);
         let c23 = -(0.2892 * qd3 * c3);
         ::symdyn::from_columns([[c11, 0.0, c31], [0.0, 0.0, 0.0], [c13, c23, 0.0]])
     }
@@ -564,7 +562,7 @@ impl Rpr {
         let potential = 44.8317 * q2 + 2.837052 * ::symdyn::math::cos(q3) + 22.1734449;
         potential
     }
-    /// Forward dynamics: the `q̈` with `inverse_dynamics(q, q̇, q̈) = τ` (friction included exactly as there), `q̈ = B⁻¹ (τ − τ_f − C q̇ − g)` by an unrolled LDLᵀ factorisation of `B` (no pivoting: `B` is positive definite), straight-line and allocation-free.
+    /// Forward dynamics: the `q̈` with `inverse_dynamics(q, q̇, q̈) = τ` (friction included exactly as there), `q̈ = B⁻¹ (τ − τ_f − C q̇ − g)` by an unrolled LDLᵀ factorisation of `B` (no pivoting: `B` is positive definite), straight-line and allocation-free. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
     #[inline]
     #[must_use]
     pub fn forward_dynamics(
@@ -576,25 +574,24 @@ impl Rpr {
         let [qd1, _, qd3] = qd.data.0[0];
         let [tau1, tau2, tau3] = tau.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let t1 = 0.12 * s3 - 0.4;
-        let t2 = c3 * c3;
-        let t3 = qd1 * qd3 * c3;
-        let t4 = s3 * s3;
-        let t5 = 2.41 * (t2 + t4) + 2.16;
-        let t6 = qd1 * qd1 * s3;
-        let t7 = t6 * c3;
-        let t8 = 0.4 * qd1 * qd1 * c3 - 0.12 * t7;
-        let t9 = tau2 - 9.81 * t5
-            + 2.41 * (s3 * t8 - c3 * (0.4 * t6 - 0.12 * (t6 * s3 + qd3 * qd3)));
-        let t10 = s3 / t5;
-        let t11 = 0.08363664 * (t4 / t5) - 0.046774083333333334;
-        let t12 = tau3 + 2.837052 * s3 + 0.011065916666666667 * t7
-            - 0.2892 * (t8 - t10 * t9);
-        let qdd1 = (tau1 + 0.23136 * t3 - 0.09153983333333333 * t3 * s3)
-            / (s3 * (0.012070083333333334 * s3 + 0.2892 * t1)
-                + 0.0010041666666666669 * t2 - 0.964 * t1 + 0.5348917083333334);
-        let qdd2 = t9 / t5 - 0.2892 * (t10 * t12 / t11);
-        let qdd3 = -(t12 / t11);
+        let t1 = s3 * s3;
+        let t2 = 0.23136 * s3 - 0.04576991666666667 * t1 - 0.921495875;
+        let t3 = c3 * s3;
+        let t4 = 0.018301234135667397 * t1 - 0.046774083333333334;
+        let t5 = 1.0 / t4;
+        let t6 = tau2 * t5;
+        let t7 = qd1 * qd1 * t5;
+        let t8 = qd3 * qd3 * t5;
+        let t9 = 1.0 / t2;
+        let qdd1 = 0.09153983333333333 * qd1 * qd3 * t3 * t9 - tau1 * t9
+            - 0.23136 * qd1 * qd3 * c3 * t9;
+        let qdd2 = 0.2188183807439825 * tau2
+            + 0.06328227571115974 * (qd3 * qd3 * c3 - tau3 * s3 * t5)
+            + 0.007320493654266958 * qd1 * qd1 * t3 * t5 - 0.004004646419183237 * t6 * t1
+            - t3 * s3 * (0.0028964244857768054 * t7 + 0.0011581437444277923 * t8) - 9.81;
+        let qdd3 = 0.11568 * qd1 * qd1 * c3 * t5 - tau3 * t5
+            - 0.06328227571115974 * t6 * s3
+            - t3 * (0.04576991666666667 * t7 + 0.018301234135667397 * t8);
         ::symdyn::vector([qdd1, qdd2, qdd3])
     }
     /// Inverse inertia matrix `B⁻¹(q) = L⁻ᵀ D⁻¹ L⁻¹` from the unrolled LDLᵀ factorisation of `B` (symmetric; each pair computed once). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
@@ -607,14 +604,14 @@ impl Rpr {
         let s3 = ::symdyn::math::sin(q3);
         let t1 = s3 * s3;
         let t2 = 0.018301234135667397 * t1 - 0.046774083333333334;
-        let bi11 = -(1.0
-            / (0.23136 * s3 - 0.04576991666666667 * t1 - 0.9214958750000001));
-        let bi22 = 0.2188183807439825 - 0.004004646419183237 * (t1 / t2);
-        let bi23 = -(0.06328227571115974 * s3 / t2);
-        let bi33 = -(1.0 / t2);
+        let t3 = 1.0 / t2;
+        let bi11 = -(1.0 / (0.23136 * s3 - 0.04576991666666667 * t1 - 0.921495875));
+        let bi22 = 0.2188183807439825 - 0.004004646419183237 * t1 * t3;
+        let bi23 = -(0.06328227571115974 * s3 * t3);
+        let bi33 = -t3;
         ::symdyn::from_columns([[bi11, 0.0, 0.0], [0.0, bi22, bi23], [0.0, bi23, bi33]])
     }
-    /// Partial derivatives `(∂τ/∂q, ∂τ/∂q̇)` of [`Self::inverse_dynamics`] (`∂τ/∂q̈ = B`): the Newton–Euler graph differentiated, scheduled together so shared terms are computed once; viscous friction on the diagonal of `∂τ/∂q̇` (Coulomb friction is constant in `q̇` away from rest). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
+    /// Partial derivatives `(∂τ/∂q, ∂τ/∂q̇)` of [`Self::inverse_dynamics`] (`∂τ/∂q̈ = B`), both scheduled together so shared terms are computed once; viscous friction on the diagonal of `∂τ/∂q̇` (Coulomb friction is constant in `q̇` away from rest). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of the Newton–Euler graph differentiated.
     #[inline]
     #[must_use]
     pub fn inverse_dynamics_derivatives(
@@ -657,7 +654,7 @@ impl Rpr {
             ]),
         )
     }
-    /// Partial derivatives `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = B⁻¹)` of [`Self::forward_dynamics`]: `∂q̈/∂x = −B⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)` (differentiating `B q̈ + C q̇ + g + τ_f = τ`), the forward dynamics, `B⁻¹` and the differentiated Newton–Euler graph in one schedule.
+    /// Partial derivatives `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = B⁻¹)` of [`Self::forward_dynamics`]: `∂q̈/∂x = −B⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)` (differentiating `B q̈ + C q̇ + g + τ_f = τ`), the forward dynamics, `B⁻¹` and `∂τ` in one schedule. Emitted form: τ = B q̈ + C q̇ + g differentiated term by term (the CRBA's ∂B/∂q q̈, the recursion's ∂(C q̇ + g)/∂q, ∂τ/∂q̇ = 2C).
     #[inline]
     #[must_use]
     pub fn forward_dynamics_derivatives(
@@ -669,74 +666,61 @@ impl Rpr {
         ::symdyn::nalgebra::SMatrix<f64, 3, 3>,
         ::symdyn::nalgebra::SMatrix<f64, 3, 3>,
     ) {
-        let [_, _, q3] = q.data.0[0];
+        let [_, q2, q3] = q.data.0[0];
         let [qd1, _, qd3] = qd.data.0[0];
         let [tau1, tau2, tau3] = tau.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let t1 = 0.12 * s3 - 0.4;
-        let t2 = c3 * c3;
-        let t3 = s3 * (0.012070083333333334 * s3 + 0.2892 * t1)
-            + 0.0010041666666666669 * t2 - 0.964 * t1 + 0.5348917083333334;
-        let t4 = qd1 * c3;
-        let t5 = t4 * qd3;
-        let t6 = qd1 * s3;
-        let t7 = t6 * qd3;
-        let t8 = tau1 + 0.23136 * t5 - 0.09153983333333333 * t7 * c3;
-        let t9 = s3 * t8 / t3;
-        let t10 = t5 + t9;
-        let t11 = c3 * t8 / t3;
-        let t12 = 2.0 * t7 - t11;
-        let t13 = t7 - t11;
-        let t14 = s3 * s3;
-        let t15 = 2.41 * (t2 + t14) + 2.16;
-        let t16 = s3 / t15;
-        let t17 = 0.08363664 * (t14 / t15) - 0.046774083333333334;
-        let t18 = t16 / t17;
-        let bi22 = 1.0 / t15 - 0.08363664 * t18 * t16;
-        let t19 = t4 * qd1;
-        let t20 = t6 * qd1;
-        let t21 = t20 * c3;
-        let t22 = 0.4 * t19 - 0.12 * t21;
-        let t23 = t20 * s3;
-        let t24 = 0.4 * t20 - 0.12 * (t23 + qd3 * qd3);
-        let t25 = tau2 - 9.81 * t15 + 2.41 * (s3 * t22 - c3 * t24);
-        let t26 = tau3 + 2.837052 * s3 + 0.011065916666666667 * t21
-            - 0.2892 * (t22 - t16 * t25);
-        let t27 = t25 / t15 - 0.2892 * t18 * t26 + 9.81;
-        let t28 = 0.4 * t19 - s3 * t27;
-        let t29 = c3 * t27;
-        let t30 = t19 * c3 - t23;
-        let t31 = 0.4 * t20 + t29 + 0.12 * t30;
-        let t32 = 2.41
-            * (c3 * (t28 - 0.12 * (t21 + t26 / t17)) - s3 * t31 + s3 * (t24 + t29)
-                - c3 * (t28 - 0.24 * t21));
-        let t33 = 0.011065916666666667 * t30 + 0.2892 * t31;
-        let t34 = qd3 * c3;
-        let t35 = t34 * s3;
-        let t36 = t4 * s3;
-        let t37 = 0.8 * t4 - 0.24 * t36;
-        let t38 = 2.41 * (s3 * t37 - c3 * (0.8 * t6 - 0.24 * t6 * s3));
-        let t39 = 0.022131833333333333 * t36 - 0.2892 * t37;
-        let t40 = 0.2892 * t16 / t17;
-        let dq13 = -((c3
-            * (0.08047391666666666 * t5 + 0.012070083333333334 * t10
-                - 0.11568 * (t8 / t3) + 0.034704 * t9) + 0.11568 * t12
-            - s3
-                * (0.011065916666666667 * t7 + 0.034704 * t12
-                    + 0.012070083333333334 * t13)
-            + 0.0010041666666666669 * (s3 * t13 - c3 * t10)) / t3);
-        let dq23 = bi22 * t32 - 0.2892 * t18 * t33;
-        let dq33 = -(0.2892 * t18 * t32 + t33 / t17);
-        let dqd11 = (0.23136 * t34 - 0.09153983333333332 * t35) / t3;
-        let dqd21 = t38 * bi22 - 0.2892 * t18 * t39;
-        let dqd31 = -(0.2892 * t18 * t38 + t39 / t17);
-        let dqd13 = (0.23136 * t4 - 0.09153983333333332 * t36) / t3;
-        let dqd23 = 0.5784 * t34 * bi22;
-        let dqd33 = -(0.16727328 * t35 / (t15 * t17));
-        let bi11 = 1.0 / t3;
-        let bi32 = -t40;
-        let bi23 = -t40;
-        let bi33 = -(1.0 / t17);
+        let t1 = c3 * c3;
+        let t2 = s3 * s3;
+        let t3 = q2 + 0.3;
+        let t4 = 0.0010041666666666669 * t1 + 0.046774083333333334 * t2
+            + t3 * (0.2892 * c3 - 0.324) + 4.57 * t3 * t3
+            - t3 * (4.57 * t3 + 0.2892 * c3 - 0.324) - 0.23136 * s3 + 0.9204917083333333;
+        let t5 = qd1 * qd3;
+        let t6 = t5 * s3;
+        let t7 = t5 * c3;
+        let t8 = 0.23136 * c3 - 0.09153983333333333 * c3 * s3;
+        let bi11 = 1.0 / t4;
+        let t9 = bi11 * t8;
+        let t10 = 0.018301234135667397 * t2 - 0.046774083333333334;
+        let t11 = 1.0 / t10;
+        let t12 = 0.004004646419183237 * t2 * t11 - 0.2188183807439825;
+        let t13 = qd1 * qd1 * c3;
+        let t14 = qd1 * qd1 * s3;
+        let t15 = t14 * c3;
+        let t16 = 0.4 * t13 - 0.12 * t15;
+        let t17 = t14 * s3;
+        let t18 = t13 * c3 - t17;
+        let t19 = 0.4 * t14 + 0.12 * t18;
+        let t20 = 0.4 * t14 - 0.12 * (t17 + qd3 * qd3);
+        let t21 = tau2 - 23.6421 * (t1 + t2) + 2.41 * (s3 * t16 - c3 * t20) - 21.1896;
+        let t22 = tau3 + 2.837052 * s3 + 0.011065916666666667 * t15 - 0.2892 * t16
+            + 0.06328227571115974 * s3 * t21;
+        let t23 = 2.41 * (c3 * t16 - s3 * t19 + s3 * t20 - c3 * (0.4 * t13 - 0.24 * t15))
+            - 0.2892 * c3 * t11 * t22;
+        let t24 = s3 * t11;
+        let t25 = 2.837052 * c3 + 0.011065916666666667 * t18
+            + 0.2892
+                * (t19
+                    + c3 * (0.2188183807439825 * t21 - 0.06328227571115974 * t24 * t22));
+        let t26 = qd1 * t8;
+        let t27 = qd3 * c3;
+        let t28 = 0.06328227571115974 * s3 * t11;
+        let dq13 = -(bi11
+            * (0.23136 * t6 + 0.09153983333333333 * (t7 * c3 - t6 * s3)
+                - t9 * (tau1 + 0.23136 * t7 - 0.09153983333333333 * t6 * c3)));
+        let dq23 = -(t12 * t23 + 0.06328227571115974 * t24 * t25);
+        let dq33 = -(0.06328227571115974 * t24 * t23 + t11 * t25);
+        let dqd11 = qd3 * t9;
+        let dqd21 = 0.06328227571115974 * t26 * t24;
+        let dqd31 = t26 * t11;
+        let dqd13 = t26 * bi11;
+        let dqd23 = -(0.5784 * t27 * t12);
+        let dqd33 = -(0.036602468271334794 * t27 * s3 * t11);
+        let bi22 = -t12;
+        let bi32 = -t28;
+        let bi23 = -t28;
+        let bi33 = -t11;
         (
             ::symdyn::from_columns([
                 [0.0, 0.0, 0.0],
