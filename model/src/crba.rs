@@ -80,9 +80,9 @@ impl<S: Scalar> Inertia<S> {
     /// This body (given about the destination origin, in destination axes)
     /// about the source origin in source axes: shift by the placement's
     /// offset, then undo its rotations, last first.
-    fn to_source(&self, placement: &Placement<S>) -> Self {
+    fn to_source(self, placement: &Placement<S>) -> Self {
         let shifted = if placement.offset == Vector3::zeros() {
-            *self
+            self
         } else {
             self.shifted(&placement.offset)
         };
