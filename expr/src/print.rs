@@ -8,7 +8,7 @@ use std::fmt::Write;
 
 use crate::graph::Graph;
 use crate::node::{Id, Node};
-use crate::num::Num;
+use crate::num::{Num, Written};
 
 /// Binding strength of the printed form, loosest first.
 #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -17,6 +17,39 @@ enum Prec {
     Product,
     Power,
     Atom,
+}
+
+/// A product `c · Π fᵢ^eᵢ` as the printers write it: `c_num · Π num / (c_den
+/// · Π den)`, every power in `num` and `den` positive.
+pub(crate) struct Split {
+    /// The coefficient's numerator (the coefficient itself unless it is
+    /// written as a fraction).
+    pub c_num: Num,
+    /// The coefficient's denominator when it is written as a fraction, else 1.
+    pub c_den: i64,
+    /// The factors with positive powers.
+    pub num: Vec<(Id, i32)>,
+    /// The factors with negative powers, negated.
+    pub den: Vec<(Id, i32)>,
+}
+
+impl Split {
+    pub(crate) fn of(c: Num, fs: &[(Id, i32)]) -> Split {
+        let (c_num, c_den) = match c.written() {
+            Written::Fraction(p, q) => (Num::int(p), q),
+            _ => (c, 1),
+        };
+        Split {
+            c_num,
+            c_den,
+            num: fs.iter().copied().filter(|f| f.1 > 0).collect(),
+            den: fs
+                .iter()
+                .map(|&(f, e)| (f, -e))
+                .filter(|f| f.1 > 0)
+                .collect(),
+        }
+    }
 }
 
 impl Graph {
@@ -29,8 +62,8 @@ impl Graph {
 
     fn prec(&self, id: Id) -> Prec {
         match self.node(id) {
-            Node::Num(Num::Rat(p, q)) if *p < 0 || *q != 1 => Prec::Sum,
             Node::Num(n) if n.is_negative() => Prec::Sum,
+            Node::Num(n) if matches!(n.written(), Written::Fraction(..)) => Prec::Sum,
             Node::Add(..) => Prec::Sum,
             Node::Mul(c, _) if c.is_negative() => Prec::Sum,
             Node::Mul(c, fs) if !c.is_one() || fs.len() > 1 || fs[0].1 < 0 => Prec::Product,
@@ -113,16 +146,12 @@ impl Graph {
 
     /// `c · Π fᵢ^eᵢ` for a positive `c`, negative powers after one `/`.
     fn write_product(&self, c: Num, fs: &[(Id, i32)], out: &mut String) {
-        let (c_num, c_den) = match c {
-            Num::Rat(p, q) => (Num::int(p), q),
-            Num::Float(_) => (c, 1),
-        };
-        let num: Vec<(Id, i32)> = fs.iter().copied().filter(|f| f.1 > 0).collect();
-        let den: Vec<(Id, i32)> = fs
-            .iter()
-            .map(|&(f, e)| (f, -e))
-            .filter(|f| f.1 > 0)
-            .collect();
+        let Split {
+            c_num,
+            c_den,
+            num,
+            den,
+        } = Split::of(c, fs);
         let mut items = 0;
         if !c_num.is_one() || num.is_empty() {
             let _ = write!(out, "{c_num}");
@@ -205,5 +234,13 @@ mod tests {
         let one = g.num(Num::ONE);
         let c = g.add(sx, one);
         assert_eq!(g.to_text(c), "sin(x) + 1");
+        // Spec decimals stay decimals: 0.15 + 0.30 is the exact 0.45.
+        let base = g.num(Num::float(0.15).unwrap());
+        let offset = g.num(Num::float(0.30).unwrap());
+        let d = g.add(base, offset);
+        let d = g.add(x, d);
+        assert_eq!(g.to_text(d), "x + 0.45");
+        let scaled = g.mul_num(x, Num::float(0.45).unwrap());
+        assert_eq!(g.to_text(scaled), "0.45*x");
     }
 }
