@@ -6,7 +6,7 @@
 
 use std::collections::BTreeMap;
 
-use symdyn_expr::{Expr, Op, Operand, Schedule, Step, Temp};
+use symdyn_expr::{Expr, Op, Operand, Schedule, Step, Temp, Term};
 
 use crate::Error;
 use crate::code::{Body, Code, Let};
@@ -24,6 +24,7 @@ pub fn lower(outputs: &[Expr], output_names: &[String], names: &mut Names) -> Re
 
 /// Lowers an existing schedule.
 pub fn lower_schedule(schedule: &Schedule, output_names: &[String], names: &mut Names) -> Body {
+    let schedule = &bind_inline_trigonometry(schedule);
     let mut temp_names: BTreeMap<Temp, String> = BTreeMap::new();
     let definitions: BTreeMap<Temp, &Op> = schedule
         .steps
@@ -45,20 +46,31 @@ pub fn lower_schedule(schedule: &Schedule, output_names: &[String], names: &mut 
             temp_names.insert(*cos, c);
         }
     }
-    // A lone sine or cosine of a joint variable is still `s1` or `c1`.
+    // A lone sine or cosine of a joint angle is still `s1`, `c23` or `sa1`.
     for step in &schedule.steps {
         if let Step::Let {
             temp,
-            op: Op::Sin(arg) | Op::Cos(arg),
+            op: op @ (Op::Sin(arg) | Op::Cos(arg)),
         } = step
-            && let Some(k) = joint(arg)
+            && joint_angle(arg, &definitions).is_some()
         {
-            let prefix = if matches!(step, Step::Let { op: Op::Sin(_), .. }) {
-                "s"
-            } else {
-                "c"
+            let name = match arg {
+                Operand::Sym(_) => {
+                    let prefix = if matches!(op, Op::Sin(_)) { "s" } else { "c" };
+                    names.claim(&format!("{prefix}{}", trig_label(arg)))
+                }
+                _ => {
+                    let label = match arg {
+                        Operand::Temp(t) => {
+                            definitions.get(t).map_or(String::new(), |d| sum_label(d))
+                        }
+                        other => trig_label(other),
+                    };
+                    let (s, c) = names.sin_cos(&label);
+                    if matches!(op, Op::Sin(_)) { s } else { c }
+                }
             };
-            temp_names.insert(*temp, names.claim(&format!("{prefix}{k}")));
+            temp_names.insert(*temp, name);
         }
     }
     // A temporary that is an output takes the output's name (the first one's).
@@ -76,34 +88,56 @@ pub fn lower_schedule(schedule: &Schedule, output_names: &[String], names: &mut 
     }
     let l = Lowering { names: &temp_names };
 
-    let mut top = Vec::new();
-    let mut lets = Vec::new();
+    // Joint trigonometry: sines and cosines of an angle made of inputs and
+    // constants only (`q1`, `q1 + 0.87`, `q2 + q3`) go to the top, their
+    // argument written in place; a temporary that only such calls read
+    // (the angle `q1 + 0.87`) is then not needed.
+    let angle = |arg: &Operand| joint_angle(arg, &definitions);
+    let mut trig_reads: BTreeMap<Temp, usize> = BTreeMap::new();
+    let mut top: Vec<((usize, String), Let)> = Vec::new();
+    let mut lets: Vec<(Option<Temp>, Let)> = Vec::new();
     for step in &schedule.steps {
         match step {
             Step::SinCos { sin, cos, arg } => {
-                let stmt = Let::SinCos(
-                    temp_names[sin].clone(),
-                    temp_names[cos].clone(),
-                    l.operand(arg),
-                );
-                if matches!(arg, Operand::Sym(_)) {
-                    top.push(stmt);
+                let (s, c) = (temp_names[sin].clone(), temp_names[cos].clone());
+                if let Some(key) = angle(arg) {
+                    count_temp_read(arg, &mut trig_reads);
+                    top.push((key, Let::SinCos(s, c, l.angle(arg, &definitions))));
                 } else {
-                    lets.push(stmt);
+                    lets.push((None, Let::SinCos(s, c, l.operand(arg))));
                 }
             }
             Step::Let { temp, op } => {
-                let stmt = Let::Value(temp_names[temp].clone(), l.op(op));
-                // A lone sine or cosine of an input is joint trigonometry too.
-                if matches!(op, Op::Sin(Operand::Sym(_)) | Op::Cos(Operand::Sym(_))) {
-                    top.push(stmt);
-                } else {
-                    lets.push(stmt);
+                let name = temp_names[temp].clone();
+                match op {
+                    Op::Sin(arg) | Op::Cos(arg) if angle(arg).is_some() => {
+                        count_temp_read(arg, &mut trig_reads);
+                        let code = Box::new(l.angle(arg, &definitions));
+                        let call = if matches!(op, Op::Sin(_)) {
+                            Code::Sin(code)
+                        } else {
+                            Code::Cos(code)
+                        };
+                        top.push((angle(arg).unwrap_or_default(), Let::Value(name, call)));
+                    }
+                    _ => lets.push((Some(*temp), Let::Value(name, l.op(op)))),
                 }
             }
         }
     }
-    let mut top = joint_trigonometry(top);
+    let reads = temp_reads(schedule);
+    let lets: Vec<Let> = lets
+        .into_iter()
+        .filter(
+            |(temp, _)| match temp.and_then(|t| trig_reads.get(&t).map(|n| (t, *n))) {
+                Some((t, by_trig)) => reads.get(&t).copied().unwrap_or(0) > by_trig,
+                None => true,
+            },
+        )
+        .map(|(_, stmt)| stmt)
+        .collect();
+    top.sort_by(|a, b| a.0.cmp(&b.0));
+    let mut top = joint_trigonometry(top.into_iter().map(|(_, stmt)| stmt).collect());
     top.extend(lets);
     let mut lets = top;
     // Inlined outputs get a `let` named after their entry.
@@ -125,47 +159,192 @@ pub fn lower_schedule(schedule: &Schedule, output_names: &[String], names: &mut 
 }
 
 /// The joint angles' sines and cosines (`top`: `sin_cos`, lone `sin` or
-/// `cos` of an input) as one `sin_cos_array` call when there are two angles
-/// or more, lanes in joint order; `_` names a result nothing uses.
+/// `cos` of an angle made of inputs, in joint order) as one `sin_cos_array`
+/// call when there are two angles or more; `_` names a result nothing uses.
 fn joint_trigonometry(top: Vec<Let>) -> Vec<Let> {
-    let mut lanes: BTreeMap<(usize, String), (String, String)> = BTreeMap::new();
-    let key = |arg: &Code| match arg {
-        Code::Var(v) => v
-            .strip_prefix('q')
-            .and_then(|k| k.parse::<usize>().ok())
-            .map(|k| (k, v.clone())),
-        _ => None,
+    let mut lanes: Vec<(String, String, Code)> = Vec::new();
+    let mut lane = |arg: &Code| -> usize {
+        match lanes.iter().position(|l| l.2 == *arg) {
+            Some(k) => k,
+            None => {
+                lanes.push(("_".to_owned(), "_".to_owned(), arg.clone()));
+                lanes.len() - 1
+            }
+        }
     };
-    let unused = || ("_".to_owned(), "_".to_owned());
+    let mut assign: Vec<(usize, Option<String>, Option<String>)> = Vec::new();
     for l in &top {
         match l {
-            Let::SinCos(s, c, arg) if key(arg).is_some() => {
-                lanes.insert(key(arg).unwrap_or_default(), (s.clone(), c.clone()));
-            }
-            Let::Value(s, Code::Sin(arg)) if key(arg).is_some() => {
-                lanes
-                    .entry(key(arg).unwrap_or_default())
-                    .or_insert_with(unused)
-                    .0 = s.clone();
-            }
-            Let::Value(c, Code::Cos(arg)) if key(arg).is_some() => {
-                lanes
-                    .entry(key(arg).unwrap_or_default())
-                    .or_insert_with(unused)
-                    .1 = c.clone();
-            }
+            Let::SinCos(s, c, arg) => assign.push((lane(arg), Some(s.clone()), Some(c.clone()))),
+            Let::Value(s, Code::Sin(arg)) => assign.push((lane(arg), Some(s.clone()), None)),
+            Let::Value(c, Code::Cos(arg)) => assign.push((lane(arg), None, Some(c.clone()))),
             _ => return top,
         }
     }
     if lanes.len() < 2 {
         return top;
     }
-    vec![Let::SinCosArray(
-        lanes
-            .into_iter()
-            .map(|((_, v), (s, c))| (s, c, Code::Var(v)))
-            .collect(),
-    )]
+    for (k, s, c) in assign {
+        if let Some(s) = s {
+            lanes[k].0 = s;
+        }
+        if let Some(c) = c {
+            lanes[k].1 = c;
+        }
+    }
+    vec![Let::SinCosArray(lanes)]
+}
+
+/// The sort key of an angle made of joint variables and constants only
+/// (`q1`, `q1 + 0.87`, `q2 + q3`, directly or through a temporary defined
+/// as such a sum): its first joint's index and its label; `None` otherwise.
+fn joint_angle(arg: &Operand, definitions: &BTreeMap<Temp, &Op>) -> Option<(usize, String)> {
+    let sum_of_inputs = |op: &Op| match op {
+        Op::Sum(terms) => terms
+            .iter()
+            .all(|t| matches!(t.value, Operand::Const(_)) || joint(&t.value).is_some()),
+        _ => false,
+    };
+    let op = match arg {
+        Operand::Sym(_) => {
+            let k = joint(arg)?;
+            return Some((k.parse().ok()?, k.to_owned()));
+        }
+        Operand::Temp(t) => *definitions.get(t)?,
+        Operand::Op(op) => op,
+        Operand::Const(_) => return None,
+    };
+    if !sum_of_inputs(op) {
+        return None;
+    }
+    let Op::Sum(terms) = op else { return None };
+    let first = terms.iter().find_map(|t| joint(&t.value))?;
+    Some((first.parse().ok()?, format!("{op:?}")))
+}
+
+/// The schedule with every inlined sine or cosine of a joint angle
+/// (`s23 * cos(q3)`, used once) bound to a step of its own just before its
+/// reader, so that it joins the joint trigonometry at the top.
+fn bind_inline_trigonometry(schedule: &Schedule) -> Schedule {
+    let definitions: BTreeMap<Temp, &Op> = schedule
+        .steps
+        .iter()
+        .filter_map(|s| match s {
+            Step::Let { temp, op } => Some((*temp, op)),
+            Step::SinCos { .. } => None,
+        })
+        .collect();
+    let mut binder = TrigBinder {
+        definitions: &definitions,
+        next: schedule.temps,
+        bound: Vec::new(),
+    };
+    let mut steps = Vec::with_capacity(schedule.steps.len());
+    for step in &schedule.steps {
+        let step = match step {
+            Step::Let { temp, op } => Step::Let {
+                temp: *temp,
+                op: binder.op(op),
+            },
+            Step::SinCos { .. } => step.clone(),
+        };
+        steps.append(&mut binder.bound);
+        steps.push(step);
+    }
+    let outputs = schedule.outputs.iter().map(|o| binder.operand(o)).collect();
+    steps.append(&mut binder.bound);
+    Schedule {
+        steps,
+        outputs,
+        temps: binder.next,
+    }
+}
+
+/// The rewriting of [`bind_inline_trigonometry`]: new temporaries from
+/// `next` on, their steps collected in `bound`.
+struct TrigBinder<'a> {
+    definitions: &'a BTreeMap<Temp, &'a Op>,
+    next: Temp,
+    bound: Vec<Step>,
+}
+
+impl TrigBinder<'_> {
+    fn operand(&mut self, o: &Operand) -> Operand {
+        let Operand::Op(op) = o else {
+            return o.clone();
+        };
+        match &**op {
+            Op::Sin(arg) | Op::Cos(arg) if joint_angle(arg, self.definitions).is_some() => {
+                let temp = self.next;
+                self.next += 1;
+                self.bound.push(Step::Let {
+                    temp,
+                    op: (**op).clone(),
+                });
+                Operand::Temp(temp)
+            }
+            other => Operand::Op(Box::new(self.op(other))),
+        }
+    }
+
+    fn op(&mut self, op: &Op) -> Op {
+        match op {
+            Op::Sum(terms) => Op::Sum(
+                terms
+                    .iter()
+                    .map(|t| Term {
+                        negated: t.negated,
+                        value: self.operand(&t.value),
+                    })
+                    .collect(),
+            ),
+            Op::Product(fs) => Op::Product(fs.iter().map(|f| self.operand(f)).collect()),
+            Op::Div(a, b) => Op::Div(self.operand(a), self.operand(b)),
+            Op::Atan2(a, b) => Op::Atan2(self.operand(a), self.operand(b)),
+            Op::Neg(a) => Op::Neg(self.operand(a)),
+            Op::Sin(a) => Op::Sin(self.operand(a)),
+            Op::Cos(a) => Op::Cos(self.operand(a)),
+            Op::Sqrt(a) => Op::Sqrt(self.operand(a)),
+            Op::Abs(a) => Op::Abs(self.operand(a)),
+        }
+    }
+}
+
+/// How often each temporary is read by the steps and outputs.
+fn temp_reads(schedule: &Schedule) -> BTreeMap<Temp, usize> {
+    let mut reads = BTreeMap::new();
+    for step in &schedule.steps {
+        match step {
+            Step::Let { op, .. } => count_op_reads(op, &mut reads),
+            Step::SinCos { arg, .. } => count_temp_read(arg, &mut reads),
+        }
+    }
+    for o in &schedule.outputs {
+        count_temp_read(o, &mut reads);
+    }
+    reads
+}
+
+fn count_temp_read(o: &Operand, reads: &mut BTreeMap<Temp, usize>) {
+    match o {
+        Operand::Temp(t) => *reads.entry(*t).or_default() += 1,
+        Operand::Op(op) => count_op_reads(op, reads),
+        Operand::Sym(_) | Operand::Const(_) => {}
+    }
+}
+
+fn count_op_reads(op: &Op, reads: &mut BTreeMap<Temp, usize>) {
+    match op {
+        Op::Sum(terms) => terms.iter().for_each(|t| count_temp_read(&t.value, reads)),
+        Op::Product(fs) => fs.iter().for_each(|f| count_temp_read(f, reads)),
+        Op::Div(a, b) | Op::Atan2(a, b) => {
+            count_temp_read(a, reads);
+            count_temp_read(b, reads);
+        }
+        Op::Neg(a) | Op::Sin(a) | Op::Cos(a) | Op::Sqrt(a) | Op::Abs(a) => {
+            count_temp_read(a, reads)
+        }
+    }
 }
 
 /// `1` for `q1`, `23` for `q2 + q3` (`2_11` when an index has two digits),
@@ -210,6 +389,16 @@ struct Lowering<'a> {
 }
 
 impl Lowering<'_> {
+    /// A joint angle written out: the sum a temporary names, in place.
+    fn angle(&self, arg: &Operand, definitions: &BTreeMap<Temp, &Op>) -> Code {
+        match arg {
+            Operand::Temp(t) => definitions
+                .get(t)
+                .map_or_else(|| self.operand(arg), |op| self.op(op)),
+            other => self.operand(other),
+        }
+    }
+
     fn operand(&self, o: &Operand) -> Code {
         match o {
             Operand::Temp(t) => Code::Var(self.names[t].clone()),
@@ -405,6 +594,43 @@ mod tests {
         let expected = symdyn_expr::eval_many(&outputs, &env).unwrap();
         for (got, want) in run(&b, &env).iter().zip(&expected) {
             assert!((got - want).abs() < 1e-12, "{got} vs {want}");
+        }
+    }
+
+    /// A general arm's angles carry DH offsets (`q1 + 0.87`) and sums of
+    /// joints (`q2 + q3`): they join the one call too, written in place, and
+    /// the angle gets no temporary of its own unless something else reads it.
+    #[test]
+    fn angles_with_offsets_and_joint_sums_join_the_one_call() {
+        reset();
+        let (q1, q2, q3) = (Expr::sym("q1"), Expr::sym("q2"), Expr::sym("q3"));
+        let a1 = q1 + 0.87;
+        let a23 = q2 + q3;
+        let outputs = [
+            a1.sin() * a23.cos() + a1.cos(),
+            a23.sin() * q3.cos(),
+            a23 * 2.0,
+        ];
+        let b = body(&outputs);
+        let text = show(&b);
+        assert!(
+            text.starts_with("let ([")
+                && text.contains("sin_cos_array ([q1 + 0.87 , q2 + q3 , q3])"),
+            "{text}"
+        );
+        assert!(
+            !text.contains("sin_cos (") && !text.contains(". sin ()"),
+            "{text}"
+        );
+        assert!(
+            !text.contains("= q1 + 0.87"),
+            "an angle only trig reads is bound: {text}"
+        );
+        assert_eq!(b.op_count().trig, 3);
+        let env = Env::new().with("q1", 0.7).with("q2", -0.4).with("q3", 2.1);
+        let expected = symdyn_expr::eval_many(&outputs, &env).unwrap();
+        for (got, want) in run(&b, &env).iter().zip(&expected) {
+            assert!((got - want).abs() < 1e-12, "{got} vs {want}\n{text}");
         }
     }
 

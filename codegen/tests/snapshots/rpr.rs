@@ -505,7 +505,8 @@ impl Rpr {
         q: &::symdyn::nalgebra::SVector<f64, 3>,
     ) -> ::symdyn::nalgebra::SVector<f64, 3> {
         let [_, _, q3] = q.data.0[0];
-        let g3 = -(2.837052 * ::symdyn::math::sin(q3));
+        let s3 = ::symdyn::math::sin(q3);
+        let g3 = -(2.837052 * s3);
         ::symdyn::vector([0.0, 44.8317, g3])
     }
     /// Drive friction `τ_f(q̇) = F_v q̇ + τ_c(sign q̇)` (viscous, then Coulomb `τ_c⁺` for `q̇ > 0`, `τ_c⁻` for `q̇ < 0`, 0 at rest), included in [`Self::inverse_dynamics`]; zero for joints without drive parameters.
@@ -559,7 +560,8 @@ impl Rpr {
     #[must_use]
     pub fn potential_energy(q: &::symdyn::nalgebra::SVector<f64, 3>) -> f64 {
         let [_, q2, q3] = q.data.0[0];
-        let potential = 44.8317 * q2 + 2.837052 * ::symdyn::math::cos(q3) + 22.1734449;
+        let c3 = ::symdyn::math::cos(q3);
+        let potential = 44.8317 * q2 + 2.837052 * c3 + 22.1734449;
         potential
     }
     /// Forward dynamics: the `q̈` with `inverse_dynamics(q, q̇, q̈) = τ` (friction included exactly as there), `q̈ = B⁻¹ (τ − τ_f − C q̇ − g)` by an unrolled LDLᵀ factorisation of `B` (no pivoting: `B` is positive definite), straight-line and allocation-free. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
