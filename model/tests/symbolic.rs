@@ -229,7 +229,7 @@ fn urdf_style_general_axes() {
     check::<4, 40>(&common::urdf_style(), 15);
 }
 
-/// The budget: 250 mul + 200 add (227 + 171 at this commit: the
+/// The budget: 250 mul + 200 add (221 + 170 at this commit: the
 /// link-frame RNE with `W = [ω̇]× + [ω]×²` shared by the link offset and the
 /// centre of mass, and the centroidal link wrench).
 #[test]
