@@ -161,18 +161,19 @@ impl<const N: usize> KinematicModel<N> {
         }
     }
 
-    /// One pass base to tip; `visit(i, z_i, p_i)` sees every joint's frame.
+    /// One pass base to tip; `visit(i, z_i, moved_i)` sees every joint's
+    /// world axis and its moved frame (the joint frame after the joint's
+    /// motion, whose origin is on the axis).
     #[inline]
-    fn sweep(
+    pub(crate) fn sweep(
         &self,
         q: &SVector<f64, N>,
-        mut visit: impl FnMut(usize, Vector3<f64>, Vector3<f64>),
+        mut visit: impl FnMut(usize, Vector3<f64>, &Pose<f64>),
     ) -> Pose<f64> {
         let mut pose = Pose::identity();
         for i in 0..N {
             pose = self.before[i].apply(&pose);
             let z = self.world_axis(i, &pose.rotation);
-            visit(i, z, pose.translation);
             let value = q[i] + self.offsets[i];
             match self.kinds[i] {
                 JointKind::Revolute => {
@@ -181,8 +182,14 @@ impl<const N: usize> KinematicModel<N> {
                 }
                 JointKind::Prismatic => pose.translation += z * value,
             }
+            visit(i, z, &pose);
         }
         self.after.apply(&pose)
+    }
+
+    /// The kind of each joint.
+    pub(crate) fn kinds(&self) -> &[JointKind; N] {
+        &self.kinds
     }
 
     /// The end-effector pose `T_E(q)`.
@@ -199,9 +206,9 @@ impl<const N: usize> KinematicModel<N> {
     pub fn joint_frames(&self, q: &SVector<f64, N>) -> JointFrames<N> {
         let mut origins = [Vector3::zeros(); N];
         let mut axes = [Vector3::zeros(); N];
-        let end_effector = self.sweep(q, |i, z, p| {
+        let end_effector = self.sweep(q, |i, z, moved| {
             axes[i] = z;
-            origins[i] = p;
+            origins[i] = moved.translation;
         });
         JointFrames {
             origins,

@@ -37,6 +37,7 @@ pub mod symbolic;
 pub mod toml_spec;
 pub mod urdf;
 pub mod validate;
+pub mod world_crba;
 
 pub use chain::{Chain, PARAMS_PER_LINK, Pose};
 pub use dual::Dual;

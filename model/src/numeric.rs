@@ -8,7 +8,8 @@ use crate::kinematic_model::KinematicModel;
 use crate::kinematics::{Kinematics, forward_kinematics};
 use crate::robot_model::{RegressorModel, RobotModel};
 use crate::spec::Spec;
-use crate::{aba, cholesky, coriolis, crba, energy, jacobian, rne, rnea_derivatives};
+use crate::world_crba::CompositeModel;
+use crate::{aba, cholesky, coriolis, energy, jacobian, rne, rnea_derivatives};
 
 /// An `N`-joint robot evaluated numerically. Built once from a [`Spec`]
 /// (validated); every method is fixed-size and allocation-free.
@@ -17,6 +18,7 @@ pub struct NumericModel<const N: usize> {
     chain: Chain<f64, N>,
     /// The chain's constant placements, compiled for FK and the Jacobian.
     kinematic: KinematicModel<N>,
+    composite: CompositeModel<N>,
     spec: Spec,
 }
 
@@ -28,6 +30,7 @@ impl<const N: usize> NumericModel<N> {
         let chain = Chain::from_spec(spec)?;
         Ok(NumericModel {
             kinematic: KinematicModel::new(&chain),
+            composite: CompositeModel::new(&chain),
             chain,
             spec: spec.clone(),
         })
@@ -81,13 +84,13 @@ impl<const N: usize> NumericModel<N> {
         aba::aba(&self.chain, q, qd, tau).qdd
     }
 
-    /// `B(q)⁻¹`, by the composite-rigid-body algorithm and a Cholesky
+    /// `B(q)⁻¹`, by the world-axes composite-rigid-body algorithm
+    /// ([`CompositeModel`]) and a Cholesky
     /// factorisation ([`cholesky::spd_inverse`]). `B` of a validated spec is
     /// positive definite at every finite `q`; where it is not (a non-finite
     /// `q`) every entry is NaN.
     pub fn mass_matrix_inverse(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-        cholesky::spd_inverse(&crba::mass_matrix(&self.chain, q))
-            .unwrap_or(SMatrix::from_element(f64::NAN))
+        cholesky::spd_inverse(&self.mass_matrix(q)).unwrap_or(SMatrix::from_element(f64::NAN))
     }
 
     /// `(∂τ/∂q, ∂τ/∂q̇)` of [`RobotModel::inverse_dynamics`] at `(q, q̇, q̈)`
@@ -145,8 +148,10 @@ impl<const N: usize> RobotModel<N> for NumericModel<N> {
         jacobian::jacobian_dot(&self.chain, q, qd)
     }
 
+    /// The composite-rigid-body algorithm in world axes over the compiled
+    /// kinematics ([`CompositeModel`]).
     fn mass_matrix(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-        crba::mass_matrix(&self.chain, q)
+        self.composite.mass_matrix(&self.kinematic, q)
     }
 
     /// One pass over world-frame composites ([`coriolis::coriolis_matrix`]).

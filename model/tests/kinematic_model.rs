@@ -3,12 +3,14 @@
 //! scalar algorithms the symbolic derivation uses, on random states of every
 //! shipped robot and of test robots with a base and tool transform, prismatic
 //! joints and general (URDF) axes, and the Jacobian against central finite
-//! differences of the pose it returns.
+//! differences of the pose it returns; the world-axes CRBA behind
+//! `RobotModel::mass_matrix` (`CompositeModel`) against the generic
+//! link-frame CRBA the same way.
 
 mod common;
 
 use nalgebra::{Matrix3, SVector, Vector3};
-use symdyn_model::{NumericModel, RobotModel, Spec, jacobian, kinematics, toml_spec};
+use symdyn_model::{NumericModel, RobotModel, Spec, crba, jacobian, kinematics, toml_spec};
 
 fn robot(stem: &str) -> Spec {
     let path = format!("{}/../robots/{stem}.toml", env!("CARGO_MANIFEST_DIR"));
@@ -36,6 +38,9 @@ fn check<const N: usize>(name: &str, spec: &Spec, seed: u64) {
         let jac = model.jacobian(&q);
         let err = common::max_abs(&(jac - jacobian::jacobian(model.chain(), &q)));
         assert!(err < 1e-12, "{name} #{k} jacobian: {err:.3e}");
+        let b = crba::mass_matrix(model.chain(), &q);
+        let err = common::max_abs(&(model.mass_matrix(&q) - b)) / common::max_abs(&b);
+        assert!(err < 1e-12, "{name} #{k} mass matrix: {err:.3e}");
         let h = 1e-6;
         for j in 0..N {
             let mut step = SVector::<f64, N>::zeros();
