@@ -6,10 +6,12 @@
 //!
 //! ```sh
 //! cargo bench -p symdyn-benches -- --warm-up-time 1 --measurement-time 3
-//! CARGO_TARGET_DIR=target/native RUSTFLAGS="-C target-cpu=native" \
-//!     cargo bench -p symdyn-benches -- --warm-up-time 1 --measurement-time 3
+//! RUSTFLAGS="-C target-cpu=native" CRITERION_HOME="$PWD/target/native/criterion" \
+//!     cargo bench -p symdyn-benches --target x86_64-unknown-linux-gnu -- --warm-up-time 1 --measurement-time 3
 //! cargo run --release -p symdyn-benches --bin core_throughput
-//! cargo run -p symdyn-benches --bin bench_table -- --ns-per-op 0.21 --ns-per-sincos 8.5
+//! cargo run --release -p symdyn-core --example sin_cos_timing
+//! cargo run -p symdyn-benches --bin bench_table -- --ns-per-op 0.14 --ns-per-sincos 10.8 \
+//!     --ns-per-sincos-array 2=12.0,3=16.6,4=18.0,5=20.9,6=21.7,7=32.1
 //! ```
 //!
 //! Options: `--release DIR` (default `$CARGO_TARGET_DIR/criterion` or
@@ -18,7 +20,11 @@
 //! `--ns-per-op X --ns-per-sincos Y` (this core's scalar throughput, from
 //! `core_throughput`: the limit columns are `(mul + add + div) · X`, a
 //! bound for scalar code, and that `+ trig · Y`, an estimate that assumes
-//! no overlap of `sin_cos` with arithmetic; omitted without them).
+//! no overlap of `sin_cos` with arithmetic; omitted without them),
+//! `--ns-per-sincos-array N=ns,…` (one `sin_cos_array` call of N angles,
+//! from `symdyn-core`'s `sin_cos_timing` example: the generated code
+//! computes all of a function's joint angles in one such call, so with it
+//! the estimate adds that call's cost instead of N · Y).
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -84,6 +90,7 @@ struct Options {
     pinocchio: PathBuf,
     ns_per_op: Option<f64>,
     ns_per_sincos: Option<f64>,
+    ns_per_sincos_array: BTreeMap<u32, f64>,
 }
 
 fn options() -> Result<Options, String> {
@@ -94,6 +101,7 @@ fn options() -> Result<Options, String> {
         pinocchio: root.join("benches/pinocchio/results.json"),
         ns_per_op: None,
         ns_per_sincos: None,
+        ns_per_sincos_array: BTreeMap::new(),
     };
     let mut args = std::env::args().skip(1);
     while let Some(flag) = args.next() {
@@ -109,10 +117,26 @@ fn options() -> Result<Options, String> {
             "--pinocchio" => o.pinocchio = PathBuf::from(&value),
             "--ns-per-op" => o.ns_per_op = Some(number()?),
             "--ns-per-sincos" => o.ns_per_sincos = Some(number()?),
+            "--ns-per-sincos-array" => o.ns_per_sincos_array = sincos_array_costs(&value)?,
             _ => return Err(format!("unknown option {flag}")),
         }
     }
     Ok(o)
+}
+
+/// `2=12.0,6=21.7`: the cost of one `sin_cos_array` call per number of angles.
+fn sincos_array_costs(value: &str) -> Result<BTreeMap<u32, f64>, String> {
+    value
+        .split(',')
+        .map(|pair| {
+            let bad = || format!("--ns-per-sincos-array: expected N=ns, found {pair:?}");
+            let (n, t) = pair.split_once('=').ok_or_else(bad)?;
+            Ok((
+                n.trim().parse().map_err(|_| bad())?,
+                t.trim().parse().map_err(|_| bad())?,
+            ))
+        })
+        .collect()
 }
 
 /// Criterion medians under `dir`, empty when it does not exist.
@@ -176,17 +200,19 @@ fn times(a: Option<f64>, b: Option<f64>) -> String {
 /// counted operation at this core's scalar throughput (a bound: scalar code
 /// cannot be faster), then plus every `sin_cos` at its measured cost (an
 /// estimate: out-of-order execution overlaps some of it with arithmetic,
-/// and a call whose sine or cosine is unused costs less).
+/// and a call whose sine or cosine is unused costs less). Two angles or
+/// more are one `sin_cos_array` call in the generated code: its measured
+/// cost for that many angles when given.
 fn limit(ops: Option<OpCount>, o: &Options) -> String {
     let (Some(ops), Some(per_op), Some(per_trig)) = (ops, o.ns_per_op, o.ns_per_sincos) else {
         return "–".into();
     };
     let flops = f64::from(ops.mul + ops.add + ops.div) * per_op;
-    format!(
-        "{} / {}",
-        ns(Some(flops)),
-        ns(Some(flops + f64::from(ops.trig) * per_trig))
-    )
+    let trig = match o.ns_per_sincos_array.get(&ops.trig) {
+        Some(array) if ops.trig >= 2 => *array,
+        _ => f64::from(ops.trig) * per_trig,
+    };
+    format!("{} / {}", ns(Some(flops)), ns(Some(flops + trig)))
 }
 
 fn main() -> ExitCode {
