@@ -15,7 +15,10 @@
 //! ```
 //!
 //! Options: `--release DIR` (default `$CARGO_TARGET_DIR/criterion` or
-//! `target/criterion`), `--native DIR` (default `target/native/criterion`),
+//! `target/criterion`), `--native DIR` (default `target/native/criterion`;
+//! for both, `DIR,DIR,…` takes each benchmark's least median over several
+//! runs' result directories: on a shared machine disturbances only add
+//! time),
 //! `--pinocchio FILE` (default `benches/pinocchio/results.json`),
 //! `--ns-per-op X --ns-per-sincos Y` (this core's scalar throughput, from
 //! `core_throughput`: the limit columns are `(mul + add + div) · X`, a
@@ -139,13 +142,19 @@ fn sincos_array_costs(value: &str) -> Result<BTreeMap<u32, f64>, String> {
         .collect()
 }
 
-/// Criterion medians under `dir`, empty when it does not exist.
-fn results(dir: &Path) -> Result<BTreeMap<String, f64>, String> {
-    if dir.is_dir() {
-        medians(dir)
-    } else {
-        Ok(BTreeMap::new())
+/// Criterion medians under `dirs` (comma-separated), each benchmark's least
+/// over them; a directory that does not exist contributes nothing.
+fn results(dirs: &Path) -> Result<BTreeMap<String, f64>, String> {
+    let mut least: BTreeMap<String, f64> = BTreeMap::new();
+    for dir in dirs.to_string_lossy().split(',').map(Path::new) {
+        if !dir.is_dir() {
+            continue;
+        }
+        for (id, ns) in medians(dir)? {
+            least.entry(id).and_modify(|m| *m = m.min(ns)).or_insert(ns);
+        }
     }
+    Ok(least)
 }
 
 /// Pinocchio's thread-CPU medians from the harness's `results.json`:
