@@ -66,5 +66,5 @@ pub use graph::{Graph, Info, node_count, reset, with_graph};
 pub use handle::Expr;
 pub use latex::{latex, latex_name};
 pub use node::{Id, Node, Symbol};
-pub use num::Num;
+pub use num::{Num, Written};
 pub use schedule::{Op, OpCount, Operand, Schedule, Step, Temp, Term};

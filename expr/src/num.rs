@@ -21,7 +21,7 @@ pub enum Num {
 
 /// How the printers write a constant.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) enum Written {
+pub enum Written {
     /// An integer.
     Int(i64),
     /// `p / q`, `q > 1`: a denominator that is a power of two (`x/2`) or a
@@ -111,7 +111,7 @@ impl Num {
     }
 
     /// The printed form (see [`Written`]).
-    pub(crate) fn written(self) -> Written {
+    pub fn written(self) -> Written {
         match self {
             Num::Rat(p, 1) => Written::Int(p),
             Num::Rat(p, q) => {

@@ -9,6 +9,7 @@
 //! `f64`; the generic one stays the symbolic derivation's.
 
 use nalgebra::{Matrix3, Matrix4, SMatrix, SVector, Vector3};
+use symdyn_core::math::sin_cos_array;
 
 use crate::chain::{Chain, JointAxis, Pose};
 use crate::spec::JointKind;
@@ -170,15 +171,19 @@ impl<const N: usize> KinematicModel<N> {
         q: &SVector<f64, N>,
         mut visit: impl FnMut(usize, Vector3<f64>, &Pose<f64>),
     ) -> Pose<f64> {
+        let values: [f64; N] = std::array::from_fn(|i| q[i] + self.offsets[i]);
+        // Every angle's sine and cosine in one vectorised call (a prismatic
+        // joint's lane is computed and not read).
+        let (sin, cos) = sin_cos_array(values);
         let mut pose = Pose::identity();
         for i in 0..N {
             pose = self.before[i].apply(&pose);
             let z = self.world_axis(i, &pose.rotation);
-            let value = q[i] + self.offsets[i];
+            let value = values[i];
             match self.kinds[i] {
                 JointKind::Revolute => {
-                    let (s, c) = value.sin_cos();
-                    pose.rotation = self.axes[i].rotation(s, c).right_multiply(&pose.rotation);
+                    let rotation = self.axes[i].rotation(sin[i], cos[i]);
+                    pose.rotation = rotation.right_multiply(&pose.rotation);
                 }
                 JointKind::Prismatic => pose.translation += z * value,
             }

@@ -3,7 +3,7 @@
 
 use std::cmp::Reverse;
 
-use symdyn_expr::{Graph, Id, Node, Num, latex_name};
+use symdyn_expr::{Graph, Id, Node, Num, Written, latex_name};
 
 use super::poly::{Monomial, Poly, common_factor, divided, inverse, monomial_product};
 use super::{Class, Group, Outer, class};
@@ -146,10 +146,13 @@ pub(super) fn print_coefficient(g: &Graph, p: &Poly, negate: bool, bare: bool) -
             if text.is_empty() { "1" } else { &text },
         );
     }
-    let number = match content {
-        Some(Num::Rat(p, 1)) => p.to_string(),
-        Some(Num::Rat(p, q)) => format!("\\frac{{{p}}}{{{q}}}"),
-        _ => String::new(),
+    // Written as the engine writes constants: a spec's decimal stays a
+    // decimal (0.0282528, not 8829/312500).
+    let number = match content.map(Num::written) {
+        Some(Written::Int(p)) => p.to_string(),
+        Some(Written::Fraction(p, q)) => format!("\\frac{{{p}}}{{{q}}}"),
+        Some(Written::Decimal(v)) => number(v),
+        None => String::new(),
     };
     let grouped = if bare && !negative && common.is_empty() && number.is_empty() {
         sum
@@ -220,17 +223,17 @@ pub(super) fn parameter_rank(latex: &str) -> u8 {
 pub(super) fn scaled(g: &Graph, c: Num, m: &Monomial) -> String {
     let c = c.abs();
     let body = factors(g, m);
-    match c {
-        Num::Rat(1, 1) => body,
-        Num::Rat(p, 1) => join_factors(&[p.to_string(), body]),
-        Num::Rat(p, q) => {
+    match c.written() {
+        Written::Int(1) => body,
+        Written::Int(p) => join_factors(&[p.to_string(), body]),
+        Written::Fraction(p, q) => {
             let numerator = match (p, body.is_empty()) {
                 (1, false) => body,
                 (_, _) => join_factors(&[p.to_string(), body]),
             };
             format!("\\frac{{{numerator}}}{{{q}}}")
         }
-        Num::Float(v) => join_factors(&[number(v), body]),
+        Written::Decimal(v) => join_factors(&[number(v), body]),
     }
 }
 
