@@ -2,7 +2,7 @@
 //! [table](crate::table) and its constants, and the trait impls (through the
 //! facade's `__impl_traits!`, which expands to nothing without `std`).
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeSet, HashMap};
 
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
@@ -251,9 +251,19 @@ fn cheapest(
     // seconds, and their forms differ as wholes, so they are compared whole.
     let per_entry = !matches!(d.shape, Shape::Squares(_));
     if per_entry && forms.len() > 1 && entries > 1 {
-        let alone = |e: Expr| Schedule::new(&[e]).map_or(u32::MAX, |s| s.op_count().cost());
+        // An entry every form derives alike (hash-consing: the same handle)
+        // needs no choice, and a handle is costed once.
+        let mut costs: HashMap<Expr, u32> = HashMap::new();
+        let mut alone = |e: Expr| {
+            *costs
+                .entry(e)
+                .or_insert_with(|| Schedule::new(&[e]).map_or(u32::MAX, |s| s.op_count().cost()))
+        };
         let pick: Vec<usize> = (0..entries)
             .map(|e| {
+                if forms.iter().all(|f| f.1[e] == forms[0].1[e]) {
+                    return 0;
+                }
                 (0..forms.len())
                     .min_by_key(|&k| (alone(forms[k].1[e]), k))
                     .unwrap_or(0)
