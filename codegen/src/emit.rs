@@ -6,7 +6,7 @@ use std::collections::{BTreeSet, HashMap};
 
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
-use symdyn_expr::{Expr, Schedule};
+use symdyn_expr::Expr;
 
 use crate::Error;
 use crate::code::{Body, Code, Let, Ops, float, ident, op_count_tokens};
@@ -252,12 +252,15 @@ fn cheapest(
     let per_entry = !matches!(d.shape, Shape::Squares(_));
     if per_entry && forms.len() > 1 && entries > 1 {
         // An entry every form derives alike (hash-consing: the same handle)
-        // needs no choice, and a handle is costed once.
+        // needs no choice. The others are compared by their DAG's estimated
+        // cost: scheduling every entry alone in every form was half of a
+        // 7-DoF derive, and the mixed body below is kept only if its real
+        // schedule beats every whole form.
         let mut costs: HashMap<Expr, u32> = HashMap::new();
         let mut alone = |e: Expr| {
             *costs
                 .entry(e)
-                .or_insert_with(|| Schedule::new(&[e]).map_or(u32::MAX, |s| s.op_count().cost()))
+                .or_insert_with(|| symdyn_expr::dag_cost(&[e]))
         };
         let pick: Vec<usize> = (0..entries)
             .map(|e| {

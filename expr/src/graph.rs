@@ -184,3 +184,41 @@ impl Graph {
         }
     }
 }
+
+/// A quick estimate of what computing `outputs` costs, in
+/// [`OpCount::cost`](crate::OpCount::cost) units: the operations of their
+/// expression DAG as stored (each distinct node once), without the
+/// scheduler's passes. It orders alternative derivations of one value much
+/// as a full [`Schedule`](crate::Schedule) would, at a small fraction of
+/// its price, for choices made many times over (codegen's per-entry choice).
+pub fn dag_cost(outputs: &[crate::Expr]) -> u32 {
+    with_graph(|g| {
+        let mut seen = rustc_hash::FxHashSet::default();
+        let mut pending: Vec<Id> = outputs.iter().map(|e| e.0).collect();
+        let mut cost = 0u32;
+        let unit = |n: Num| n == Num::ONE || n == -Num::ONE;
+        while let Some(id) = pending.pop() {
+            if !seen.insert(id) {
+                continue;
+            }
+            let node = g.node(id);
+            cost += match node {
+                Node::Num(_) | Node::Pi | Node::Sym(_) | Node::Undefined => 0,
+                Node::Add(c, ts) => {
+                    let scaled = ts.iter().filter(|t| !unit(t.1)).count();
+                    (ts.len() - 1 + usize::from(!c.is_zero()) + scaled) as u32
+                }
+                Node::Mul(c, fs) => {
+                    let powers: usize = fs.iter().map(|f| f.1.unsigned_abs() as usize).sum();
+                    let divides = fs.iter().any(|f| f.1 < 0);
+                    (powers - 1 + usize::from(!unit(*c)) + 3 * usize::from(divides)) as u32
+                }
+                Node::Sin(_) | Node::Cos(_) | Node::Atan2(..) => 20,
+                Node::Sqrt(_) => 4,
+                Node::Abs(_) => 1,
+            };
+            pending.extend(node.children());
+        }
+        cost
+    })
+}

@@ -62,7 +62,7 @@ mod trig;
 
 pub use error::EvalError;
 pub use eval::{Env, eval_many};
-pub use graph::{Graph, Info, node_count, reset, with_graph};
+pub use graph::{Graph, Info, dag_cost, node_count, reset, with_graph};
 pub use handle::Expr;
 pub use latex::{latex, latex_name};
 pub use node::{Id, Node, Symbol};

@@ -331,3 +331,24 @@ fn schedules_have_no_renaming_temporaries_empty_sums_or_unfolded_constants() {
     let sched = Schedule::new(&[x, y, x * y]).unwrap();
     assert_eq!(unclean(&sched), Vec::<String>::new(), "{sched:#?}");
 }
+
+/// `dag_cost`, codegen's quick estimate for choosing between derivations of
+/// one entry, agrees with the schedule's cost on small forms, counts a
+/// shared node once, and ranks a factored form below its expansion.
+#[test]
+fn the_dag_estimate_ranks_forms_as_their_schedules_do() {
+    symdyn_expr::reset();
+    let (a, b, c) = (Expr::sym("a"), Expr::sym("b"), Expr::sym("c"));
+    let factored = (a + b) * c;
+    let expanded = a * c + b * c;
+    let cost = |e: &[Expr]| Schedule::new(e).unwrap().op_count().cost();
+    assert_eq!(symdyn_expr::dag_cost(&[factored]), cost(&[factored]));
+    assert_eq!(symdyn_expr::dag_cost(&[expanded]), cost(&[expanded]));
+    assert!(symdyn_expr::dag_cost(&[factored]) < symdyn_expr::dag_cost(&[expanded]));
+    let s = (a * 0.5 + b).sin();
+    assert_eq!(
+        symdyn_expr::dag_cost(&[s, s * c]),
+        symdyn_expr::dag_cost(&[s]) + 1,
+        "the shared sine is counted once"
+    );
+}

@@ -89,10 +89,10 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::analytic_jacobian_dot`], counted on the emitted code: 35 mul, 8 add, 2 sin/cos.
+    /// Operations of [`Self::analytic_jacobian_dot`], counted on the emitted code: 29 mul, 6 add, 2 sin/cos.
     pub const ANALYTIC_JACOBIAN_DOT_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 8,
-        mul: 35,
+        add: 6,
+        mul: 29,
         div: 0,
         trig: 2,
         sqrt: 0,
@@ -375,7 +375,7 @@ impl Rpr {
             euler,
         )
     }
-    /// Time derivative `J̇_A(q, q̇)` of the analytical Jacobian (operational-space inverse dynamics needs `J̇_A q̇`), or the representation singularity. The `T(φ)⁻¹` terms are applied by `symdyn::analytic` (not counted in `ANALYTIC_JACOBIAN_DOT_OPS`). Emitted form: the time derivative Σ_k ∂/∂q_k · q̇_k.
+    /// Time derivative `J̇_A(q, q̇)` of the analytical Jacobian (operational-space inverse dynamics needs `J̇_A q̇`), or the representation singularity. The `T(φ)⁻¹` terms are applied by `symdyn::analytic` (not counted in `ANALYTIC_JACOBIAN_DOT_OPS`). Emitted entry by entry, each from its cheaper derivation: 43 from the time derivative Σ_k ∂/∂q_k · q̇_k, 2 from the expanded, trigonometry-collected (s² + c² = 1) form of the time derivative Σ_k ∂/∂q_k · q̇_k (of 45).
     #[inline]
     #[must_use]
     pub fn analytic_jacobian_dot(
@@ -391,28 +391,27 @@ impl Rpr {
         let ([s1, s3], [c1, c3]) = ::symdyn::math::sin_cos_array([q1, q3]);
         let t1 = c1 * s3;
         let t2 = s1 * s3;
-        let t3 = c1 * c3;
-        let t4 = s1 * c3;
-        let t5 = 0.4 * s1 - 0.24 * s1 * s3;
+        let t3 = 0.4 * s1 - 0.24 * s1 * s3;
         let j21 = 0.4 * c1 - 0.24 * c1 * s3;
+        let t4 = 0.24 * qd3 * c3;
         let jd53 = qd1 * s1;
         let jd43 = qd1 * c1;
         let r11 = -t1;
         let r21 = -t2;
-        let r12 = -t3;
-        let r22 = -t4;
+        let r12 = -(c1 * c3);
+        let r22 = -(s1 * c3);
         let r32 = -s3;
         let r23 = -c1;
-        let j11 = -t5;
+        let j11 = -t3;
         let j13 = -(0.24 * c1 * c3);
         let j23 = -(0.24 * s1 * c3);
-        let j33 = -(0.24 * (t1 * c1 + t2 * s1));
+        let j33 = -(0.24 * s3);
         let j53 = -c1;
-        let jd11 = 0.24 * qd3 * t4 - qd1 * j21;
-        let jd21 = -(0.24 * qd3 * t3 + qd1 * t5);
+        let jd11 = t4 * s1 - qd1 * j21;
+        let jd21 = -(t4 * c1 + qd1 * t3);
         let jd13 = 0.24 * (qd3 * t1 + jd53 * c3);
         let jd23 = 0.24 * (qd3 * t2 - jd43 * c3);
-        let jd33 = -(0.24 * qd3 * (t3 * c1 + t4 * s1));
+        let jd33 = -t4;
         let r = ::symdyn::from_columns([
             [r11, r21, c3],
             [r12, r22, r32],
