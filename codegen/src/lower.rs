@@ -26,14 +26,7 @@ pub fn lower(outputs: &[Expr], output_names: &[String], names: &mut Names) -> Re
 pub fn lower_schedule(schedule: &Schedule, output_names: &[String], names: &mut Names) -> Body {
     let schedule = &bind_inline_trigonometry(schedule);
     let mut temp_names: BTreeMap<Temp, String> = BTreeMap::new();
-    let definitions: BTreeMap<Temp, &Op> = schedule
-        .steps
-        .iter()
-        .filter_map(|s| match s {
-            Step::Let { temp, op } => Some((*temp, op)),
-            Step::SinCos { .. } => None,
-        })
-        .collect();
+    let definitions = definitions(schedule);
     // Sines and cosines first, so that nothing else takes `s1`/`c1`.
     for step in &schedule.steps {
         if let Step::SinCos { sin, cos, arg } = step {
@@ -109,8 +102,12 @@ pub fn lower_schedule(schedule: &Schedule, output_names: &[String], names: &mut 
             }
             Step::Let { temp, op } => {
                 let name = temp_names[temp].clone();
-                match op {
-                    Op::Sin(arg) | Op::Cos(arg) if angle(arg).is_some() => {
+                let trig = match op {
+                    Op::Sin(arg) | Op::Cos(arg) => angle(arg).map(|key| (key, arg)),
+                    _ => None,
+                };
+                match trig {
+                    Some((key, arg)) => {
                         count_temp_read(arg, &mut trig_reads);
                         let code = Box::new(l.angle(arg, &definitions));
                         let call = if matches!(op, Op::Sin(_)) {
@@ -118,9 +115,9 @@ pub fn lower_schedule(schedule: &Schedule, output_names: &[String], names: &mut 
                         } else {
                             Code::Cos(code)
                         };
-                        top.push((angle(arg).unwrap_or_default(), Let::Value(name, call)));
+                        top.push((key, Let::Value(name, call)));
                     }
-                    _ => lets.push((Some(*temp), Let::Value(name, l.op(op)))),
+                    None => lets.push((Some(*temp), Let::Value(name, l.op(op)))),
                 }
             }
         }
@@ -199,12 +196,6 @@ fn joint_trigonometry(top: Vec<Let>) -> Vec<Let> {
 /// (`q1`, `q1 + 0.87`, `q2 + q3`, directly or through a temporary defined
 /// as such a sum): its first joint's index and its label; `None` otherwise.
 fn joint_angle(arg: &Operand, definitions: &BTreeMap<Temp, &Op>) -> Option<(usize, String)> {
-    let sum_of_inputs = |op: &Op| match op {
-        Op::Sum(terms) => terms
-            .iter()
-            .all(|t| matches!(t.value, Operand::Const(_)) || joint(&t.value).is_some()),
-        _ => false,
-    };
     let op = match arg {
         Operand::Sym(_) => {
             let k = joint(arg)?;
@@ -214,26 +205,34 @@ fn joint_angle(arg: &Operand, definitions: &BTreeMap<Temp, &Op>) -> Option<(usiz
         Operand::Op(op) => op,
         Operand::Const(_) => return None,
     };
-    if !sum_of_inputs(op) {
+    let Op::Sum(terms) = op else { return None };
+    let inputs_only = terms
+        .iter()
+        .all(|t| matches!(t.value, Operand::Const(_)) || joint(&t.value).is_some());
+    if !inputs_only {
         return None;
     }
-    let Op::Sum(terms) = op else { return None };
     let first = terms.iter().find_map(|t| joint(&t.value))?;
     Some((first.parse().ok()?, format!("{op:?}")))
 }
 
-/// The schedule with every inlined sine or cosine of a joint angle
-/// (`s23 * cos(q3)`, used once) bound to a step of its own just before its
-/// reader, so that it joins the joint trigonometry at the top.
-fn bind_inline_trigonometry(schedule: &Schedule) -> Schedule {
-    let definitions: BTreeMap<Temp, &Op> = schedule
+/// Each `let` temporary's defining operation.
+fn definitions(schedule: &Schedule) -> BTreeMap<Temp, &Op> {
+    schedule
         .steps
         .iter()
         .filter_map(|s| match s {
             Step::Let { temp, op } => Some((*temp, op)),
             Step::SinCos { .. } => None,
         })
-        .collect();
+        .collect()
+}
+
+/// The schedule with every inlined sine or cosine of a joint angle
+/// (`s23 * cos(q3)`, used once) bound to a step of its own just before its
+/// reader, so that it joins the joint trigonometry at the top.
+fn bind_inline_trigonometry(schedule: &Schedule) -> Schedule {
+    let definitions = definitions(schedule);
     let mut binder = TrigBinder {
         definitions: &definitions,
         next: schedule.temps,
