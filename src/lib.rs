@@ -36,6 +36,7 @@ pub mod __private {
 }
 
 pub use symdyn_core::JointKind;
+pub use symdyn_core::rnea_derivatives;
 #[cfg(feature = "std")]
 pub use symdyn_expr as expr;
 #[cfg(feature = "std")]

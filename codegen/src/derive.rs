@@ -66,11 +66,14 @@ fn from_derivation(spec: &Spec, d: &Derivation, regressor: bool, derivatives: bo
                 coulomb: drive.coulomb,
             })
             .collect(),
+        armature: d.drives.iter().map(|drive| drive.armature).collect(),
         forward_dynamics: d.forward_dynamics.iter().copied().collect(),
         mass_matrix_inverse: mat(&d.mass_matrix_inverse),
         derivatives: derivatives.then(|| Derivatives {
             tau: pair_forms(&d.tau_derivatives),
             qdd: pair_forms(&d.forward_dynamics_derivatives),
+            tau_stage: d.derivative_stage.clone(),
+            qdd_stage: d.forward_dynamics_derivative_stage.clone(),
         }),
         kinetic_energy: d.kinetic_energy.clone(),
         potential_energy: d.potential_energy,

@@ -13,7 +13,11 @@ use crate::code::{Body, Code, Let, Ops, float, ident, op_count_tokens};
 use crate::lower::lower;
 use crate::names::Names;
 use crate::outputs::{Friction, Outputs};
-use crate::table::{Content, Descriptor, FUNCTIONS, Group, Input, Shape, parameters, return_type};
+use crate::table::{
+    Content, Descriptor, FUNCTIONS, Group, Input, Shape, Staged, StagedKind, parameters,
+    return_type,
+};
+use symdyn_core::rnea_derivatives::{self, Stage};
 
 /// A generated function's name and operation count.
 pub type FunctionOps = (&'static str, Ops);
@@ -136,17 +140,25 @@ fn fresh_names(d: &Descriptor, n: usize) -> Names {
 /// Largest robot whose outputs are also tried simplified.
 const SIMPLIFY_MAX_DOF: usize = 3;
 
+/// Largest straight-line derivative function, in [`Ops::cost`]: above it
+/// the derivatives are emitted staged ([`staged`]). At about 13 bytes of
+/// x86-64 code per operation, a 4000-operation function is 52 KB, which
+/// still fits this kind of core's instruction cache; general6's 5587-op
+/// `∂τ` (72 KB) ran 2.9× slower per operation than the same code cut to
+/// 59 KB (README, "Performance").
+const STRAIGHT_LINE_LIMIT: u32 = 4000;
+
 /// One function and its op count.
 fn function(d: &Descriptor, out: &Outputs) -> Result<(TokenStream, Ops), Error> {
     let n = out.dof;
-    let (body, note) = match d.content {
+    let (body, note, tail) = match d.content {
         Content::Friction => {
             let mut body = Body {
                 lets: Vec::new(),
                 outputs: vec![Code::Num(0.0); n],
             };
             add_friction(&mut body, &out.friction);
-            (body, None)
+            (body, None, None)
         }
         Content::Exprs(source) => {
             let source = source(out);
@@ -154,7 +166,21 @@ fn function(d: &Descriptor, out: &Outputs) -> Result<(TokenStream, Ops), Error> 
             if source.add_friction {
                 add_friction(&mut body, &out.friction);
             }
-            (body, note)
+            (body, note, None)
+        }
+        Content::Derivatives(source, stage) => {
+            let (body, note, _) = choose(d, &source(out), n)?;
+            let straight = body.op_count();
+            if straight.cost() > STRAIGHT_LINE_LIMIT {
+                let (body, tail) = staged(d, &stage(out), out)?;
+                let note = format!(
+                    "Emitted staged: the analytical recursion (Carpentier & Mansard 2018) as straight-line code up to its per-joint vectors, whose dot products `symdyn::rnea_derivatives::assemble` takes at run time (the whole function straight-line would be {} operations, more than fits the instruction cache).",
+                    straight.mul + straight.add
+                );
+                (body, Some(note), Some(tail))
+            } else {
+                (body, note, None)
+            }
         }
     };
     if let Some(entry) = body.first_non_finite() {
@@ -167,7 +193,93 @@ fn function(d: &Descriptor, out: &Outputs) -> Result<(TokenStream, Ops), Error> 
         Some(note) => format!(" {} {note}", d.doc),
         None => format!(" {}", d.doc),
     };
-    Ok(finish(d, &doc, &body, out))
+    Ok(finish(d, &doc, &body, out, tail))
+}
+
+/// The end of a staged function: its return value, the operations it
+/// adds to the body's, and the inputs it reads whole.
+struct Tail {
+    tokens: TokenStream,
+    ops: Ops,
+    whole: &'static [Input],
+}
+
+/// The staged body of a derivative function: the per-joint vectors as
+/// straight-line code, then the run time's `assemble` (with the viscous
+/// friction on `∂τ/∂q̇`'s diagonal) or `forward_dynamics_derivatives`.
+fn staged(d: &Descriptor, s: &Staged, out: &Outputs) -> Result<(Body, Tail), Error> {
+    let n = out.dof;
+    let fields = Stage::<f64, 1>::FIELDS;
+    let names: Vec<String> = fields
+        .iter()
+        .flat_map(|&(f, width)| {
+            (1..=n).flat_map(move |j| (1..=width).map(move |k| format!("{f}{j}_{k}")))
+        })
+        .collect();
+    let body = lower(&s.stage, &names, &mut fresh_names(d, n))?;
+    let mut start = 0;
+    let stage_fields: Vec<TokenStream> = fields
+        .iter()
+        .map(|&(name, width)| {
+            let field = format_ident!("{name}");
+            let entries = &body.outputs[start..start + width * n];
+            start += width * n;
+            let joints = entries.chunks(width).map(column);
+            quote! { #field: [#(#joints),*] }
+        })
+        .collect();
+    let stage = quote! { let stage = ::symdyn::rnea_derivatives::Stage { #(#stage_fields),* }; };
+    let nn = u32::try_from(n).expect("at most MAX_DOF joints");
+    let tail = match s.kind {
+        StagedKind::Tau => {
+            let viscous: Vec<TokenStream> = out
+                .friction
+                .iter()
+                .enumerate()
+                .filter(|(_, f)| f.viscous != 0.0)
+                .map(|(i, f)| {
+                    let (i, v) = (Literal::usize_unsuffixed(i), float(f.viscous));
+                    quote! { dqd[(#i, #i)] += #v; }
+                })
+                .collect();
+            let dqd = if viscous.is_empty() {
+                quote!(dqd)
+            } else {
+                quote!(mut dqd)
+            };
+            let mut ops = rnea_derivatives::assemble_ops(nn);
+            ops.add += u32::try_from(viscous.len()).expect("at most MAX_DOF joints");
+            Tail {
+                tokens: quote! {
+                    #stage
+                    let (dq, #dqd) = ::symdyn::rnea_derivatives::assemble(&stage);
+                    #(#viscous)*
+                    (dq, dqd)
+                },
+                ops,
+                whole: &[],
+            }
+        }
+        StagedKind::ForwardDynamics => {
+            let armature = out.armature.iter().map(|a| float(*a));
+            let viscous = out.friction.iter().map(|f| float(f.viscous));
+            Tail {
+                tokens: quote! {
+                    #stage
+                    ::symdyn::rnea_derivatives::forward_dynamics_derivatives(
+                        &stage,
+                        tau,
+                        &[#(#armature),*],
+                        &[#(#viscous),*],
+                    )
+                },
+                ops: rnea_derivatives::assemble_ops(nn)
+                    + rnea_derivatives::forward_dynamics_ops(nn),
+                whole: &[Input::Tau],
+            }
+        }
+    };
+    Ok((body, tail))
 }
 
 /// The cheapest body of a function's source, the note naming its
@@ -205,7 +317,7 @@ pub struct Compiled {
 pub fn compiled(out: &Outputs) -> Result<Vec<Compiled>, Error> {
     let mut all = Vec::new();
     for d in FUNCTIONS.iter().filter(|d| emitted(d, out)) {
-        if let Content::Exprs(source) = d.content {
+        if let Content::Exprs(source) | Content::Derivatives(source, _) = d.content {
             let (_, _, outputs) = choose(d, &source(out), out.dof)?;
             all.push(Compiled {
                 name: d.name,
@@ -319,21 +431,28 @@ fn cheapest(
     Ok((body, Some(note), exprs))
 }
 
-/// The function item of a body.
-fn finish(d: &Descriptor, doc: &str, body: &Body, out: &Outputs) -> (TokenStream, Ops) {
+/// The function item of a body (ending in `tail` when it is staged).
+fn finish(
+    d: &Descriptor,
+    doc: &str,
+    body: &Body,
+    out: &Outputs,
+    tail: Option<Tail>,
+) -> (TokenStream, Ops) {
     let n = out.dof;
-    let ops = body.op_count();
+    let ops = body.op_count() + tail.as_ref().map_or(Ops::default(), |t| t.ops);
     let used = used_locals(body);
     // `tau` enters less the friction, which needs `qd`.
     let tau_less_friction = d.inputs.contains(&Input::Tau) && out.has_friction();
+    let read_whole = tail.as_ref().map_or(&[][..], |t| t.whole);
     let whole = |input: Input| match input {
         // `analytic_jacobian_dot` hands the whole `q̇` to the facade.
         Input::Qd => matches!(d.shape, Shape::Analytic { dot: true }) || tau_less_friction,
-        _ => false,
+        _ => read_whole.contains(&input),
     };
     let uses = |input: Input| input_names(input, n).iter().any(|l| used.contains(l));
     let params = parameters(d, n, |input| whole(input) || uses(input));
-    let prelude = (tau_less_friction && uses(Input::Tau))
+    let prelude = (tau_less_friction && (uses(Input::Tau) || whole(Input::Tau)))
         .then(|| quote! { let tau = &(tau - Self::friction(qd)); });
     let mut unpack = Vec::new();
     for &input in d.inputs {
@@ -351,7 +470,10 @@ fn finish(d: &Descriptor, doc: &str, body: &Body, out: &Outputs) -> (TokenStream
     }
     let lets = body.let_tokens();
     let ret = return_type(d.shape, n);
-    let value = assemble(d.shape, &body.outputs, n);
+    let value = match tail {
+        Some(tail) => tail.tokens,
+        None => assemble(d.shape, &body.outputs, n),
+    };
     let name = format_ident!("{}", d.name);
     let tokens = quote! {
         #[doc = #doc]

@@ -54,6 +54,12 @@ pub struct Derivatives {
     /// `[∂q̈/∂q, ∂q̈/∂q̇]` at `q̈ = FD(q, q̇, τ)`, in the symbols
     /// `tau1..tauN` = `τ − τ_f`, in every derivation.
     pub qdd: Vec<(Algorithm, [Mat; 2])>,
+    /// The analytical recursion's per-joint vectors at `(q, q̇, q̈)`
+    /// (`symdyn_core::rnea_derivatives::Stage::entries` order), from which
+    /// a large arm's `∂τ` is assembled at run time.
+    pub tau_stage: Vec<Expr>,
+    /// The same at `q̈ = 0`, from which a large arm's `∂q̈` is found at run time.
+    pub qdd_stage: Vec<Expr>,
 }
 
 /// Everything one robot's code is made of.
@@ -87,6 +93,8 @@ pub struct Outputs {
     pub inverse_dynamics: Vec<Expr>,
     /// Per-joint friction (all zero: none).
     pub friction: Vec<Friction>,
+    /// Per-joint drive armature (in `B`'s diagonal).
+    pub armature: Vec<f64>,
     /// `q̈` of `B q̈ + C q̇ + g = tau1..tauN` (the symbols standing for `τ − τ_f`), N.
     pub forward_dynamics: Vec<Expr>,
     /// `B⁻¹(q)`, N×N symmetric.

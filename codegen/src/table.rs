@@ -80,6 +80,9 @@ pub enum Group {
 pub enum Content {
     /// Expressions of the derivation.
     Exprs(fn(&Outputs) -> Source),
+    /// The derivatives of the dynamics: expressions of the derivation, and
+    /// the staged form a large arm's function takes instead.
+    Derivatives(fn(&Outputs) -> Source, fn(&Outputs) -> Staged),
     /// The drive friction, straight from the spec's numbers.
     Friction,
 }
@@ -93,6 +96,25 @@ pub struct Source {
     pub names: Vec<String>,
     /// Add the drive friction to the outputs (inverse dynamics).
     pub add_friction: bool,
+}
+
+/// The derivatives' staged form: the analytical recursion's per-joint
+/// vectors as straight-line code, the rest at run time
+/// (`symdyn_core::rnea_derivatives`).
+pub struct Staged {
+    /// The `symdyn_core::rnea_derivatives::Stage` entries, in `Stage::entries` order.
+    pub stage: Vec<Expr>,
+    /// What the run time makes of them.
+    pub kind: StagedKind,
+}
+
+/// The run-time half of a staged function.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StagedKind {
+    /// `(∂τ/∂q, ∂τ/∂q̇)` by `assemble`, from the stage at the given `q̈`.
+    Tau,
+    /// `(∂q̈/∂q, ∂q̈/∂q̇, B⁻¹)` by `forward_dynamics_derivatives`, from the stage at `q̈ = 0`.
+    ForwardDynamics,
 }
 
 /// One generated function.
@@ -325,19 +347,25 @@ pub const FUNCTIONS: &[Descriptor] = &[
         inputs: &[Q, Qd, Qdd],
         shape: Shape::Squares(2),
         group: Group::Derivatives,
-        content: Content::Exprs(|o| {
-            let d = derivatives(o);
-            let [dq, dqd] = &d.tau[0].1;
-            Source {
-                forms: d
-                    .tau
-                    .iter()
-                    .map(|(a, pair)| (Some(*a), concat(&pair.iter().collect::<Vec<_>>())))
-                    .collect(),
-                names: [mat_names("dq", dq), mat_names("dqd", dqd)].concat(),
-                add_friction: false,
-            }
-        }),
+        content: Content::Derivatives(
+            |o| {
+                let d = derivatives(o);
+                let [dq, dqd] = &d.tau[0].1;
+                Source {
+                    forms: d
+                        .tau
+                        .iter()
+                        .map(|(a, pair)| (Some(*a), concat(&pair.iter().collect::<Vec<_>>())))
+                        .collect(),
+                    names: [mat_names("dq", dq), mat_names("dqd", dqd)].concat(),
+                    add_friction: false,
+                }
+            },
+            |o| Staged {
+                stage: derivatives(o).tau_stage.clone(),
+                kind: StagedKind::Tau,
+            },
+        ),
     },
     Descriptor {
         name: "forward_dynamics_derivatives",
@@ -345,25 +373,31 @@ pub const FUNCTIONS: &[Descriptor] = &[
         inputs: &[Q, Qd, Tau],
         shape: Shape::Squares(3),
         group: Group::Derivatives,
-        content: Content::Exprs(|o| {
-            let d = derivatives(o);
-            let inverse = &o.mass_matrix_inverse;
-            let [dq, dqd] = &d.qdd[0].1;
-            Source {
-                forms: d
-                    .qdd
-                    .iter()
-                    .map(|(a, [dq, dqd])| (Some(*a), concat(&[dq, dqd, inverse])))
-                    .collect(),
-                names: [
-                    mat_names("dq", dq),
-                    mat_names("dqd", dqd),
-                    mat_names("bi", inverse),
-                ]
-                .concat(),
-                add_friction: false,
-            }
-        }),
+        content: Content::Derivatives(
+            |o| {
+                let d = derivatives(o);
+                let inverse = &o.mass_matrix_inverse;
+                let [dq, dqd] = &d.qdd[0].1;
+                Source {
+                    forms: d
+                        .qdd
+                        .iter()
+                        .map(|(a, [dq, dqd])| (Some(*a), concat(&[dq, dqd, inverse])))
+                        .collect(),
+                    names: [
+                        mat_names("dq", dq),
+                        mat_names("dqd", dqd),
+                        mat_names("bi", inverse),
+                    ]
+                    .concat(),
+                    add_friction: false,
+                }
+            },
+            |o| Staged {
+                stage: derivatives(o).qdd_stage.clone(),
+                kind: StagedKind::ForwardDynamics,
+            },
+        ),
     },
     Descriptor {
         name: "regressor",

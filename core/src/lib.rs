@@ -4,23 +4,28 @@
 //! features off).
 //!
 //! - [`math`]: all joint angles' sines and cosines in one vectorised call.
+//! - [`cholesky`]: `B⁻¹` of a symmetric positive-definite matrix.
 //! - [`euler`]: ZYZ and roll–pitch–yaw angles, `T(φ)`, `Ṫ`, `T(φ)⁻¹` and its
 //!   rate, the one singularity tolerance; [`analytic`]: `J_A` and `J̇_A`.
 //! - [`OpCount`]: the one operation count (engine, code generator,
 //!   generated `*_OPS` constants) and the cost the scheduler minimises.
 //! - [`JointKind`], [`MAX_DOF`] and [`with_dof!`]: joints and DOF dispatch.
 //! - [`spatial`]: the parallel-axis shift, motion axes, `[v]×`.
+//! - [`rnea_derivatives`]: the `O(N²)` dot products of the analytical RNEA
+//!   derivatives, which generated code on large arms calls.
 
 #![no_std]
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 pub mod analytic;
+pub mod cholesky;
 mod dof;
 pub mod euler;
 mod joint;
 pub mod math;
 mod op_count;
+pub mod rnea_derivatives;
 pub mod spatial;
 
 pub use dof::MAX_DOF;

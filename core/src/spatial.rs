@@ -47,6 +47,8 @@ pub fn motion_axis<T: Field>(
 /// by the parallel-axis theorem in outer-product form
 /// (`[a]×[b]× = b aᵀ − aᵀb 1`, so no 3×3 products):
 /// `h' = h + m p`, `I' = I + (2 hᵀp + m pᵀp) 1 − p (h + m p)ᵀ − h pᵀ`.
+/// The correction is symmetric, so `I'` is the upper triangle of `I`
+/// corrected and mirrored (`I` is taken as symmetric).
 #[must_use]
 pub fn parallel_axis_shift<T: Field>(
     m: T,
@@ -57,12 +59,57 @@ pub fn parallel_axis_shift<T: Field>(
     let hp = h.dot(p);
     let diagonal = hp + hp + p.dot(p) * m;
     let h_shifted = h + p * m;
-    let mut i_shifted = *i;
-    for r in 0..3 {
-        for c in 0..3 {
-            i_shifted[(r, c)] -= p[r] * h_shifted[c] + h[r] * p[c];
+    let i_shifted = symmetric_from_upper(|r, c| {
+        let corrected = i[(r, c)] - (p[r] * h_shifted[c] + h[r] * p[c]);
+        if r == c {
+            corrected + diagonal
+        } else {
+            corrected
         }
-        i_shifted[(r, r)] += diagonal;
-    }
+    });
     (h_shifted, i_shifted)
+}
+
+/// `R I Rᵀ` of a symmetric `I`: `M = R I`, then the upper triangle of
+/// `M Rᵀ` mirrored (45 multiplications instead of 54, and the result is
+/// exactly symmetric, which the callers' symmetric shortcuts rely on).
+#[must_use]
+pub fn rotate_symmetric<T: Field>(r: &Matrix3<T>, i: &Matrix3<T>) -> Matrix3<T> {
+    let row_dot = |a: &Matrix3<T>, x: usize, b: &Matrix3<T>, y: usize| {
+        a[(x, 0)] * b[(y, 0)] + a[(x, 1)] * b[(y, 1)] + a[(x, 2)] * b[(y, 2)]
+    };
+    // I is symmetric, so (R I)_ab = R_a · I_b (row by row).
+    let mut m = Matrix3::zeros();
+    for a in 0..3 {
+        for b in 0..3 {
+            m[(a, b)] = row_dot(r, a, i, b);
+        }
+    }
+    symmetric_from_upper(|a, b| row_dot(&m, a, r, b))
+}
+
+/// `[ω]× I − I [ω]×` of a symmetric `I`: with `M = [ω]× I`, `I [ω]× = −Mᵀ`,
+/// so the commutator is the symmetric `M + Mᵀ` (18 multiplications instead
+/// of 54).
+#[must_use]
+pub fn skew_commutator<T: Field>(omega: &Vector3<T>, i: &Matrix3<T>) -> Matrix3<T> {
+    let m = Matrix3::from_columns(&[
+        omega.cross(&i.column(0).into_owned()),
+        omega.cross(&i.column(1).into_owned()),
+        omega.cross(&i.column(2).into_owned()),
+    ]);
+    symmetric_from_upper(|r, c| m[(r, c)] + m[(c, r)])
+}
+
+/// The symmetric matrix whose entry `(r, c)`, `r ≤ c`, is `upper(r, c)`.
+fn symmetric_from_upper<T: Field>(mut upper: impl FnMut(usize, usize) -> T) -> Matrix3<T> {
+    let mut s = Matrix3::zeros();
+    for r in 0..3 {
+        for c in r..3 {
+            let v = upper(r, c);
+            s[(r, c)] = v;
+            s[(c, r)] = v;
+        }
+    }
+    s
 }

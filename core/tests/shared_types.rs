@@ -2,7 +2,9 @@
 //! dispatch and the operation count's arithmetic.
 
 use nalgebra::{Matrix3, Vector3};
-use symdyn_core::spatial::{motion_axis, parallel_axis_shift, skew};
+use symdyn_core::spatial::{
+    motion_axis, parallel_axis_shift, rotate_symmetric, skew, skew_commutator,
+};
 use symdyn_core::{JointKind, MAX_DOF, OpCount, with_dof};
 
 #[test]
@@ -24,6 +26,22 @@ fn parallel_axis_shift_matches_the_skew_product_form() {
     let expected = i - skew(&h) * skew(&p) - skew(&p) * skew(&h) - skew(&p) * skew(&p) * m;
     assert!((h_o - (h + p * m)).norm() < 1e-15);
     assert!((i_o - expected).norm() < 1e-14, "{i_o} vs {expected}");
+}
+
+#[test]
+fn symmetric_shortcuts_match_the_full_products() {
+    // A rotation (unit quaternion) and a symmetric inertia, not aligned.
+    let r = nalgebra::UnitQuaternion::from_euler_angles(0.3, -1.1, 2.4)
+        .to_rotation_matrix()
+        .into_inner();
+    let i = Matrix3::new(0.4, 0.01, -0.02, 0.01, 0.3, 0.03, -0.02, 0.03, 0.2);
+    let omega = Vector3::new(0.7, -0.2, 1.3);
+    let rotated = rotate_symmetric(&r, &i);
+    assert!((rotated - r * i * r.transpose()).norm() < 1e-15);
+    assert_eq!(rotated, rotated.transpose());
+    let commutator = skew_commutator(&omega, &i);
+    assert!((commutator - (skew(&omega) * i - i * skew(&omega))).norm() < 1e-15);
+    assert_eq!(commutator, commutator.transpose());
 }
 
 #[test]

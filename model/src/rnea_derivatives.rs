@@ -18,11 +18,13 @@
 //! - `∂τ_i/∂q̇_j = S_iᵀ (2 I^C_i Ψ̇_j + B^C_i S_j)` for `j ≤ i`,
 //!   `S_iᵀ (2 I^C_j Ψ̇_j + B^C_j S_j)` for `j > i`.
 //!
-//! One forward and one backward pass of `O(N)` 3×3 work, then `O(N²)` dot
-//! products of 6-vectors. Armature adds `I_a,i q̈_i`, constant in `q, q̇`.
+//! One forward and one backward pass of `O(N)` 3×3 work give the per-joint
+//! vectors ([`rnea_derivative_stage`]), then `O(N²)` dot products of
+//! 6-vectors (`symdyn_core::rnea_derivatives::assemble`). Armature adds `I_a,i q̈_i`, constant in `q, q̇`.
 
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
-use symdyn_core::spatial::{motion_axis, parallel_axis_shift};
+use symdyn_core::rnea_derivatives::{Stage, assemble};
+use symdyn_core::spatial::{motion_axis, parallel_axis_shift, rotate_symmetric, skew_commutator};
 
 use crate::chain::Chain;
 use crate::kinematics::forward_kinematics;
@@ -55,6 +57,12 @@ impl<S: Scalar> Spatial<S> {
             top: self.top * k,
             bottom: self.bottom * k,
         }
+    }
+
+    /// `[top; bottom]`.
+    fn six(&self) -> [S; 6] {
+        let (t, b) = (&self.top, &self.bottom);
+        [t.x, t.y, t.z, b.x, b.y, b.z]
     }
 
     /// `self · o` (a motion paired with a force).
@@ -106,60 +114,48 @@ impl<S: Scalar> Inertia<S> {
 }
 
 /// The Coriolis map `B x = v ×* I x − I (v × x) + x ×* I v` of a body (or a
-/// sum of them): in blocks `[[B₁₁, [b₁₂]×], [[b₂₁]×, 0]]`, with, for
+/// sum of them): in blocks `[[B₁₁, 0], [[b₂₁]×, 0]]`, with, for
 /// `v = (ω, u)` and `I v = (hₙ, h_f)`,
-/// `B₁₁ = [ω]× Ī − Ī [ω]× − h uᵀ − u hᵀ + 2 (uᵀh) 1 − [hₙ]×`,
-/// `b₁₂ = ω × h + m u − h_f`, `b₂₁ = −ω × h − m u − h_f`.
+/// `B₁₁ = [ω]× Ī − Ī [ω]× − h uᵀ − u hᵀ + 2 (uᵀh) 1 − [hₙ]×` and
+/// `b₂₁ = −2 h_f`. The upper-right block `[ω × h + m u − h_f]×` vanishes
+/// (`h_f = m u + ω × h`): `B x` reads only the angular half of `x`, and
+/// `Bᵀ s` has no force half.
 #[derive(Clone, Copy, Debug)]
 struct Coriolis<S: Scalar> {
     b11: Matrix3<S>,
-    b12: Vector3<S>,
     b21: Vector3<S>,
 }
 
 impl<S: Scalar> Coriolis<S> {
     fn of_body(inertia: &Inertia<S>, v: &Spatial<S>, momentum: &Spatial<S>) -> Self {
         let (w, u, h, ibar) = (&v.top, &v.bottom, &inertia.h, &inertia.rotational);
-        let wx = symdyn_core::spatial::skew(w);
-        let commutator = wx * ibar - ibar * wx;
+        // Ī is symmetric, so the commutator and the outer products are too.
+        let mut b11 = skew_commutator(w, ibar);
         let uh = u.dot(h);
         let diagonal = uh + uh;
-        let mut b11 = commutator;
         for r in 0..3 {
-            for c in 0..3 {
-                b11[(r, c)] -= h[r] * u[c] + u[r] * h[c];
+            for c in r..3 {
+                let outer = if r == c {
+                    let hu = h[r] * u[r];
+                    hu + hu
+                } else {
+                    h[r] * u[c] + u[r] * h[c]
+                };
+                b11[(r, c)] -= outer;
+                if r != c {
+                    b11[(c, r)] -= outer;
+                }
             }
             b11[(r, r)] += diagonal;
         }
         b11 -= symdyn_core::spatial::skew(&momentum.top);
-        let wh_mu = w.cross(h) + u * inertia.mass;
-        Coriolis {
-            b11,
-            b12: wh_mu - momentum.bottom,
-            b21: -wh_mu - momentum.bottom,
-        }
+        let b21 = -(momentum.bottom + momentum.bottom);
+        Coriolis { b11, b21 }
     }
 
     fn accumulate(&mut self, o: &Coriolis<S>) {
         self.b11 += o.b11;
-        self.b12 += o.b12;
         self.b21 += o.b21;
-    }
-
-    /// `B x = (B₁₁ x_ω + b₁₂ × x_v, b₂₁ × x_ω)`.
-    fn apply(&self, x: &Spatial<S>) -> Spatial<S> {
-        Spatial {
-            top: self.b11 * x.top + self.b12.cross(&x.bottom),
-            bottom: self.b21.cross(&x.top),
-        }
-    }
-
-    /// `Bᵀ s` (so that `sᵀ B x = (Bᵀ s) · x`): `(B₁₁ᵀ s_ω + s_v × b₂₁, s_ω × b₁₂)`.
-    fn apply_transpose(&self, s: &Spatial<S>) -> Spatial<S> {
-        Spatial {
-            top: self.b11.tr_mul(&s.top) + s.bottom.cross(&self.b21),
-            bottom: s.top.cross(&self.b12),
-        }
     }
 }
 
@@ -172,6 +168,19 @@ pub fn rnea_derivatives<S: Scalar, const N: usize>(
     qd: &SVector<S, N>,
     qdd: &SVector<S, N>,
 ) -> (SVector<S, N>, SMatrix<S, N, N>, SMatrix<S, N, N>) {
+    let (tau, stage) = rnea_derivative_stage(chain, q, qd, qdd);
+    let (d_q, d_qd) = assemble(&stage);
+    (tau, d_q, d_qd)
+}
+
+/// `τ` and the per-joint vectors ([`Stage`]) whose dot products are
+/// `∂τ/∂q` and `∂τ/∂q̇`: the `O(N)` forward and backward passes.
+pub fn rnea_derivative_stage<S: Scalar, const N: usize>(
+    chain: &Chain<S, N>,
+    q: &SVector<S, N>,
+    qd: &SVector<S, N>,
+    qdd: &SVector<S, N>,
+) -> (SVector<S, N>, Stage<S, N>) {
     let kin = forward_kinematics(chain, q);
     let zero = Spatial::<S>::zero();
     let mut axis = [zero; N];
@@ -184,7 +193,6 @@ pub fn rnea_derivatives<S: Scalar, const N: usize>(
     }; N];
     let mut coriolis = [Coriolis {
         b11: Matrix3::zeros(),
-        b12: Vector3::zeros(),
         b21: Vector3::zeros(),
     }; N];
     let mut force = [zero; N];
@@ -214,7 +222,7 @@ pub fn rnea_derivatives<S: Scalar, const N: usize>(
         let (h, rotational) = parallel_axis_shift(
             link.mass,
             &(pose.rotation * link.first_moment),
-            &(pose.rotation * link.inertia * pose.rotation.transpose()),
+            &rotate_symmetric(&pose.rotation, &link.inertia),
             &pose.translation,
         );
         inertia[i] = Inertia {
@@ -227,10 +235,8 @@ pub fn rnea_derivatives<S: Scalar, const N: usize>(
         force[i] = inertia[i].apply(&a).add(&v.cross_force(&momentum));
         coriolis[i] = Coriolis::of_body(&inertia[i], &v, &momentum);
     }
-    // Backward: composites of the bodies k ≥ i, then the two halves of eq. 13.
+    // Backward: composites of the bodies k ≥ i (eq. 13 then reads only these).
     let mut tau = SVector::<S, N>::zeros();
-    let mut d_q = SMatrix::<S, N, N>::zeros();
-    let mut d_qd = SMatrix::<S, N, N>::zeros();
     for i in (0..N).rev() {
         if i + 1 < N {
             let (child_inertia, child_coriolis, child_force) =
@@ -239,29 +245,46 @@ pub fn rnea_derivatives<S: Scalar, const N: usize>(
             coriolis[i].accumulate(&child_coriolis);
             force[i] = force[i].add(&child_force);
         }
-        let s = axis[i];
-        tau[i] = s.dot(&force[i]) + chain.joints[i].armature * qdd[i];
-        // Rows S_iᵀ I^C_i (I^C symmetric) and S_iᵀ B^C_i, for the columns j ≤ i.
-        let row_inertia = inertia[i].apply(&s);
-        let row_coriolis = coriolis[i].apply_transpose(&s);
-        for j in 0..=i {
-            d_q[(i, j)] = row_inertia.dot(&psi_ddot[j]) + row_coriolis.dot(&psi_dot[j]);
-            let inertial = row_inertia.dot(&psi_dot[j]);
-            d_qd[(i, j)] = inertial + inertial + row_coriolis.dot(&axis[j]);
-        }
-        // Column i above the diagonal: the subtree of i seen from every ancestor.
-        let by_q = s
-            .cross_force(&force[i])
-            .add(&inertia[i].apply(&psi_ddot[i]))
-            .add(&coriolis[i].apply(&psi_dot[i]));
-        let by_qd = inertia[i]
-            .apply(&psi_dot[i])
-            .scale(S::from_f64(2.0))
-            .add(&coriolis[i].apply(&s));
-        for k in 0..i {
-            d_q[(k, i)] = axis[k].dot(&by_q);
-            d_qd[(k, i)] = axis[k].dot(&by_qd);
-        }
+        tau[i] = axis[i].dot(&force[i]) + chain.joints[i].armature * qdd[i];
     }
-    (tau, d_q, d_qd)
+    let six = |vs: &[Spatial<S>; N]| vs.map(|x| x.six());
+    let stage = Stage {
+        axis: six(&axis),
+        psi_dot: six(&psi_dot),
+        psi_ddot: six(&psi_ddot),
+        inertia: inertia.map(|c| {
+            let (h, r) = (c.h, c.rotational);
+            [
+                c.mass,
+                h.x,
+                h.y,
+                h.z,
+                r[(0, 0)],
+                r[(0, 1)],
+                r[(0, 2)],
+                r[(1, 1)],
+                r[(1, 2)],
+                r[(2, 2)],
+            ]
+        }),
+        coriolis: coriolis.map(|c| {
+            let (b, v) = (c.b11, c.b21);
+            [
+                b[(0, 0)],
+                b[(0, 1)],
+                b[(0, 2)],
+                b[(1, 0)],
+                b[(1, 1)],
+                b[(1, 2)],
+                b[(2, 0)],
+                b[(2, 1)],
+                b[(2, 2)],
+                v.x,
+                v.y,
+                v.z,
+            ]
+        }),
+        force: six(&force),
+    };
+    (tau, stage)
 }

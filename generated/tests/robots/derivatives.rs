@@ -126,3 +126,19 @@ derivatives!(stanford_derivatives, Stanford, 6, spec("stanford"));
 derivatives!(panda_derivatives, Panda, 7, spec("panda"));
 derivatives!(general6_derivatives, General6, 6, spec("general6"));
 derivatives!(general7_derivatives, General7, 7, spec("general7"));
+
+/// general6 with a drive on every joint: its derivatives are emitted staged
+/// (straight-line up to the recursion's per-joint vectors), so the armature
+/// and the viscous friction enter through the run-time half.
+#[derive(symdyn::Robot, Clone, Copy, Debug, Default)]
+#[robot(spec = "tests/robots/general6_drives.toml")]
+struct General6Drives;
+
+derivatives!(general6_drives_derivatives, General6Drives, 6, {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/robots/general6_drives.toml"
+    );
+    let text = std::fs::read_to_string(path).expect(path);
+    symdyn::model::toml_spec::from_str(&text).expect(path)
+});

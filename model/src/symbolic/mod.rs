@@ -26,6 +26,7 @@ use crate::{crba, energy, jacobian, rne, rnea_derivatives};
 
 pub use algorithm::{Algorithm, Forms, PairForms, primary};
 pub use dynamics::{ldl, ldl_inverse, ldl_solve};
+use symdyn_core::rnea_derivatives::assemble;
 
 /// The expression of every output of one robot. Matrices are `nalgebra`
 /// dynamic matrices (the DOF is a run-time value here). A quantity with
@@ -79,6 +80,17 @@ pub struct Derivation {
     /// derivative of `B q̈ + n(q, q̇) = τ − τ_f` at fixed `τ`), with either
     /// form of `∂τ`; `∂q̈/∂τ = B⁻¹`.
     pub forward_dynamics_derivatives: PairForms,
+    /// The per-joint vectors of the analytical derivatives at `(q, q̇, q̈)`
+    /// (the entries of `symdyn_core::rnea_derivatives::Stage`, in
+    /// `Stage::entries` order), whose dot products give the
+    /// `AnalyticRecursion` form of [`Derivation::tau_derivatives`] (friction
+    /// excluded): large arms' generated code computes these and assembles
+    /// the rest at run time.
+    pub derivative_stage: Vec<Expr>,
+    /// The same vectors at `q̈ = 0`, from which
+    /// `symdyn_core::rnea_derivatives::forward_dynamics_derivatives` finds
+    /// `B`, `q̈` and the vectors at `q̈` (they are affine in `q̈`).
+    pub forward_dynamics_derivative_stage: Vec<Expr>,
     /// Kinetic energy `T(q, q̇)`: `½ q̇ᵀ RNE(q, 0, q̇)`, and the sum over links.
     pub kinetic_energy: Vec<(Algorithm, Expr)>,
     /// Potential energy `U(q)`.
@@ -236,10 +248,11 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
     let fd_dqd = neg_inv * tau_dqd.map(|e| e.subs(&at_qdd));
     let split_fd_dq = neg_inv * split_dq(&dynamics.qdd);
     let split_fd_dqd = neg_inv * split_dqd;
-    let (_, analytic_dq, analytic_dqd) = rnea_derivatives::rnea_derivatives(&chain, &q, &qd, &qdd);
+    let (_, stage) = rnea_derivatives::rnea_derivative_stage(&chain, &q, &qd, &qdd);
+    let (analytic_dq, analytic_dqd) = assemble(&stage);
     let analytic_dqd = with_viscous(analytic_dqd);
-    let (_, analytic_fd_dq, analytic_fd_dqd) =
-        rnea_derivatives::rnea_derivatives(&chain, &q, &qd, &dynamics.qdd);
+    let (_, fd_stage) = rnea_derivatives::rnea_derivative_stage(&chain, &q, &qd, &dynamics.qdd);
+    let (analytic_fd_dq, analytic_fd_dqd) = assemble(&fd_stage);
     let (analytic_fd_dq, analytic_fd_dqd) = (
         neg_inv * analytic_fd_dq,
         neg_inv * with_viscous(analytic_fd_dqd),
@@ -306,6 +319,13 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
                 [dynamic(&analytic_fd_dq), dynamic(&analytic_fd_dqd)],
             ),
         ],
+        derivative_stage: stage.entries().collect(),
+        forward_dynamics_derivative_stage: rnea_derivatives::rnea_derivative_stage(
+            &chain, &q, &qd, &zero,
+        )
+        .1
+        .entries()
+        .collect(),
         kinetic_energy: vec![
             (RneMomentum, kinetic_by_momentum),
             (LinkSum, energy::kinetic_energy(&chain, &q, &qd)),

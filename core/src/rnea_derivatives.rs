@@ -1,0 +1,328 @@
+//! The backward half of the analytical derivatives of the recursive
+//! Newton–Euler algorithm (Carpentier & Mansard, RSS 2018, eq. 13): from
+//! each joint's motion axis, `Ψ̇`, `Ψ̈` and the composites of its subtree,
+//! the entries of `∂τ/∂q` and `∂τ/∂q̇` are dot products of spatial vectors.
+//! The forward pass and the composites are `symdyn-model`'s
+//! `rnea_derivatives`.
+//!
+//! Generated code on large arms computes the [`Stage`] as straight-line
+//! code and calls [`assemble`] for the rest: unrolled, the rest is a third
+//! of the function, and a function that no longer fits the instruction
+//! cache runs at half speed.
+//!
+//! Spatial vectors are `[T; 6]`, motions `(ω, v)` and forces `(n, f)`, so
+//! that a motion paired with a force is a plain dot product; all are in
+//! world axes about the world origin.
+
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+
+use crate::OpCount;
+use crate::spatial::Field;
+
+/// Per joint `j`: `S_j` its motion axis, `Ψ̇_j = v_λ × S_j`,
+/// `Ψ̈_j = a_λ × S_j + v_λ × Ψ̇_j`, and `I^C`, `B^C`, `F`, the composite
+/// inertia, Coriolis map and wrench of the bodies `k ≥ j`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Stage<T, const N: usize> {
+    /// `S_j`.
+    pub axis: [[T; 6]; N],
+    /// `Ψ̇_j`.
+    pub psi_dot: [[T; 6]; N],
+    /// `Ψ̈_j`.
+    pub psi_ddot: [[T; 6]; N],
+    /// `I^C_j` as mass, first moment `h` (3) and the rotational inertia's
+    /// upper triangle `xx, xy, xz, yy, yz, zz`: `I x = (Ī x_ω + h × x_v, m x_v − h × x_ω)`.
+    pub inertia: [[T; 10]; N],
+    /// `B^C_j` as `B₁₁` row by row (9) and `b₂₁` (3): `B x = (B₁₁ x_ω, b₂₁ × x_ω)`
+    /// (a body's Coriolis map reads only the angular half of `x`, see
+    /// `symdyn-model`'s `rnea_derivatives`).
+    pub coriolis: [[T; 12]; N],
+    /// `F_j`.
+    pub force: [[T; 6]; N],
+}
+
+impl<T: Copy, const N: usize> Stage<T, N> {
+    /// The field names and the entries per joint of each, in the order of
+    /// [`Stage::entries`].
+    pub const FIELDS: [(&'static str, usize); 6] = [
+        ("axis", 6),
+        ("psi_dot", 6),
+        ("psi_ddot", 6),
+        ("inertia", 10),
+        ("coriolis", 12),
+        ("force", 6),
+    ];
+
+    /// Every entry: field by field (as [`Stage::FIELDS`]), joint by joint.
+    pub fn entries<'a>(&'a self) -> impl Iterator<Item = T> + 'a {
+        let flat = |field: &'a [[T; 6]; N]| field.as_flattened().iter().copied();
+        [&self.axis, &self.psi_dot, &self.psi_ddot]
+            .into_iter()
+            .flat_map(flat)
+            .chain(self.inertia.as_flattened().iter().copied())
+            .chain(self.coriolis.as_flattened().iter().copied())
+            .chain(flat(&self.force))
+    }
+}
+
+/// A spatial vector's halves.
+fn halves<T: Field>(x: &[T; 6]) -> (Vector3<T>, Vector3<T>) {
+    (
+        Vector3::new(x[0], x[1], x[2]),
+        Vector3::new(x[3], x[4], x[5]),
+    )
+}
+
+fn join<T: Field>(top: Vector3<T>, bottom: Vector3<T>) -> [T; 6] {
+    [top.x, top.y, top.z, bottom.x, bottom.y, bottom.z]
+}
+
+fn dot<T: Field>(a: &[T; 6], b: &[T; 6]) -> T {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5]
+}
+
+/// `(m, 0) · x`: a moment paired with a motion's angular half.
+fn dot_moment<T: Field>(m: &Vector3<T>, x: &[T; 6]) -> T {
+    m.x * x[0] + m.y * x[1] + m.z * x[2]
+}
+
+/// A composite of [`Stage`] unpacked.
+struct Composite<T: Field> {
+    mass: T,
+    h: Vector3<T>,
+    rotational: Matrix3<T>,
+    b11: Matrix3<T>,
+    b21: Vector3<T>,
+    force: [T; 6],
+}
+
+impl<T: Field> Composite<T> {
+    fn new<const N: usize>(stage: &Stage<T, N>, j: usize) -> Self {
+        let [m, hx, hy, hz, xx, xy, xz, yy, yz, zz] = stage.inertia[j];
+        let b = &stage.coriolis[j];
+        Composite {
+            mass: m,
+            h: Vector3::new(hx, hy, hz),
+            rotational: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
+            b11: Matrix3::new(b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7], b[8]),
+            b21: Vector3::new(b[9], b[10], b[11]),
+            force: stage.force[j],
+        }
+    }
+
+    /// `I x = (Ī x_ω + h × x_v, m x_v − h × x_ω)`.
+    fn inertia(&self, x: &[T; 6]) -> [T; 6] {
+        let (w, v) = halves(x);
+        join(
+            mat_vec(&self.rotational, &w) + self.h.cross(&v),
+            v * self.mass - self.h.cross(&w),
+        )
+    }
+
+    /// `B x = (B₁₁ x_ω, b₂₁ × x_ω)`.
+    fn coriolis(&self, x: &[T; 6]) -> [T; 6] {
+        let (w, _) = halves(x);
+        join(mat_vec(&self.b11, &w), self.b21.cross(&w))
+    }
+
+    /// The moment half of `Bᵀ s` (its force half is zero): `B₁₁ᵀ s_ω + s_v × b₂₁`.
+    fn coriolis_transpose(&self, s: &[T; 6]) -> Vector3<T> {
+        let (w, v) = halves(s);
+        mat_vec(&self.b11.transpose(), &w) + v.cross(&self.b21)
+    }
+
+    /// `s ×* F` (Featherstone eq. 2.32).
+    fn cross_force(&self, s: &[T; 6]) -> [T; 6] {
+        let ((w, v), (n, f)) = (halves(s), halves(&self.force));
+        join(w.cross(&n) + v.cross(&f), w.cross(&f))
+    }
+}
+
+/// `M x` (the `Field` bound has no `One`, which nalgebra's product asks for).
+fn mat_vec<T: Field>(m: &Matrix3<T>, x: &Vector3<T>) -> Vector3<T> {
+    Vector3::from_fn(|r, _| m[(r, 0)] * x.x + m[(r, 1)] * x.y + m[(r, 2)] * x.z)
+}
+
+fn add<T: Field>(a: [T; 6], b: [T; 6]) -> [T; 6] {
+    core::array::from_fn(|k| a[k] + b[k])
+}
+
+/// `(∂τ/∂q, ∂τ/∂q̇)` (eq. 13): for `j ≤ i`
+/// `∂τ_i/∂q_j = (I^C_i S_i) · Ψ̈_j + (B^Cᵀ_i S_i) · Ψ̇_j` and
+/// `∂τ_i/∂q̇_j = 2 (I^C_i S_i) · Ψ̇_j + (B^Cᵀ_i S_i) · S_j` (`I^C` is
+/// symmetric); above the diagonal (`k < i`) `∂τ_k/∂q_i = S_k · (S_i ×* F_i
+/// + I^C_i Ψ̈_i + B^C_i Ψ̇_i)` and `∂τ_k/∂q̇_i = S_k · (2 I^C_i Ψ̇_i + B^C_i S_i)`,
+/// the subtree of `i` moved by `q_i` and by `q̇_i`.
+#[inline]
+#[must_use]
+pub fn assemble<T: Field, const N: usize>(
+    stage: &Stage<T, N>,
+) -> (SMatrix<T, N, N>, SMatrix<T, N, N>) {
+    let mut d_q = SMatrix::<T, N, N>::zeros();
+    let mut d_qd = SMatrix::<T, N, N>::zeros();
+    backward(stage, d_q.as_mut_slice(), d_qd.as_mut_slice());
+    (d_q, d_qd)
+}
+
+/// The loops of [`assemble`] into column-major `n × n` slices. Not inlined
+/// and over slices, so that they stay loops: unrolled at a fixed `N` they
+/// would be a third of a large arm's derivative function, which is what
+/// the staged form keeps out of the instruction cache.
+#[inline(never)]
+fn backward<T: Field, const N: usize>(stage: &Stage<T, N>, d_q: &mut [T], d_qd: &mut [T]) {
+    let n = stage.axis.len();
+    let at = |r: usize, c: usize| c * n + r;
+    for i in 0..n {
+        let composite = Composite::new(stage, i);
+        let s = &stage.axis[i];
+        let row_inertia = composite.inertia(s);
+        let row_coriolis = composite.coriolis_transpose(s);
+        for j in 0..=i {
+            d_q[at(i, j)] = dot(&row_inertia, &stage.psi_ddot[j])
+                + dot_moment(&row_coriolis, &stage.psi_dot[j]);
+            let inertial = dot(&row_inertia, &stage.psi_dot[j]);
+            d_qd[at(i, j)] = inertial + inertial + dot_moment(&row_coriolis, &stage.axis[j]);
+        }
+        let by_q = add(
+            add(
+                composite.cross_force(s),
+                composite.inertia(&stage.psi_ddot[i]),
+            ),
+            composite.coriolis(&stage.psi_dot[i]),
+        );
+        let inertial = composite.inertia(&stage.psi_dot[i]);
+        let by_qd = add(add(inertial, inertial), composite.coriolis(s));
+        for k in 0..i {
+            d_q[at(k, i)] = dot(&stage.axis[k], &by_q);
+            d_qd[at(k, i)] = dot(&stage.axis[k], &by_qd);
+        }
+    }
+}
+
+/// `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = B⁻¹)` at `q̈ = FD(q, q̇, τ)`, from the stage
+/// at `q̈ = 0` (`tau` is the torque less the drive friction, `armature` and
+/// `viscous` the drives'):
+///
+/// 1. `B_ij = (I^C_i S_i) · S_j + δ_ij armature_i` for `i ≥ j` (the CRBA in
+///    world axes) and `n_i = S_i · F_i`, the torque at `q̈ = 0`;
+/// 2. `B⁻¹` by Cholesky ([`crate::cholesky`]) and `q̈ = B⁻¹ (τ − n)`;
+/// 3. the stage at `q̈`: the accelerations grow by `A_j = Σ_{k ≤ j} S_k q̈_k`,
+///    so `Ψ̈_j += A_{j−1} × S_j` and the composite wrench
+///    `F_j += I^C_j A_{j−1} + Σ_{m ≥ j} (I^C_m S_m) q̈_m`;
+/// 4. `∂τ` by [`assemble`], the viscous friction on `∂τ/∂q̇`'s diagonal, and
+///    `∂q̈/∂x = −B⁻¹ ∂τ/∂x` (differentiating `B q̈ + n + τ_f = τ`).
+///
+/// Every entry is NaN when `B` is not positive definite.
+#[inline(never)]
+#[must_use]
+pub fn forward_dynamics_derivatives<const N: usize>(
+    stage: &Stage<f64, N>,
+    tau: &SVector<f64, N>,
+    armature: &[f64; N],
+    viscous: &[f64; N],
+) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
+    let composites: [Composite<f64>; N] = core::array::from_fn(|j| Composite::new(stage, j));
+    let rows: [[f64; 6]; N] = core::array::from_fn(|j| composites[j].inertia(&stage.axis[j]));
+    let mut b = SMatrix::<f64, N, N>::zeros();
+    for i in 0..N {
+        for j in 0..=i {
+            b[(i, j)] = dot(&rows[i], &stage.axis[j]);
+            b[(j, i)] = b[(i, j)];
+        }
+        b[(i, i)] += armature[i];
+    }
+    let Some(b_inv) = crate::cholesky::spd_inverse(&b) else {
+        let nan = SMatrix::from_element(f64::NAN);
+        return (nan, nan, nan);
+    };
+    let bias = SVector::<f64, N>::from_fn(|i, _| dot(&stage.axis[i], &stage.force[i]));
+    let qdd = b_inv * (tau - bias);
+    let mut at_qdd = *stage;
+    let mut reach = [0.0; 6];
+    for j in 0..N {
+        let (a, s) = (halves(&reach), halves(&stage.axis[j]));
+        // A_{j−1} × S_j (Featherstone eq. 2.31).
+        let cross = join(a.0.cross(&s.0), a.0.cross(&s.1) + a.1.cross(&s.0));
+        at_qdd.psi_ddot[j] = add(stage.psi_ddot[j], cross);
+        at_qdd.force[j] = add(stage.force[j], composites[j].inertia(&reach));
+        reach = add(reach, stage.axis[j].map(|x| x * qdd[j]));
+    }
+    let mut subtree = [0.0; 6];
+    for j in (0..N).rev() {
+        subtree = add(subtree, rows[j].map(|x| x * qdd[j]));
+        at_qdd.force[j] = add(at_qdd.force[j], subtree);
+    }
+    let (d_q, mut d_qd) = assemble(&at_qdd);
+    for (i, v) in viscous.iter().enumerate() {
+        d_qd[(i, i)] += v;
+    }
+    let mut fd_q = SMatrix::<f64, N, N>::zeros();
+    let mut fd_qd = SMatrix::<f64, N, N>::zeros();
+    negated_product(b_inv.as_slice(), d_q.as_slice(), fd_q.as_mut_slice());
+    negated_product(b_inv.as_slice(), d_qd.as_slice(), fd_qd.as_mut_slice());
+    (fd_q, fd_qd, b_inv)
+}
+
+/// `C = −A B` of column-major square matrices, as a loop over slices (not
+/// unrolled: see [`backward`]).
+#[inline(never)]
+fn negated_product(a: &[f64], b: &[f64], c: &mut [f64]) {
+    let n = c.len().isqrt();
+    for (column, out) in b.chunks_exact(n).zip(c.chunks_exact_mut(n)) {
+        out.fill(0.0);
+        for (k, &b_k) in column.iter().enumerate() {
+            for (o, a_ik) in out.iter_mut().zip(&a[k * n..(k + 1) * n]) {
+                *o -= a_ik * b_k;
+            }
+        }
+    }
+}
+
+/// The arithmetic [`forward_dynamics_derivatives`] does for `n` joints
+/// beyond [`assemble`]'s, as its formulas are written: `I^C S` (24 mul,
+/// 15 add per joint), `B` and `n` (a 6-term dot per entry), the Cholesky
+/// inverse (about `n³/2` multiply–adds, `n` divisions and square roots),
+/// `q̈` (a matrix–vector product), the stage at `q̈` (54 mul, 57 add per
+/// joint), the viscous diagonal and the two products by `B⁻¹`.
+#[must_use]
+pub const fn forward_dynamics_ops(n: u32) -> OpCount {
+    let lower = n * (n + 1) / 2;
+    let cholesky = n * n * n / 2;
+    let dots = lower + n;
+    OpCount {
+        mul: n * 24 + dots * 6 + cholesky + n * n + n * 54 + 2 * n * n * n,
+        add: n * 15
+            + dots * 5
+            + n
+            + cholesky
+            + n
+            + n * n.saturating_sub(1)
+            + n * 57
+            + n
+            + 2 * n * n * n.saturating_sub(1),
+        div: n,
+        sqrt: n,
+        ..OpCount::ZERO
+    }
+}
+
+/// The arithmetic [`assemble`] does for `n` joints, as its formulas are
+/// written (a dot product of two 6-vectors is 6 multiplications and 5
+/// additions, a cross product 6 and 3, `Ī x` 9 and 6).
+#[must_use]
+pub const fn assemble_ops(n: u32) -> OpCount {
+    let lower = n * (n + 1) / 2;
+    let upper = n * n.saturating_sub(1) / 2;
+    // Per joint: I S (9 + 6 + 3 + 6 mul, 6 + 3 + 3 + 3 add), Bᵀ S (9 + 6,
+    // 6 + 3 + 3), S ×* F (18, 9 + 3 + 3), I Ψ̈ and I Ψ̇ (24, 15 each),
+    // B Ψ̇ and B S (9 + 6, 6 + 3 each), the sums (6 + 6 + 6 + 6 add).
+    let per_joint_mul = 24 + 15 + 18 + 24 + 24 + 15 + 15;
+    let per_joint_add = 15 + 12 + 15 + 15 + 15 + 9 + 9 + 24;
+    OpCount {
+        // Per lower entry: a 6- and a 3-term dot for each of ∂τ/∂q and
+        // ∂τ/∂q̇ (and the doubling); per upper entry one 6-term dot each.
+        mul: n * per_joint_mul + lower * 18 + upper * 12,
+        add: n * per_joint_add + lower * (8 + 9) + upper * 10,
+        ..OpCount::ZERO
+    }
+}
