@@ -97,7 +97,7 @@ struct Composite<T: Field> {
 }
 
 impl<T: Field> Composite<T> {
-    fn new<const N: usize>(stage: &Stage<T, N>, j: usize) -> Self {
+    fn new<const N: usize>(stage: &Stage<T, N>, force: &[[T; 6]; N], j: usize) -> Self {
         let [m, hx, hy, hz, xx, xy, xz, yy, yz, zz] = stage.inertia[j];
         let b = &stage.coriolis[j];
         Composite {
@@ -106,7 +106,7 @@ impl<T: Field> Composite<T> {
             rotational: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
             b11: Matrix3::new(b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7], b[8]),
             b21: Vector3::new(b[9], b[10], b[11]),
-            force: stage.force[j],
+            force: force[j],
         }
     }
 
@@ -160,34 +160,44 @@ pub fn assemble<T: Field, const N: usize>(
 ) -> (SMatrix<T, N, N>, SMatrix<T, N, N>) {
     let mut d_q = SMatrix::<T, N, N>::zeros();
     let mut d_qd = SMatrix::<T, N, N>::zeros();
-    backward(stage, d_q.as_mut_slice(), d_qd.as_mut_slice());
+    backward(
+        stage,
+        &stage.psi_ddot,
+        &stage.force,
+        d_q.as_mut_slice(),
+        d_qd.as_mut_slice(),
+    );
     (d_q, d_qd)
 }
 
-/// The loops of [`assemble`] into column-major `n × n` slices. Not inlined
+/// The loops of [`assemble`] into column-major `n × n` slices, with `Ψ̈`
+/// and `F` passed apart (the staged `∂q̈` corrects them for `q̈`). Not inlined
 /// and over slices, so that they stay loops: unrolled at a fixed `N` they
 /// would be a third of a large arm's derivative function, which is what
 /// the staged form keeps out of the instruction cache.
 #[inline(never)]
-fn backward<T: Field, const N: usize>(stage: &Stage<T, N>, d_q: &mut [T], d_qd: &mut [T]) {
+fn backward<T: Field, const N: usize>(
+    stage: &Stage<T, N>,
+    psi_ddot: &[[T; 6]; N],
+    force: &[[T; 6]; N],
+    d_q: &mut [T],
+    d_qd: &mut [T],
+) {
     let n = stage.axis.len();
     let at = |r: usize, c: usize| c * n + r;
     for i in 0..n {
-        let composite = Composite::new(stage, i);
+        let composite = Composite::new(stage, force, i);
         let s = &stage.axis[i];
         let row_inertia = composite.inertia(s);
         let row_coriolis = composite.coriolis_transpose(s);
         for j in 0..=i {
-            d_q[at(i, j)] = dot(&row_inertia, &stage.psi_ddot[j])
-                + dot_moment(&row_coriolis, &stage.psi_dot[j]);
+            d_q[at(i, j)] =
+                dot(&row_inertia, &psi_ddot[j]) + dot_moment(&row_coriolis, &stage.psi_dot[j]);
             let inertial = dot(&row_inertia, &stage.psi_dot[j]);
             d_qd[at(i, j)] = inertial + inertial + dot_moment(&row_coriolis, &stage.axis[j]);
         }
         let by_q = add(
-            add(
-                composite.cross_force(s),
-                composite.inertia(&stage.psi_ddot[i]),
-            ),
+            add(composite.cross_force(s), composite.inertia(&psi_ddot[i])),
             composite.coriolis(&stage.psi_dot[i]),
         );
         let inertial = composite.inertia(&stage.psi_dot[i]);
@@ -221,7 +231,8 @@ pub fn forward_dynamics_derivatives<const N: usize>(
     armature: &[f64; N],
     viscous: &[f64; N],
 ) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
-    let composites: [Composite<f64>; N] = core::array::from_fn(|j| Composite::new(stage, j));
+    let composites: [Composite<f64>; N] =
+        core::array::from_fn(|j| Composite::new(stage, &stage.force, j));
     let rows: [[f64; 6]; N] = core::array::from_fn(|j| composites[j].inertia(&stage.axis[j]));
     let mut b = SMatrix::<f64, N, N>::zeros();
     for i in 0..N {
@@ -237,45 +248,34 @@ pub fn forward_dynamics_derivatives<const N: usize>(
     };
     let bias = SVector::<f64, N>::from_fn(|i, _| dot(&stage.axis[i], &stage.force[i]));
     let qdd = b_inv * (tau - bias);
-    let mut at_qdd = *stage;
+    let (mut psi_ddot, mut force) = (stage.psi_ddot, stage.force);
     let mut reach = [0.0; 6];
     for j in 0..N {
         let (a, s) = (halves(&reach), halves(&stage.axis[j]));
         // A_{j−1} × S_j (Featherstone eq. 2.31).
         let cross = join(a.0.cross(&s.0), a.0.cross(&s.1) + a.1.cross(&s.0));
-        at_qdd.psi_ddot[j] = add(stage.psi_ddot[j], cross);
-        at_qdd.force[j] = add(stage.force[j], composites[j].inertia(&reach));
+        psi_ddot[j] = add(psi_ddot[j], cross);
+        force[j] = add(force[j], composites[j].inertia(&reach));
         reach = add(reach, stage.axis[j].map(|x| x * qdd[j]));
     }
     let mut subtree = [0.0; 6];
     for j in (0..N).rev() {
         subtree = add(subtree, rows[j].map(|x| x * qdd[j]));
-        at_qdd.force[j] = add(at_qdd.force[j], subtree);
+        force[j] = add(force[j], subtree);
     }
-    let (d_q, mut d_qd) = assemble(&at_qdd);
+    let mut d_q = SMatrix::<f64, N, N>::zeros();
+    let mut d_qd = SMatrix::<f64, N, N>::zeros();
+    backward(
+        stage,
+        &psi_ddot,
+        &force,
+        d_q.as_mut_slice(),
+        d_qd.as_mut_slice(),
+    );
     for (i, v) in viscous.iter().enumerate() {
         d_qd[(i, i)] += v;
     }
-    let mut fd_q = SMatrix::<f64, N, N>::zeros();
-    let mut fd_qd = SMatrix::<f64, N, N>::zeros();
-    negated_product(b_inv.as_slice(), d_q.as_slice(), fd_q.as_mut_slice());
-    negated_product(b_inv.as_slice(), d_qd.as_slice(), fd_qd.as_mut_slice());
-    (fd_q, fd_qd, b_inv)
-}
-
-/// `C = −A B` of column-major square matrices, as a loop over slices (not
-/// unrolled: see [`backward`]).
-#[inline(never)]
-fn negated_product(a: &[f64], b: &[f64], c: &mut [f64]) {
-    let n = c.len().isqrt();
-    for (column, out) in b.chunks_exact(n).zip(c.chunks_exact_mut(n)) {
-        out.fill(0.0);
-        for (k, &b_k) in column.iter().enumerate() {
-            for (o, a_ik) in out.iter_mut().zip(&a[k * n..(k + 1) * n]) {
-                *o -= a_ik * b_k;
-            }
-        }
-    }
+    (-(b_inv * d_q), -(b_inv * d_qd), b_inv)
 }
 
 /// The arithmetic [`forward_dynamics_derivatives`] does for `n` joints
