@@ -1,5 +1,6 @@
 //! The numeric reference model's hot paths (the baseline the generated code
-//! is compared against) on the study's 3-DoF arm, the Puma 560 and the Panda.
+//! is compared against) on the study's 3-DoF arm, the Puma 560 and the Panda,
+//! and `B`, `B⁻¹` on the Stanford arm and the general 6- and 7-DoF arms.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::SVector;
@@ -104,10 +105,27 @@ fn bench<const N: usize>(c: &mut Criterion<ThreadCpuTime>, name: &str, spec: &Sp
     );
 }
 
+/// `B` and `B⁻¹` only, on the arms whose other rows add nothing new: a
+/// prismatic joint (Stanford), non-aligned twists and full inertias (the
+/// general arms; general7 is modified DH).
+fn mass_matrix_only<const N: usize>(c: &mut Criterion<ThreadCpuTime>, name: &str, spec: &Spec) {
+    let model = NumericModel::<N>::new(spec).unwrap();
+    let q = SVector::<f64, N>::from_fn(|i, _| 0.3 + 0.1 * i as f64);
+    c.bench_function(&format!("crba {name}"), |b| {
+        b.iter(|| model.mass_matrix(black_box(&q)))
+    });
+    c.bench_function(&format!("mass_matrix_inverse {name}"), |b| {
+        b.iter(|| model.mass_matrix_inverse(black_box(&q)))
+    });
+}
+
 fn numeric(c: &mut Criterion<ThreadCpuTime>) {
     bench::<3>(c, "rpr", &Spec::study_rpr());
     bench::<6>(c, "puma560", &robot("puma560"));
     bench::<7>(c, "panda", &robot("panda"));
+    mass_matrix_only::<6>(c, "stanford", &robot("stanford"));
+    mass_matrix_only::<6>(c, "general6", &robot("general6"));
+    mass_matrix_only::<7>(c, "general7", &robot("general7"));
 }
 
 criterion_group! {

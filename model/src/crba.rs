@@ -16,23 +16,14 @@ use crate::spec::JointKind;
 /// origin, in that frame's axes: mass `m`, first moment `h = m c`, and the
 /// rotational inertia `I` about the origin (symmetric).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Inertia<S: Scalar> {
+struct Inertia<S: Scalar> {
     m: S,
     h: Vector3<S>,
     i: Matrix3<S>,
 }
 
 impl<S: Scalar> Inertia<S> {
-    /// No body: the start of a composite sum.
-    pub(crate) fn zero() -> Self {
-        Inertia {
-            m: S::from_f64(0.0),
-            h: Vector3::zeros(),
-            i: Matrix3::zeros(),
-        }
-    }
-
-    pub(crate) fn of_link(link: &ChainLink<S>) -> Self {
+    fn of_link(link: &ChainLink<S>) -> Self {
         Inertia {
             m: link.mass,
             h: link.first_moment,
@@ -40,7 +31,7 @@ impl<S: Scalar> Inertia<S> {
         }
     }
 
-    pub(crate) fn add(&self, other: &Inertia<S>) -> Self {
+    fn add(&self, other: &Inertia<S>) -> Self {
         Inertia {
             m: self.m + other.m,
             h: self.h + other.h,
@@ -50,14 +41,14 @@ impl<S: Scalar> Inertia<S> {
 
     /// The same body about the origin of a frame in which this frame's
     /// origin sits at `p` (same axes): the parallel-axis theorem.
-    pub(crate) fn shifted(&self, p: &Vector3<S>) -> Self {
+    fn shifted(&self, p: &Vector3<S>) -> Self {
         let (h, i) = parallel_axis_shift(self.m, &self.h, &self.i, p);
         Inertia { m: self.m, h, i }
     }
 
     /// The same body in axes rotated by `R` (a vector `v` of this frame is
     /// `R v` in the new one): `h' = R h`, `I' = R I Rᵀ`.
-    pub(crate) fn rotated(&self, r: &Rotation<S>) -> Self {
+    fn rotated(&self, r: &Rotation<S>) -> Self {
         let i = match *r {
             Rotation::Axial { axis, sin, cos } => {
                 let (a, b) = match axis {
@@ -89,7 +80,7 @@ impl<S: Scalar> Inertia<S> {
     /// This body (given about the destination origin, in destination axes)
     /// about the source origin in source axes: shift by the placement's
     /// offset, then undo its rotations, last first.
-    pub(crate) fn to_source(self, placement: &Placement<S>) -> Self {
+    fn to_source(self, placement: &Placement<S>) -> Self {
         let shifted = if placement.offset == Vector3::zeros() {
             self
         } else {
@@ -103,7 +94,7 @@ impl<S: Scalar> Inertia<S> {
 
     /// The momentum `(L, H)` of this body moving with the spatial velocity
     /// `(ω, v)` of the frame origin: `L = m v + ω × h`, `H = I ω + h × v`.
-    pub(crate) fn momentum(&self, omega: &Vector3<S>, v: &Vector3<S>) -> (Vector3<S>, Vector3<S>) {
+    fn momentum(&self, omega: &Vector3<S>, v: &Vector3<S>) -> (Vector3<S>, Vector3<S>) {
         (
             v * self.m + omega.cross(&self.h),
             self.i * omega + self.h.cross(v),

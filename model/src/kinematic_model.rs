@@ -14,9 +14,10 @@ use symdyn_core::math::sin_cos_array;
 use crate::chain::{Chain, JointAxis, Pose};
 use crate::spec::JointKind;
 
-/// A constant rotation `C`, by what `R C` costs.
+/// A constant rotation `C`, by what `R C` costs (the local-frame CRBA
+/// classifies `Cᵀ` with it, whose columns are the rows `C v` reads).
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum ConstRotation {
+pub(crate) enum ConstRotation {
     /// `C = 1`.
     Identity,
     /// Column `j` of `C` is `sign[j]` times unit vector `from[j]`, so column
@@ -27,7 +28,7 @@ enum ConstRotation {
 }
 
 impl ConstRotation {
-    fn classify(c: &Matrix3<f64>) -> Self {
+    pub(crate) fn classify(c: &Matrix3<f64>) -> Self {
         if *c == Matrix3::identity() {
             return ConstRotation::Identity;
         }
@@ -166,7 +167,7 @@ impl<const N: usize> KinematicModel<N> {
     /// world axis and its moved frame (the joint frame after the joint's
     /// motion, whose origin is on the axis).
     #[inline]
-    pub(crate) fn sweep(
+    fn sweep(
         &self,
         q: &SVector<f64, N>,
         mut visit: impl FnMut(usize, Vector3<f64>, &Pose<f64>),
@@ -190,11 +191,6 @@ impl<const N: usize> KinematicModel<N> {
             visit(i, z, &pose);
         }
         self.after.apply(&pose)
-    }
-
-    /// The kind of each joint.
-    pub(crate) fn kinds(&self) -> &[JointKind; N] {
-        &self.kinds
     }
 
     /// The end-effector pose `T_E(q)`.

@@ -25,6 +25,7 @@ pub mod ik;
 pub mod jacobian;
 pub mod kinematic_model;
 pub mod kinematics;
+pub mod local_crba;
 pub mod numeric;
 pub mod op_space;
 pub mod rne;
@@ -37,7 +38,6 @@ pub mod symbolic;
 pub mod toml_spec;
 pub mod urdf;
 pub mod validate;
-pub mod world_crba;
 
 pub use chain::{Chain, PARAMS_PER_LINK, Pose};
 pub use dual::Dual;

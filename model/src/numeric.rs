@@ -6,9 +6,9 @@ use crate::chain::{Chain, ChainLink, PARAMS_PER_LINK};
 use crate::error::ModelError;
 use crate::kinematic_model::KinematicModel;
 use crate::kinematics::{Kinematics, forward_kinematics};
+use crate::local_crba::CompositeModel;
 use crate::robot_model::{RegressorModel, RobotModel};
 use crate::spec::Spec;
-use crate::world_crba::CompositeModel;
 use crate::{aba, cholesky, coriolis, energy, jacobian, rne, rnea_derivatives};
 
 /// An `N`-joint robot evaluated numerically. Built once from a [`Spec`]
@@ -18,6 +18,7 @@ pub struct NumericModel<const N: usize> {
     chain: Chain<f64, N>,
     /// The chain's constant placements, compiled for FK and the Jacobian.
     kinematic: KinematicModel<N>,
+    /// The chain's constant inertias and joint-to-joint placements, compiled for `B`.
     composite: CompositeModel<N>,
     spec: Spec,
 }
@@ -84,7 +85,7 @@ impl<const N: usize> NumericModel<N> {
         aba::aba(&self.chain, q, qd, tau).qdd
     }
 
-    /// `B(q)⁻¹`, by the world-axes composite-rigid-body algorithm
+    /// `B(q)⁻¹`, by the local-frame composite-rigid-body algorithm
     /// ([`CompositeModel`]) and a Cholesky
     /// factorisation ([`cholesky::spd_inverse`]). `B` of a validated spec is
     /// positive definite at every finite `q`; where it is not (a non-finite
@@ -148,10 +149,10 @@ impl<const N: usize> RobotModel<N> for NumericModel<N> {
         jacobian::jacobian_dot(&self.chain, q, qd)
     }
 
-    /// The composite-rigid-body algorithm in world axes over the compiled
-    /// kinematics ([`CompositeModel`]).
+    /// The composite-rigid-body algorithm in each joint's local frame over
+    /// compiled placements ([`CompositeModel`]), as Pinocchio's `crba`.
     fn mass_matrix(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-        self.composite.mass_matrix(&self.kinematic, q)
+        self.composite.mass_matrix(q)
     }
 
     /// One pass over world-frame composites ([`coriolis::coriolis_matrix`]).

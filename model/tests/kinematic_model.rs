@@ -3,14 +3,22 @@
 //! scalar algorithms the symbolic derivation uses, on random states of every
 //! shipped robot and of test robots with a base and tool transform, prismatic
 //! joints and general (URDF) axes, and the Jacobian against central finite
-//! differences of the pose it returns; the world-axes CRBA behind
+//! differences of the pose it returns; the local-frame CRBA behind
 //! `RobotModel::mass_matrix` (`CompositeModel`) against the generic
-//! link-frame CRBA the same way.
+//! link-frame CRBA the same way: standard and modified DH (general7,
+//! modified_seven), prismatic joints (stanford, rpr, modified_seven,
+//! urdf_style), armature (puma560, puma_like, urdf_turns), full inertias and
+//! twists off `{0, ±π/2}` (general6, general7), and URDF axes along `±x`,
+//! `±y`, `−z` and off the principal axes behind origins that are exact
+//! signed permutations or general rotations (urdf_style, urdf_turns).
 
 mod common;
 
 use nalgebra::{Matrix3, SVector, Vector3};
-use symdyn_model::{NumericModel, RobotModel, Spec, crba, jacobian, kinematics, toml_spec};
+use symdyn_model::{
+    Drive, Geometry, Joint, JointKind, Link, NumericModel, RobotModel, Spec, Transform, crba,
+    jacobian, kinematics, toml_spec,
+};
 
 fn robot(stem: &str) -> Spec {
     let path = format!("{}/../robots/{stem}.toml", env!("CARGO_MANIFEST_DIR"));
@@ -70,9 +78,85 @@ fn shipped_robots() {
     check::<1>("pendulum", &robot("pendulum"), 47);
 }
 
+/// A URDF-style arm whose joint axes need every kind of turn onto `z`
+/// (`x`, `−z`, `−y`, a general unit axis, `z`), behind origins that are
+/// exact quarter turns, the identity or general rotations, with a prismatic
+/// joint, armature on every joint and full link inertias.
+fn urdf_turns() -> Spec {
+    let quarter_z = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
+    let minus_quarter_x = [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]];
+    let identity = Transform::IDENTITY.rotation;
+    let joints = [
+        (
+            JointKind::Revolute,
+            [1.0, 0.0, 0.0],
+            Transform {
+                rotation: quarter_z,
+                translation: [0.0, 0.0, 0.3],
+            },
+        ),
+        (
+            JointKind::Revolute,
+            [0.0, 0.0, -1.0],
+            Transform {
+                rotation: identity,
+                translation: [0.1, 0.0, 0.25],
+            },
+        ),
+        (
+            JointKind::Prismatic,
+            [0.0, -1.0, 0.0],
+            Transform::from_rpy([0.3, -0.2, 0.5], [0.0, 0.2, 0.05]),
+        ),
+        (
+            JointKind::Revolute,
+            [0.48, -0.6, 0.64],
+            Transform::from_rpy([-0.4, 0.1, 0.2], [0.05, -0.1, 0.2]),
+        ),
+        (
+            JointKind::Revolute,
+            [0.0, 0.0, 1.0],
+            Transform {
+                rotation: minus_quarter_x,
+                translation: [0.0, 0.15, 0.1],
+            },
+        ),
+    ];
+    let mut spec = Spec::new("urdf_turns");
+    spec.base = Transform::from_rpy([0.2, 0.0, -0.1], [0.0, 0.1, 0.0]);
+    spec.joints = joints
+        .into_iter()
+        .enumerate()
+        .map(|(i, (kind, axis, origin))| Joint {
+            name: Some(format!("j{i}")),
+            kind,
+            geometry: Geometry::Axis { origin, axis },
+            limits: Default::default(),
+            drive: Drive {
+                armature: 0.05 * (i + 1) as f64,
+                ..Drive::default()
+            },
+            link: {
+                let mut l = Link::solid_box(
+                    2.0 - 0.3 * i as f64,
+                    [0.03, -0.02 * i as f64, 0.08],
+                    [0.1, 0.07, 0.25],
+                );
+                for (r, c, v) in [(0, 1, 0.0004), (0, 2, -0.0003), (1, 2, 0.0005)] {
+                    l.inertia[r][c] = v;
+                    l.inertia[c][r] = v;
+                }
+                l
+            },
+        })
+        .collect();
+    spec
+}
+
 #[test]
 fn test_robots() {
     check::<6>("puma_like", &common::puma_like(), 51);
     check::<7>("modified_seven", &common::modified_seven(), 52);
     check::<4>("urdf_style", &common::urdf_style(), 53);
+    check::<5>("urdf_turns", &urdf_turns(), 54);
 }
