@@ -14,7 +14,7 @@
 
 pub mod aba;
 pub mod chain;
-pub mod cholesky;
+pub use symdyn_core::cholesky;
 pub mod coriolis;
 pub mod crba;
 pub mod dual;
