@@ -74,9 +74,9 @@ pub fn run(args: &EvalArgs) -> Result<(), CliError> {
     if args.json {
         let text = serde_json::to_string_pretty(&evaluation)
             .map_err(|e| CliError::Model(format!("cannot write JSON: {e}")))?;
-        println!("{text}");
+        crate::stdout::print(&format!("{text}\n"))?;
     } else {
-        print!("{}", table(&evaluation));
+        crate::stdout::print(&table(&evaluation))?;
     }
     let not_finite: Vec<&str> = evaluation
         .quantities

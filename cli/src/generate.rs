@@ -1,8 +1,6 @@
 //! `symdyn generate`: the Rust source the derive emits for a robot file,
 //! formatted, to read, vendor or diff.
 
-use std::io::Write;
-
 use crate::cli::GenerateArgs;
 use crate::error::CliError;
 use crate::robots;
@@ -45,13 +43,7 @@ pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
             std::fs::write(path, format!("{header}{source}")).map_err(|e| CliError::io(path, e))?;
             eprintln!("wrote {}", path.display());
         }
-        None => {
-            let mut stdout = std::io::stdout().lock();
-            // A closed pipe (`symdyn generate x.toml | head`) is not an error.
-            let _ = stdout
-                .write_all(header.as_bytes())
-                .and_then(|()| stdout.write_all(source.as_bytes()));
-        }
+        None => crate::stdout::print(&format!("{header}{source}"))?,
     }
     Ok(())
 }

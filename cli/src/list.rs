@@ -9,8 +9,7 @@ use crate::simulate;
 
 /// Runs `symdyn list`.
 pub fn run() -> Result<(), CliError> {
-    print!("{}", text()?);
-    Ok(())
+    crate::stdout::print(&text()?)
 }
 
 /// The listing.

@@ -32,6 +32,7 @@ mod report;
 mod robots;
 mod scenario;
 mod simulate;
+mod stdout;
 mod study_terms;
 mod theory;
 

@@ -18,6 +18,7 @@
 //! 20 s, the adaptive ones: 2 000 001 samples at the highest rate).
 
 use std::f64::consts::PI;
+use std::fmt::Write as _;
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::Path;
@@ -66,23 +67,27 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
             );
         }
     }
-    println!("scenario {} ({})", entry.name(), entry.figure());
-    println!("claim: {}", entry.claim());
-    println!("set-up: {}", overrides.describe(entry));
-    println!(
+    let mut out = String::new();
+    let _ = writeln!(out, "scenario {} ({})", entry.name(), entry.figure());
+    let _ = writeln!(out, "claim: {}", entry.claim());
+    let _ = writeln!(out, "set-up: {}", overrides.describe(entry));
+    let _ = writeln!(
+        out,
         "{} samples, t = {} .. {} s",
         run.samples,
         outcome.log.t.first().copied().unwrap_or(0.0),
         outcome.log.t.last().copied().unwrap_or(0.0)
     );
     if overrides.changes_set_up() {
-        println!(
+        let _ = writeln!(
+            out,
             "check: not run; it is computed for the scenario's own gains and target, which --kp/--kd/--target changed"
         );
-        return Ok(());
+        return crate::stdout::print(&out);
     }
     if run.stride > 1 {
-        println!(
+        let _ = writeln!(
+            out,
             "check: not run; it needs every sample and the run's {} exceed the {} kept in memory (raise --max-samples to {} to check it); the plots show every {}th sample{}",
             run.samples,
             overrides.max_samples,
@@ -94,13 +99,14 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
                 ""
             }
         );
-        return Ok(());
+        return crate::stdout::print(&out);
     }
-    print!("{}", outcome.check);
+    let _ = write!(out, "{}", outcome.check);
     if outcome.check.passed() {
-        println!("check passed");
-        Ok(())
+        let _ = writeln!(out, "check passed");
+        crate::stdout::print(&out)
     } else {
+        crate::stdout::print(&out)?;
         Err(CliError::Simulation {
             scenario: entry.name().to_string(),
             message: "its check failed (see above)".into(),

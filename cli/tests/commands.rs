@@ -355,3 +355,31 @@ fn an_unwritable_output_is_a_failure_naming_the_path() {
     run.no_panic();
     assert!(run.stderr.contains("/proc/symdyn"), "{}", run.stderr);
 }
+
+/// A reader that closes the pipe before the command writes (`symdyn eval …
+/// | head -0`): the command ends quietly with success instead of panicking
+/// on the broken pipe.
+#[test]
+fn a_closed_pipe_ends_the_output_quietly() {
+    let rpr = robot_file("rpr");
+    let commands: [&[&str]; 4] = [
+        &["list"],
+        &["eval", &rpr, "--q", "0.1,0.2,0.3"],
+        &["generate", &rpr],
+        &["simulate", "joint-pd-gravity", "--duration", "0.2"],
+    ];
+    for args in commands {
+        let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_symdyn"))
+            .args(args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .expect("the symdyn binary runs");
+        drop(child.stdout.take());
+        let out = child.wait_with_output().expect("symdyn ends");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!stderr.contains("panicked"), "symdyn {args:?}:\n{stderr}");
+        assert_eq!(out.status.code(), Some(0), "symdyn {args:?}:\n{stderr}");
+    }
+}
