@@ -25,12 +25,18 @@ fn function<'a>(source: &'a str, name: &str) -> &'a str {
 fn a_large_arms_derivatives_are_staged_and_a_small_ones_are_not() {
     let general = generate_source(&spec("general6"), &Options::new("General6")).unwrap();
     let puma = generate_source(&spec("puma560"), &Options::new("Puma560")).unwrap();
-    for name in [
-        "inverse_dynamics_derivatives",
-        "forward_dynamics_derivatives",
+    for (name, run_time) in [
+        (
+            "inverse_dynamics_derivatives",
+            "::symdyn::rnea_derivatives::assemble(&stage)",
+        ),
+        (
+            "forward_dynamics_derivatives",
+            "::symdyn::rnea_derivatives::forward_dynamics_derivatives(",
+        ),
     ] {
         assert!(
-            function(&general, name).contains("::symdyn::rnea_derivatives::assemble(&stage)"),
+            function(&general, name).contains(run_time),
             "general6 {name} is not staged"
         );
         assert!(
@@ -38,12 +44,38 @@ fn a_large_arms_derivatives_are_staged_and_a_small_ones_are_not() {
             "puma560 {name} is staged"
         );
     }
-    // The Puma's drives have viscous friction: its staged form would add it
-    // to ∂τ/∂q̇'s diagonal; general6 has none, so `dqd` is not `mut`.
+    // general6 has no drives: ∂τ/∂q̇ gets no friction term, so `dqd` is not `mut`.
     assert!(!function(&general, "inverse_dynamics_derivatives").contains("mut dqd"));
-    // The staged ∂q̈ multiplies by B⁻¹ at run time.
-    assert!(
-        function(&general, "forward_dynamics_derivatives")
-            .contains("(-(bi * dq), -(bi * dqd), bi)")
+}
+
+/// The same arm with drives: the staged ∂τ adds each viscous coefficient
+/// to ∂τ/∂q̇'s diagonal (none where it is zero), the staged ∂q̈ hands the
+/// run time every armature and viscous coefficient and `τ` less the
+/// friction.
+#[test]
+fn a_staged_arm_with_drives_passes_them_to_the_run_time() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../generated/tests/robots/general6_drives.toml"
     );
+    let text = std::fs::read_to_string(path).expect(path);
+    let spec = symdyn_model::toml_spec::from_str(&text).expect(path);
+    let source = generate_source(&spec, &Options::new("General6Drives")).unwrap();
+    let tau = function(&source, "inverse_dynamics_derivatives");
+    assert!(tau.contains("let (dq, mut dqd)"), "{tau}");
+    assert!(tau.contains("dqd[(0, 0)] += 1.3;"), "{tau}");
+    assert!(
+        !tau.contains("dqd[(2, 2)]"),
+        "joint 3 has no viscous friction:\n{tau}"
+    );
+    let qdd = function(&source, "forward_dynamics_derivatives");
+    assert!(
+        qdd.contains("let tau = &(tau - Self::friction(qd));"),
+        "{qdd}"
+    );
+    assert!(
+        qdd.contains("&[0.21, 0.18, 0.11, 0.05, 0.0, 0.02]"),
+        "{qdd}"
+    );
+    assert!(qdd.contains("&[1.3, 0.9, 0.0, 0.4, 0.25, 0.1]"), "{qdd}");
 }
