@@ -172,9 +172,18 @@ fn function(d: &Descriptor, out: &Outputs) -> Result<(TokenStream, Ops), Error> 
             let (body, note, _) = choose(d, &source(out), n)?;
             let straight = body.op_count();
             if straight.cost() > STRAIGHT_LINE_LIMIT {
-                let (body, tail) = staged(d, &stage(out), out)?;
+                let staged_form = stage(out);
+                let run_time = match staged_form.kind {
+                    StagedKind::Tau => {
+                        "whose backward products and dot products (eq. 13) `symdyn::rnea_derivatives::assemble` takes at run time"
+                    }
+                    StagedKind::ForwardDynamics => {
+                        "at q̈ = 0, from which `symdyn::rnea_derivatives::forward_dynamics_derivatives` finds `B`, `q̈`, `B⁻¹` (Cholesky), the vectors at `q̈` and `−B⁻¹ ∂τ` at run time"
+                    }
+                };
+                let (body, tail) = staged(d, &staged_form, out)?;
                 let note = format!(
-                    "Emitted staged: the analytical recursion (Carpentier & Mansard 2018) as straight-line code up to its per-joint vectors, whose dot products `symdyn::rnea_derivatives::assemble` takes at run time (the whole function straight-line would be {} operations, more than fits the instruction cache).",
+                    "Emitted staged: the analytical recursion (Carpentier & Mansard 2018) as straight-line code up to its per-joint vectors, {run_time} (the whole function straight-line would be {} operations, more than fits the instruction cache).",
                     straight.mul + straight.add
                 );
                 (body, Some(note), Some(tail))
