@@ -116,9 +116,11 @@ impl<const N: usize> NumericModel<N> {
     /// `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ)` of [`RobotModel::forward_dynamics`] at
     /// `(q, q̇, τ)`. Differentiating `ID(q, q̇, FD(q, q̇, τ)) = τ` gives
     /// `∂q̈/∂x = −B⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)` and `∂q̈/∂τ = B⁻¹`
-    /// (Carpentier & Mansard, RSS 2018, §III-B); `q̈` is taken as
-    /// `B⁻¹ (τ − τ_f − C q̇ − g)` with the `B⁻¹` returned (the same `FD` as
-    /// the ABA, cheaper once `B⁻¹` is computed). Friction as in
+    /// (Carpentier & Mansard, RSS 2018, §III-B), all from one pass of the
+    /// analytical recursion at `q̈ = 0`: the same run-time half as a large
+    /// arm's generated code, `symdyn_core::rnea_derivatives::forward_dynamics_derivatives`
+    /// (`B` from the composites, `q̈` and `B⁻¹` by Cholesky, the recursion's
+    /// vectors moved to that `q̈`). Friction as in
     /// [`Self::inverse_dynamics_derivatives`]; NaN where `B` is not positive
     /// definite (see [`Self::mass_matrix_inverse`]).
     pub fn forward_dynamics_derivatives(
@@ -127,12 +129,16 @@ impl<const N: usize> NumericModel<N> {
         qd: &SVector<f64, N>,
         tau: &SVector<f64, N>,
     ) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
-        // B⁻¹ is needed anyway, so q̈ = B⁻¹ (τ − τ_f − C q̇ − g) is cheaper than the ABA.
-        let b_inv = self.mass_matrix_inverse(q);
-        let bias = rne::rne(&self.chain, q, qd, &SVector::zeros(), true);
-        let qdd = b_inv * (tau - self.friction(qd) - bias);
-        let (d_q, d_qd) = self.inverse_dynamics_derivatives(q, qd, &qdd);
-        (-(b_inv * d_q), -(b_inv * d_qd), b_inv)
+        let (_, stage) =
+            rnea_derivatives::rnea_derivative_stage(&self.chain, q, qd, &SVector::zeros());
+        let armature = self.chain.joints.map(|j| j.armature);
+        let viscous = std::array::from_fn(|i| self.chain.drives[i].viscous);
+        symdyn_core::rnea_derivatives::forward_dynamics_derivatives(
+            &stage,
+            &(tau - self.friction(qd)),
+            &armature,
+            &viscous,
+        )
     }
 }
 
