@@ -1,6 +1,8 @@
 //! Proves that symdyn's generated code builds in a `#![no_std]` crate: the
-//! study's arm is derived here with the facade's `std` feature off (nalgebra
-//! without `std`, `libm` for the trigonometry), and its functions are
+//! study's arm and the seeded general 6-DoF arm (whose derivatives are
+//! emitted staged, calling `symdyn::rnea_derivatives`) are derived here with
+//! the facade's `std` feature off (nalgebra without `std`, `libm` for the
+//! trigonometry and Cholesky's square roots), and their functions are
 //! exported so they are compiled to machine code, not only type-checked.
 //! CI builds this crate alone (`cargo build -p symdyn-nostd-check`) so that
 //! no other member's features leak in.
@@ -50,6 +52,31 @@ pub fn regressor(
     qdd: &SVector<f64, 3>,
 ) -> SMatrix<f64, 3, 30> {
     Rpr::regressor(q, qd, qdd)
+}
+
+/// The seeded general 6-DoF arm (`robots/general6.toml`), derived without `std`.
+#[derive(Robot)]
+#[robot(spec = "../robots/general6.toml")]
+pub struct General6;
+
+/// `(∂τ/∂q, ∂τ/∂q̇)` of the general arm (staged: straight-line per-joint
+/// vectors, then `symdyn::rnea_derivatives::assemble`).
+pub fn general_torque_derivatives(
+    q: &SVector<f64, 6>,
+    qd: &SVector<f64, 6>,
+    qdd: &SVector<f64, 6>,
+) -> (SMatrix<f64, 6, 6>, SMatrix<f64, 6, 6>) {
+    General6::inverse_dynamics_derivatives(q, qd, qdd)
+}
+
+/// `(∂q̈/∂q, ∂q̈/∂q̇, B⁻¹)` of the general arm (staged: the run time's
+/// `forward_dynamics_derivatives`, with Cholesky).
+pub fn general_acceleration_derivatives(
+    q: &SVector<f64, 6>,
+    qd: &SVector<f64, 6>,
+    tau: &SVector<f64, 6>,
+) -> (SMatrix<f64, 6, 6>, SMatrix<f64, 6, 6>, SMatrix<f64, 6, 6>) {
+    General6::forward_dynamics_derivatives(q, qd, tau)
 }
 
 /// All three joint angles' sines and cosines in one vectorised call.
