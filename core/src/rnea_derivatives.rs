@@ -86,18 +86,55 @@ fn dot_moment<T: Field>(m: &Vector3<T>, x: &[T; 6]) -> T {
     m.x * x[0] + m.y * x[1] + m.z * x[2]
 }
 
-/// A composite of [`Stage`] unpacked.
+/// `I^C` as [`Stage::inertia`] holds it: mass, first moment, and the upper
+/// triangle `xx, xy, xz, yy, yz, zz` of the (symmetric) rotational inertia.
+pub fn inertia_entries<T: Field>(mass: T, h: &Vector3<T>, rotational: &Matrix3<T>) -> [T; 10] {
+    let r = rotational;
+    [
+        mass,
+        h.x,
+        h.y,
+        h.z,
+        r[(0, 0)],
+        r[(0, 1)],
+        r[(0, 2)],
+        r[(1, 1)],
+        r[(1, 2)],
+        r[(2, 2)],
+    ]
+}
+
+/// `B^C` as [`Stage::coriolis`] holds it: `B₁₁` row by row, then `b₂₁`.
+pub fn coriolis_entries<T: Field>(b11: &Matrix3<T>, b21: &Vector3<T>) -> [T; 12] {
+    let b = b11;
+    [
+        b[(0, 0)],
+        b[(0, 1)],
+        b[(0, 2)],
+        b[(1, 0)],
+        b[(1, 1)],
+        b[(1, 2)],
+        b[(2, 0)],
+        b[(2, 1)],
+        b[(2, 2)],
+        b21.x,
+        b21.y,
+        b21.z,
+    ]
+}
+
+/// A composite of [`Stage`] unpacked (the inverse of [`inertia_entries`]
+/// and [`coriolis_entries`]).
 struct Composite<T: Field> {
     mass: T,
     h: Vector3<T>,
     rotational: Matrix3<T>,
     b11: Matrix3<T>,
     b21: Vector3<T>,
-    force: [T; 6],
 }
 
 impl<T: Field> Composite<T> {
-    fn new<const N: usize>(stage: &Stage<T, N>, force: &[[T; 6]; N], j: usize) -> Self {
+    fn new<const N: usize>(stage: &Stage<T, N>, j: usize) -> Self {
         let [m, hx, hy, hz, xx, xy, xz, yy, yz, zz] = stage.inertia[j];
         let b = &stage.coriolis[j];
         Composite {
@@ -106,8 +143,11 @@ impl<T: Field> Composite<T> {
             rotational: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
             b11: Matrix3::new(b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7], b[8]),
             b21: Vector3::new(b[9], b[10], b[11]),
-            force: force[j],
         }
+    }
+
+    fn all<const N: usize>(stage: &Stage<T, N>) -> [Self; N] {
+        core::array::from_fn(|j| Composite::new(stage, j))
     }
 
     /// `I x = (Ī x_ω + h × x_v, m x_v − h × x_ω)`.
@@ -130,12 +170,12 @@ impl<T: Field> Composite<T> {
         let (w, v) = halves(s);
         mat_vec(&self.b11.transpose(), &w) + v.cross(&self.b21)
     }
+}
 
-    /// `s ×* F` (Featherstone eq. 2.32).
-    fn cross_force(&self, s: &[T; 6]) -> [T; 6] {
-        let ((w, v), (n, f)) = (halves(s), halves(&self.force));
-        join(w.cross(&n) + v.cross(&f), w.cross(&f))
-    }
+/// `s ×* F` (Featherstone eq. 2.32).
+fn cross_force<T: Field>(s: &[T; 6], force: &[T; 6]) -> [T; 6] {
+    let ((w, v), (n, f)) = (halves(s), halves(force));
+    join(w.cross(&n) + v.cross(&f), w.cross(&f))
 }
 
 /// `M x` (the `Field` bound has no `One`, which nalgebra's product asks for).
@@ -162,6 +202,7 @@ pub fn assemble<T: Field, const N: usize>(
     let mut d_qd = SMatrix::<T, N, N>::zeros();
     backward(
         stage,
+        &Composite::all(stage),
         &stage.psi_ddot,
         &stage.force,
         d_q.as_mut_slice(),
@@ -170,14 +211,16 @@ pub fn assemble<T: Field, const N: usize>(
     (d_q, d_qd)
 }
 
-/// The loops of [`assemble`] into column-major `n × n` slices, with `Ψ̈`
-/// and `F` passed apart (the staged `∂q̈` corrects them for `q̈`). Not inlined
+/// The loops of [`assemble`] into column-major `n × n` slices, with the
+/// composites unpacked once and `Ψ̈` and `F` passed apart (the staged `∂q̈`
+/// corrects them for `q̈`). Not inlined
 /// and over slices, so that they stay loops: unrolled at a fixed `N` they
 /// would be a third of a large arm's derivative function, which is what
 /// the staged form keeps out of the instruction cache.
 #[inline(never)]
 fn backward<T: Field, const N: usize>(
     stage: &Stage<T, N>,
+    composites: &[Composite<T>; N],
     psi_ddot: &[[T; 6]; N],
     force: &[[T; 6]; N],
     d_q: &mut [T],
@@ -186,7 +229,7 @@ fn backward<T: Field, const N: usize>(
     let n = stage.axis.len();
     let at = |r: usize, c: usize| c * n + r;
     for i in 0..n {
-        let composite = Composite::new(stage, force, i);
+        let composite = &composites[i];
         let s = &stage.axis[i];
         let row_inertia = composite.inertia(s);
         let row_coriolis = composite.coriolis_transpose(s);
@@ -197,7 +240,7 @@ fn backward<T: Field, const N: usize>(
             d_qd[at(i, j)] = inertial + inertial + dot_moment(&row_coriolis, &stage.axis[j]);
         }
         let by_q = add(
-            add(composite.cross_force(s), composite.inertia(&psi_ddot[i])),
+            add(cross_force(s, &force[i]), composite.inertia(&psi_ddot[i])),
             composite.coriolis(&stage.psi_dot[i]),
         );
         let inertial = composite.inertia(&stage.psi_dot[i]);
@@ -231,8 +274,7 @@ pub fn forward_dynamics_derivatives<const N: usize>(
     armature: &[f64; N],
     viscous: &[f64; N],
 ) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
-    let composites: [Composite<f64>; N] =
-        core::array::from_fn(|j| Composite::new(stage, &stage.force, j));
+    let composites = Composite::all(stage);
     let rows: [[f64; 6]; N] = core::array::from_fn(|j| composites[j].inertia(&stage.axis[j]));
     let mut b = SMatrix::<f64, N, N>::zeros();
     for i in 0..N {
@@ -267,6 +309,7 @@ pub fn forward_dynamics_derivatives<const N: usize>(
     let mut d_qd = SMatrix::<f64, N, N>::zeros();
     backward(
         stage,
+        &composites,
         &psi_ddot,
         &force,
         d_q.as_mut_slice(),

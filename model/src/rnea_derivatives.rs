@@ -23,7 +23,7 @@
 //! 6-vectors (`symdyn_core::rnea_derivatives::assemble`). Armature adds `I_a,i q̈_i`, constant in `q, q̇`.
 
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
-use symdyn_core::rnea_derivatives::{Stage, assemble};
+use symdyn_core::rnea_derivatives::{Stage, assemble, coriolis_entries, inertia_entries};
 use symdyn_core::spatial::{motion_axis, parallel_axis_shift, rotate_symmetric, skew_commutator};
 
 use crate::chain::Chain;
@@ -252,38 +252,8 @@ pub fn rnea_derivative_stage<S: Scalar, const N: usize>(
         axis: six(&axis),
         psi_dot: six(&psi_dot),
         psi_ddot: six(&psi_ddot),
-        inertia: inertia.map(|c| {
-            let (h, r) = (c.h, c.rotational);
-            [
-                c.mass,
-                h.x,
-                h.y,
-                h.z,
-                r[(0, 0)],
-                r[(0, 1)],
-                r[(0, 2)],
-                r[(1, 1)],
-                r[(1, 2)],
-                r[(2, 2)],
-            ]
-        }),
-        coriolis: coriolis.map(|c| {
-            let (b, v) = (c.b11, c.b21);
-            [
-                b[(0, 0)],
-                b[(0, 1)],
-                b[(0, 2)],
-                b[(1, 0)],
-                b[(1, 1)],
-                b[(1, 2)],
-                b[(2, 0)],
-                b[(2, 1)],
-                b[(2, 2)],
-                v.x,
-                v.y,
-                v.z,
-            ]
-        }),
+        inertia: inertia.map(|c| inertia_entries(c.mass, &c.h, &c.rotational)),
+        coriolis: coriolis.map(|c| coriolis_entries(&c.b11, &c.b21)),
         force: six(&force),
     };
     (tau, stage)
