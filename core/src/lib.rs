@@ -25,6 +25,7 @@ pub mod euler;
 mod joint;
 pub mod math;
 mod op_count;
+pub mod pair;
 pub mod rnea_derivatives;
 pub mod spatial;
 

@@ -17,6 +17,7 @@
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 use crate::OpCount;
+use crate::pair::{self, Lanes, PairOf};
 use crate::spatial::Field;
 
 /// Per joint `j`: `S_j` its motion axis, `Ψ̇_j = v_λ × S_j`,
@@ -79,11 +80,6 @@ fn join<T: Field>(top: Vector3<T>, bottom: Vector3<T>) -> [T; 6] {
 
 fn dot<T: Field>(a: &[T; 6], b: &[T; 6]) -> T {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5]
-}
-
-/// `(m, 0) · x`: a moment paired with a motion's angular half.
-fn dot_moment<T: Field>(m: &Vector3<T>, x: &[T; 6]) -> T {
-    m.x * x[0] + m.y * x[1] + m.z * x[2]
 }
 
 /// `I^C` as [`Stage::inertia`] holds it: mass, first moment, and the upper
@@ -159,10 +155,45 @@ impl<T: Field> Composite<T> {
         )
     }
 
-    /// `B x = (B₁₁ x_ω, b₂₁ × x_ω)`.
-    fn coriolis(&self, x: &[T; 6]) -> [T; 6] {
-        let (w, _) = halves(x);
-        join(mat_vec(&self.b11, &w), self.b21.cross(&w))
+    /// [`Composite::inertia`] of both lanes.
+    fn inertia_pairs<P: PairOf<T>>(&self, x: &[P; 6]) -> [P; 6] {
+        let s = P::splat;
+        let (r, h) = (&self.rotational, &self.h);
+        let (w, v) = (&x[..3], &x[3..]);
+        let h_cross = |u: &[P]| {
+            [
+                s(h.y) * u[2] - s(h.z) * u[1],
+                s(h.z) * u[0] - s(h.x) * u[2],
+                s(h.x) * u[1] - s(h.y) * u[0],
+            ]
+        };
+        let (hv, hw) = (h_cross(v), h_cross(w));
+        let m = s(self.mass);
+        core::array::from_fn(|k| {
+            if k < 3 {
+                s(r[(k, 0)]) * w[0] + s(r[(k, 1)]) * w[1] + s(r[(k, 2)]) * w[2] + hv[k]
+            } else {
+                m * v[k - 3] - hw[k - 3]
+            }
+        })
+    }
+
+    /// `B x = (B₁₁ x_ω, b₂₁ × x_ω)` on both lanes, from their angular halves.
+    fn coriolis_pairs<P: PairOf<T>>(&self, w: &[P; 3]) -> [P; 6] {
+        let s = P::splat;
+        let (b, c) = (&self.b11, &self.b21);
+        let cross = [
+            s(c.y) * w[2] - s(c.z) * w[1],
+            s(c.z) * w[0] - s(c.x) * w[2],
+            s(c.x) * w[1] - s(c.y) * w[0],
+        ];
+        core::array::from_fn(|k| {
+            if k < 3 {
+                s(b[(k, 0)]) * w[0] + s(b[(k, 1)]) * w[1] + s(b[(k, 2)]) * w[2]
+            } else {
+                cross[k - 3]
+            }
+        })
     }
 
     /// The moment half of `Bᵀ s` (its force half is zero): `B₁₁ᵀ s_ω + s_v × b₂₁`.
@@ -195,14 +226,17 @@ fn add<T: Field>(a: [T; 6], b: [T; 6]) -> [T; 6] {
 /// the subtree of `i` moved by `q_i` and by `q̇_i`.
 #[inline]
 #[must_use]
-pub fn assemble<T: Field, const N: usize>(
+pub fn assemble<T: Lanes, const N: usize>(
     stage: &Stage<T, N>,
 ) -> (SMatrix<T, N, N>, SMatrix<T, N, N>) {
+    let composites = Composite::all(stage);
+    let rows = core::array::from_fn(|i| composites[i].inertia(&stage.axis[i]));
     let mut d_q = SMatrix::<T, N, N>::zeros();
     let mut d_qd = SMatrix::<T, N, N>::zeros();
     backward(
         stage,
-        &Composite::all(stage),
+        &composites,
+        &rows,
         &stage.psi_ddot,
         &stage.force,
         d_q.as_mut_slice(),
@@ -211,16 +245,22 @@ pub fn assemble<T: Field, const N: usize>(
     (d_q, d_qd)
 }
 
-/// The loops of [`assemble`] into column-major `n × n` slices, with the
-/// composites unpacked once and `Ψ̈` and `F` passed apart (the staged `∂q̈`
-/// corrects them for `q̈`). Not inlined
-/// and over slices, so that they stay loops: unrolled at a fixed `N` they
-/// would be a third of a large arm's derivative function, which is what
-/// the staged form keeps out of the instruction cache.
+/// The loops of [`assemble`] into column-major `n × n` slices, from the
+/// composites unpacked, their rows `I^C_i S_i`, and `Ψ̈` and `F` passed
+/// apart (the staged `∂q̈` corrects them for `q̈`).
+///
+/// Each `∂τ/∂q` entry is computed with its `∂τ/∂q̇` twin in the two lanes
+/// of a [`Pair`]: the lanes `(Ψ̈_j, 2 Ψ̇_j)` and `(Ψ̇_j, S_j)` against one row
+/// give both entries of `(i, j)`, and one composite applied to them gives
+/// both subtree terms. Not inlined and over slices, so that they stay
+/// loops: unrolled at a fixed `N` they would be a third of a large arm's
+/// derivative function, which is what the staged form keeps out of the
+/// instruction cache.
 #[inline(never)]
-fn backward<T: Field, const N: usize>(
+fn backward<T: Lanes, const N: usize>(
     stage: &Stage<T, N>,
     composites: &[Composite<T>; N],
+    rows: &[[T; 6]; N],
     psi_ddot: &[[T; 6]; N],
     force: &[[T; 6]; N],
     d_q: &mut [T],
@@ -228,26 +268,36 @@ fn backward<T: Field, const N: usize>(
 ) {
     let n = stage.axis.len();
     let at = |r: usize, c: usize| c * n + r;
+    let (pair, splat) = (T::Pair::new, T::Pair::splat);
+    let motion: [[T::Pair; 6]; N] = core::array::from_fn(|j| {
+        let psi_dot = &stage.psi_dot[j];
+        core::array::from_fn(|k| pair(psi_ddot[j][k], psi_dot[k] + psi_dot[k]))
+    });
+    let angular: [[T::Pair; 3]; N] = core::array::from_fn(|j| {
+        core::array::from_fn(|k| pair(stage.psi_dot[j][k], stage.axis[j][k]))
+    });
+    let axis: [[T::Pair; 6]; N] = core::array::from_fn(|j| stage.axis[j].map(splat));
     for i in 0..n {
         let composite = &composites[i];
-        let s = &stage.axis[i];
-        let row_inertia = composite.inertia(s);
-        let row_coriolis = composite.coriolis_transpose(s);
+        let row_inertia = rows[i].map(splat);
+        let c = composite.coriolis_transpose(&stage.axis[i]);
+        let row_coriolis = [c.x, c.y, c.z].map(splat);
         for j in 0..=i {
-            d_q[at(i, j)] =
-                dot(&row_inertia, &psi_ddot[j]) + dot_moment(&row_coriolis, &stage.psi_dot[j]);
-            let inertial = dot(&row_inertia, &stage.psi_dot[j]);
-            d_qd[at(i, j)] = inertial + inertial + dot_moment(&row_coriolis, &stage.axis[j]);
+            let [by_q, by_qd] = (pair::dot(&row_inertia, &motion[j])
+                + pair::dot(&row_coriolis, &angular[j]))
+            .lanes();
+            d_q[at(i, j)] = by_q;
+            d_qd[at(i, j)] = by_qd;
         }
-        let by_q = add(
-            add(cross_force(s, &force[i]), composite.inertia(&psi_ddot[i])),
-            composite.coriolis(&stage.psi_dot[i]),
-        );
-        let inertial = composite.inertia(&stage.psi_dot[i]);
-        let by_qd = add(add(inertial, inertial), composite.coriolis(s));
+        let moved = cross_force(&stage.axis[i], &force[i]);
+        let inertial = composite.inertia_pairs(&motion[i]);
+        let coriolis = composite.coriolis_pairs(&angular[i]);
+        let subtree: [T::Pair; 6] =
+            core::array::from_fn(|k| inertial[k] + coriolis[k] + pair(moved[k], T::zero()));
         for k in 0..i {
-            d_q[at(k, i)] = dot(&stage.axis[k], &by_q);
-            d_qd[at(k, i)] = dot(&stage.axis[k], &by_qd);
+            let [by_q, by_qd] = pair::dot(&axis[k], &subtree).lanes();
+            d_q[at(k, i)] = by_q;
+            d_qd[at(k, i)] = by_qd;
         }
     }
 }
@@ -310,6 +360,7 @@ pub fn forward_dynamics_derivatives<const N: usize>(
     backward(
         stage,
         &composites,
+        &rows,
         &psi_ddot,
         &force,
         d_q.as_mut_slice(),
@@ -322,20 +373,19 @@ pub fn forward_dynamics_derivatives<const N: usize>(
 }
 
 /// The arithmetic [`forward_dynamics_derivatives`] does for `n` joints
-/// beyond [`assemble`]'s, as its formulas are written: `I^C S` (24 mul,
-/// 15 add per joint), `B` and `n` (a 6-term dot per entry), the Cholesky
-/// inverse (about `n³/2` multiply–adds, `n` divisions and square roots),
-/// `q̈` (a matrix–vector product), the stage at `q̈` (54 mul, 57 add per
-/// joint), the viscous diagonal and the two products by `B⁻¹`.
+/// beyond [`assemble`]'s (whose rows `I^C S` it shares), as its formulas
+/// are written: `B` and `n` (a 6-term dot per entry), the Cholesky inverse
+/// (about `n³/2` multiply–adds, `n` divisions and square roots), `q̈` (a
+/// matrix–vector product), the stage at `q̈` (54 mul, 57 add per joint),
+/// the viscous diagonal and the two products by `B⁻¹`.
 #[must_use]
 pub const fn forward_dynamics_ops(n: u32) -> OpCount {
     let lower = n * (n + 1) / 2;
     let cholesky = n * n * n / 2;
     let dots = lower + n;
     OpCount {
-        mul: n * 24 + dots * 6 + cholesky + n * n + n * 54 + 2 * n * n * n,
-        add: n * 15
-            + dots * 5
+        mul: dots * 6 + cholesky + n * n + n * 54 + 2 * n * n * n,
+        add: dots * 5
             + n
             + cholesky
             + n
@@ -350,22 +400,24 @@ pub const fn forward_dynamics_ops(n: u32) -> OpCount {
 }
 
 /// The arithmetic [`assemble`] does for `n` joints, as its formulas are
-/// written (a dot product of two 6-vectors is 6 multiplications and 5
-/// additions, a cross product 6 and 3, `Ī x` 9 and 6).
+/// written, counting each lane of a [`PairOf`] operation (a dot product of
+/// two 6-vectors is 6 multiplications and 5 additions, a cross product 6
+/// and 3, `Ī x` 9 and 6).
 #[must_use]
 pub const fn assemble_ops(n: u32) -> OpCount {
     let lower = n * (n + 1) / 2;
     let upper = n * n.saturating_sub(1) / 2;
     // Per joint: I S (9 + 6 + 3 + 6 mul, 6 + 3 + 3 + 3 add), Bᵀ S (9 + 6,
-    // 6 + 3 + 3), S ×* F (18, 9 + 3 + 3), I Ψ̈ and I Ψ̇ (24, 15 each),
-    // B Ψ̇ and B S (9 + 6, 6 + 3 each), the sums (6 + 6 + 6 + 6 add).
-    let per_joint_mul = 24 + 15 + 18 + 24 + 24 + 15 + 15;
-    let per_joint_add = 15 + 12 + 15 + 15 + 15 + 9 + 9 + 24;
+    // 6 + 3 + 3), S ×* F (18, 9 + 3 + 3), I on both lanes (48, 30), B on
+    // both lanes (30, 18), the subtree's two lane-wise sums (24 add) and
+    // the doubled Ψ̇ (6 add).
+    let per_joint_mul = 24 + 15 + 18 + 48 + 30;
+    let per_joint_add = 15 + 12 + 15 + 30 + 18 + 24 + 6;
     OpCount {
-        // Per lower entry: a 6- and a 3-term dot for each of ∂τ/∂q and
-        // ∂τ/∂q̇ (and the doubling); per upper entry one 6-term dot each.
+        // Per lower entry: a 6- and a 3-term dot on both lanes and their
+        // sum; per upper entry one 6-term dot on both lanes.
         mul: n * per_joint_mul + lower * 18 + upper * 12,
-        add: n * per_joint_add + lower * (8 + 9) + upper * 10,
+        add: n * per_joint_add + lower * 16 + upper * 10,
         ..OpCount::ZERO
     }
 }

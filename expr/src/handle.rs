@@ -294,3 +294,9 @@ impl fmt::Display for Expr {
         f.write_str(&with_graph(|g| g.to_text(self.0)))
     }
 }
+
+/// Symbolic expressions take the generic two-lane type: the derivatives'
+/// paired loops (`symdyn_core::rnea_derivatives`) build both lanes' graphs.
+impl symdyn_core::pair::Lanes for Expr {
+    type Pair = symdyn_core::pair::Pair<Expr>;
+}

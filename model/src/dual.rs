@@ -164,6 +164,11 @@ impl<const K: usize> One for Dual<K> {
     }
 }
 
+/// Dual numbers take the generic two-lane type (see `symdyn_core::pair`).
+impl<const K: usize> symdyn_core::pair::Lanes for Dual<K> {
+    type Pair = symdyn_core::pair::Pair<Dual<K>>;
+}
+
 impl<const K: usize> Scalar for Dual<K> {
     fn from_f64(x: f64) -> Self {
         Dual::constant(x)

@@ -29,6 +29,7 @@ pub trait Scalar:
     + SubAssign
     + MulAssign
     + DivAssign
+    + symdyn_core::pair::Lanes
 {
     /// A constant.
     fn from_f64(x: f64) -> Self;

@@ -179,10 +179,10 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::forward_dynamics`], counted on the emitted code: 45 mul, 16 add, 2 div, 1 sin/cos.
+    /// Operations of [`Self::forward_dynamics`], counted on the emitted code: 39 mul, 17 add, 2 div, 1 sin/cos.
     pub const FORWARD_DYNAMICS_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 16,
-        mul: 45,
+        add: 17,
+        mul: 39,
         div: 2,
         trig: 1,
         sqrt: 0,
@@ -206,10 +206,10 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::forward_dynamics_derivatives`], counted on the emitted code: 92 mul, 43 add, 2 div, 1 sin/cos.
+    /// Operations of [`Self::forward_dynamics_derivatives`], counted on the emitted code: 90 mul, 41 add, 2 div, 1 sin/cos.
     pub const FORWARD_DYNAMICS_DERIVATIVES_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 43,
-        mul: 92,
+        add: 41,
+        mul: 90,
         div: 2,
         trig: 1,
         sqrt: 0,
@@ -563,7 +563,7 @@ impl Rpr {
         let potential = 44.8317 * q2 + 2.837052 * c3 + 22.1734449;
         potential
     }
-    /// Forward dynamics: the `q̈` with `inverse_dynamics(q, q̇, q̈) = τ` (friction included exactly as there), `q̈ = B⁻¹ (τ − τ_f − C q̇ − g)` by an unrolled LDLᵀ factorisation of `B` (no pivoting: `B` is positive definite), straight-line and allocation-free. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
+    /// Forward dynamics: the `q̈` with `inverse_dynamics(q, q̇, q̈) = τ` (friction included exactly as there), `q̈ = B⁻¹ (τ − τ_f − C q̇ − g)` by an unrolled LDLᵀ factorisation of `B` (no pivoting: `B` is positive definite), straight-line and allocation-free. Emitted entry by entry, each from its cheaper derivation: 2 from the derivation, 1 from the expanded, trigonometry-collected (s² + c² = 1) derivation (of 3).
     #[inline]
     #[must_use]
     pub fn forward_dynamics(
@@ -577,22 +577,21 @@ impl Rpr {
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
         let t1 = s3 * s3;
         let t2 = 0.23136 * s3 - 0.04576991666666667 * t1 - 0.921495875;
-        let t3 = c3 * s3;
-        let t4 = 0.018301234135667397 * t1 - 0.046774083333333334;
-        let t5 = 1.0 / t4;
-        let t6 = tau2 * t5;
-        let t7 = qd1 * qd1 * t5;
-        let t8 = qd3 * qd3 * t5;
+        let t3 = 1.7880978960927438 * t1 - 4.57;
+        let t4 = qd1 * qd1 * s3;
+        let t5 = t4 * c3;
+        let t6 = 9.81 * s3 - 0.4 * qd1 * qd1 * c3 + 0.12 * t5;
+        let t7 = tau3 + 0.011065916666666667 * t5 + 0.2892 * t6;
+        let t8 = tau2
+            - 2.41
+                * (s3 * t6 + c3 * (9.81 * c3 + 0.4 * t4 - 0.12 * (t4 * s3 + qd3 * qd3)))
+            + 6.182911120652641 * s3 * t7 - 21.1896;
         let t9 = 1.0 / t2;
-        let qdd1 = 0.09153983333333333 * qd1 * qd3 * t3 * t9 - tau1 * t9
+        let t10 = 1.0 / t3;
+        let qdd1 = 0.09153983333333333 * qd1 * qd3 * c3 * s3 * t9 - tau1 * t9
             - 0.23136 * qd1 * qd3 * c3 * t9;
-        let qdd2 = 0.2188183807439825 * tau2
-            + 0.06328227571115974 * (qd3 * qd3 * c3 - tau3 * s3 * t5)
-            + 0.007320493654266958 * qd1 * qd1 * t3 * t5 - 0.004004646419183237 * t6 * t1
-            - t3 * s3 * (0.0028964244857768054 * t7 + 0.0011581437444277923 * t8) - 9.81;
-        let qdd3 = 0.11568 * qd1 * qd1 * c3 * t5 - tau3 * t5
-            - 0.06328227571115974 * t6 * s3
-            - t3 * (0.04576991666666667 * t7 + 0.018301234135667397 * t8);
+        let qdd2 = -(t10 * t8);
+        let qdd3 = 21.379360721482158 * t7 - 6.182911120652641 * s3 * t10 * t8;
         ::symdyn::vector([qdd1, qdd2, qdd3])
     }
     /// Inverse inertia matrix `B⁻¹(q) = L⁻ᵀ D⁻¹ L⁻¹` from the unrolled LDLᵀ factorisation of `B` (symmetric; each pair computed once). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
@@ -604,12 +603,12 @@ impl Rpr {
         let [_, _, q3] = q.data.0[0];
         let s3 = ::symdyn::math::sin(q3);
         let t1 = s3 * s3;
-        let t2 = 0.018301234135667397 * t1 - 0.046774083333333334;
+        let t2 = 1.7880978960927438 * t1 - 4.57;
         let t3 = 1.0 / t2;
         let bi11 = -(1.0 / (0.23136 * s3 - 0.04576991666666667 * t1 - 0.921495875));
-        let bi22 = 0.2188183807439825 - 0.004004646419183237 * t1 * t3;
-        let bi23 = -(0.06328227571115974 * s3 * t3);
-        let bi33 = -t3;
+        let bi22 = -t3;
+        let bi23 = -(6.182911120652641 * s3 * t3);
+        let bi33 = 21.379360721482158 - 38.22838992589009 * t1 * t3;
         ::symdyn::from_columns([[bi11, 0.0, 0.0], [0.0, bi22, bi23], [0.0, bi23, bi33]])
     }
     /// Partial derivatives `(∂τ/∂q, ∂τ/∂q̇)` of [`Self::inverse_dynamics`] (`∂τ/∂q̈ = B`), both scheduled together so shared terms are computed once; viscous friction on the diagonal of `∂τ/∂q̇` (Coulomb friction is constant in `q̇` away from rest). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of the Newton–Euler graph differentiated.
@@ -671,57 +670,55 @@ impl Rpr {
         let [qd1, _, qd3] = qd.data.0[0];
         let [tau1, tau2, tau3] = tau.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let t1 = c3 * c3;
-        let t2 = s3 * s3;
-        let t3 = q2 + 0.3;
-        let t4 = 0.0010041666666666669 * t1 + 0.046774083333333334 * t2
-            + t3 * (0.2892 * c3 - 0.324) + 4.57 * t3 * t3
-            - t3 * (4.57 * t3 + 0.2892 * c3 - 0.324) - 0.23136 * s3 + 0.9204917083333333;
-        let t5 = qd1 * qd3;
-        let t6 = t5 * s3;
-        let t7 = t5 * c3;
-        let t8 = 0.23136 * c3 - 0.09153983333333333 * c3 * s3;
-        let bi11 = 1.0 / t4;
-        let t9 = bi11 * t8;
-        let t10 = 0.018301234135667397 * t2 - 0.046774083333333334;
-        let t11 = 1.0 / t10;
-        let t12 = 0.004004646419183237 * t2 * t11 - 0.2188183807439825;
-        let t13 = qd1 * qd1 * c3;
-        let t14 = qd1 * qd1 * s3;
-        let t15 = t14 * c3;
-        let t16 = 0.4 * t13 - 0.12 * t15;
-        let t17 = t14 * s3;
-        let t18 = t13 * c3 - t17;
-        let t19 = 0.4 * t14 + 0.12 * t18;
-        let t20 = 0.4 * t14 - 0.12 * (t17 + qd3 * qd3);
-        let t21 = tau2 - 23.6421 * (t1 + t2) + 2.41 * (s3 * t16 - c3 * t20) - 21.1896;
-        let t22 = tau3 + 2.837052 * s3 + 0.011065916666666667 * t15 - 0.2892 * t16
-            + 0.06328227571115974 * s3 * t21;
-        let t23 = 2.41 * (c3 * t16 - s3 * t19 + s3 * t20 - c3 * (0.4 * t13 - 0.24 * t15))
-            - 0.2892 * c3 * t11 * t22;
-        let t24 = s3 * t11;
-        let t25 = 2.837052 * c3 + 0.011065916666666667 * t18
-            + 0.2892
-                * (t19
-                    + c3 * (0.2188183807439825 * t21 - 0.06328227571115974 * t24 * t22));
-        let t26 = qd1 * t8;
-        let t27 = qd3 * c3;
-        let t28 = 0.06328227571115974 * s3 * t11;
+        let t1 = s3 * s3;
+        let t2 = q2 + 0.3;
+        let t3 = 0.0010041666666666669 * c3 * c3 + 0.046774083333333334 * t1
+            + t2 * (0.2892 * c3 - 0.324) + 4.57 * t2 * t2
+            - t2 * (4.57 * t2 + 0.2892 * c3 - 0.324) - 0.23136 * s3 + 0.9204917083333333;
+        let t4 = qd1 * s3;
+        let t5 = t4 * qd3;
+        let t6 = qd1 * qd3 * c3;
+        let t7 = 0.23136 * c3 - 0.09153983333333333 * c3 * s3;
+        let bi11 = 1.0 / t3;
+        let t8 = bi11 * t7;
+        let t9 = 1.7880978960927438 * t1 - 4.57;
+        let t10 = qd1 * qd1 * c3;
+        let t11 = 9.81 * s3 - 0.4 * t10;
+        let t12 = t4 * qd1;
+        let t13 = t12 * c3;
+        let t14 = t11 + 0.12 * t13;
+        let t15 = 9.81 * c3 + 0.4 * t12;
+        let t16 = t12 * s3;
+        let t17 = t10 * c3 - t16;
+        let t18 = t15 + 0.12 * t17;
+        let t19 = t15 - 0.12 * (t16 + qd3 * qd3);
+        let t20 = tau3 + 0.011065916666666667 * t13 + 0.2892 * t14;
+        let t21 = 1.0 / t9;
+        let t22 = s3 * t21;
+        let t23 = tau2 - 2.41 * (s3 * t14 + c3 * t19) + 6.182911120652641 * s3 * t20
+            - 21.1896;
+        let t24 = 2.41 * (c3 * t14 + s3 * t18 - s3 * t19 - c3 * (t11 + 0.24 * t13))
+            - 0.2892 * c3 * (21.379360721482158 * t20 - 6.182911120652641 * t22 * t23);
+        let t25 = 0.011065916666666667 * t17 + 0.2892 * (t18 - c3 * t21 * t23);
+        let t26 = 38.22838992589009 * t1 * t21 - 21.379360721482158;
+        let t27 = qd1 * t7;
+        let t28 = qd3 * c3;
+        let t29 = 6.182911120652641 * s3 * t21;
         let dq13 = -(bi11
-            * (0.23136 * t6 + 0.09153983333333333 * (t7 * c3 - t6 * s3)
-                - t9 * (tau1 + 0.23136 * t7 - 0.09153983333333333 * t6 * c3)));
-        let dq23 = -(t12 * t23 + 0.06328227571115974 * t24 * t25);
-        let dq33 = -(0.06328227571115974 * t24 * t23 + t11 * t25);
-        let dqd11 = qd3 * t9;
-        let dqd21 = 0.06328227571115974 * t26 * t24;
-        let dqd31 = t26 * t11;
-        let dqd13 = t26 * bi11;
-        let dqd23 = -(0.5784 * t27 * t12);
-        let dqd33 = -(0.036602468271334794 * t27 * s3 * t11);
-        let bi22 = -t12;
-        let bi32 = -t28;
-        let bi23 = -t28;
-        let bi33 = -t11;
+            * (0.23136 * t5 + 0.09153983333333333 * (t6 * c3 - t5 * s3)
+                - t8 * (tau1 + 0.23136 * t6 - 0.09153983333333333 * t5 * c3)));
+        let dq23 = t21 * t24 - 6.182911120652641 * t22 * t25;
+        let dq33 = 6.182911120652641 * t22 * t24 - t26 * t25;
+        let dqd11 = qd3 * t8;
+        let dqd21 = 6.182911120652641 * t4 * t7 * t21;
+        let dqd31 = t27 * t26;
+        let dqd13 = t27 * bi11;
+        let dqd23 = -(0.5784 * t28 * t21);
+        let dqd33 = -(3.5761957921854877 * t28 * s3 * t21);
+        let bi22 = -t21;
+        let bi32 = -t29;
+        let bi23 = -t29;
+        let bi33 = -t26;
         (
             ::symdyn::from_columns([
                 [0.0, 0.0, 0.0],

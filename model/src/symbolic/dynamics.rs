@@ -81,15 +81,23 @@ pub(super) struct Forward<const N: usize> {
 }
 
 /// `q̈ = B⁻¹ (u − n)` and `B⁻¹`, sharing one factorisation of `B`.
+///
+/// The factorisation runs from the last joint to the first (`LDLᵀ` of
+/// `P B P`, `P` the reversal, Featherstone's `LᵀDL` order): the CRBA
+/// finishes `B`'s last row first and `B₁₁`, the whole arm's composite,
+/// last, so that each pivot's division starts while the rest of `B` is
+/// still being computed instead of a chain of `N` divisions after it.
 pub(super) fn forward<const N: usize>(
     b: &SMatrix<Expr, N, N>,
     n: &SVector<Expr, N>,
     u: &SVector<Expr, N>,
 ) -> Forward<N> {
-    let (l, d_inv) = ldl(b);
+    let reversed = |m: &SMatrix<Expr, N, N>| SMatrix::from_fn(|i, j| m[(N - 1 - i, N - 1 - j)]);
+    let flip = |v: &SVector<Expr, N>| SVector::from_fn(|i, _| v[N - 1 - i]);
+    let (l, d_inv) = ldl(&reversed(b));
     Forward {
-        qdd: ldl_solve(&l, &d_inv, &(u - n)),
-        inverse: ldl_inverse(&l, &d_inv),
+        qdd: flip(&ldl_solve(&l, &d_inv, &flip(&(u - n)))),
+        inverse: reversed(&ldl_inverse(&l, &d_inv)),
     }
 }
 
@@ -115,17 +123,24 @@ mod tests {
                 env.set(&format!("b{i}{j}"), values[(i, j)]);
             }
         }
-        let (l, d_inv) = ldl(&b);
-        let x = eval_many(ldl_solve(&l, &d_inv, &r).as_slice(), &env).unwrap();
-        let inverse = eval_many(ldl_inverse(&l, &d_inv).as_slice(), &env).unwrap();
         let chol = values.cholesky().unwrap();
         let (x_ref, inv_ref) = (chol.solve(&rhs), chol.inverse());
-        for (a, e) in x
-            .iter()
-            .zip(x_ref.iter())
-            .chain(inverse.iter().zip(inv_ref.iter()))
-        {
-            assert!((a - e).abs() < 1e-13, "{a} vs {e}");
+        let (l, d_inv) = ldl(&b);
+        // Tip-first, as the derivation runs it: `B q̈ + n = u` with n = 0.
+        let tip_first = forward(&b, &SVector::zeros(), &r);
+        for (x, inverse) in [
+            (ldl_solve(&l, &d_inv, &r), ldl_inverse(&l, &d_inv)),
+            (tip_first.qdd, tip_first.inverse),
+        ] {
+            let x = eval_many(x.as_slice(), &env).unwrap();
+            let inverse = eval_many(inverse.as_slice(), &env).unwrap();
+            for (a, e) in x
+                .iter()
+                .zip(x_ref.iter())
+                .chain(inverse.iter().zip(inv_ref.iter()))
+            {
+                assert!((a - e).abs() < 1e-13, "{a} vs {e}");
+            }
         }
     }
 }

@@ -228,7 +228,9 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
     };
     let tau_dq = SMatrix::<Expr, N, N>::from_fn(|i, k| tau[i].diff(q[k]));
     let tau_dqd = with_viscous(SMatrix::<Expr, N, N>::from_fn(|i, k| tau[i].diff(qd[k])));
-    let bias = velocity_torque + gravity;
+    // n = C q̇ + g by one RNE pass with gravity (q̈ = 0), not the sum of
+    // the two passes above: one recursion instead of two (~15 % of q̈).
+    let bias = rne::rne(&chain, &q, &qd, &zero, true);
     let dynamics = dynamics::forward(&b, &bias, &tau_in);
     // τ = B q̈ + n(q, q̇) term by term: ∂τ/∂q_k = (∂B/∂q_k) q̈ + ∂n/∂q_k with
     // the ∂B/∂q the Christoffel symbols already use, and ∂τ/∂q̇ = 2C.
