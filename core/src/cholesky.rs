@@ -1,60 +1,73 @@
-//! The inverse of a symmetric positive-definite matrix by its Cholesky
-//! factor, `B = L Lᵀ`, `B⁻¹ = L⁻ᵀ L⁻¹` (Golub & Van Loan §4.2), in place
-//! on fixed-size arrays: three triangular sweeps of `N³/6` multiplications
-//! each, about a third of solving `B X = 1` column by column.
+//! The inverse of a symmetric positive-definite matrix by its square-root-free
+//! Cholesky factorisation, `B = L D Lᵀ` with `L` unit lower triangular
+//! (Golub & Van Loan Alg. 4.1.2), `B⁻¹ = L⁻ᵀ D⁻¹ L⁻¹`, on fixed-size arrays:
+//! three triangular sweeps of about `N³/6` multiply–adds each and `N`
+//! divisions, no square roots (whose latency, in the chain of pivots, the
+//! `L Lᵀ` form pays `N` times).
 
 use nalgebra::SMatrix;
 
 /// `B⁻¹` for a symmetric positive-definite `B` (only its lower triangle is
 /// read); `None` when a pivot is not positive (not positive definite, or
 /// not finite).
+#[must_use]
 pub fn spd_inverse<const N: usize>(b: &SMatrix<f64, N, N>) -> Option<SMatrix<f64, N, N>> {
-    // L, with the reciprocals of its diagonal kept apart (no division below).
+    // L, with w_ik = L_ik D_k kept so each product is formed once, and the
+    // pivots' reciprocals (one division each).
     let mut l = [[0.0; N]; N];
-    let mut inv_diag = [0.0; N];
+    let mut w = [[0.0; N]; N];
+    let mut d_inv = [0.0; N];
     for j in 0..N {
-        let pivot = b[(j, j)] - dot(&l[j][..j], &l[j][..j]);
+        // D_j = B_jj − Σ_{k<j} L_jk (L_jk D_k)
+        let mut pivot = b[(j, j)];
+        for k in 0..j {
+            pivot -= l[j][k] * w[j][k];
+        }
         if !(pivot > 0.0 && pivot.is_finite()) {
             return None;
         }
-        let l_jj = libm::sqrt(pivot);
-        l[j][j] = l_jj;
-        inv_diag[j] = 1.0 / l_jj;
+        d_inv[j] = 1.0 / pivot;
         for i in j + 1..N {
-            l[i][j] = (b[(i, j)] - dot(&l[i][..j], &l[j][..j])) * inv_diag[j];
+            // L_ij D_j = B_ij − Σ_{k<j} L_ik (L_jk D_k)
+            let mut s = b[(i, j)];
+            for k in 0..j {
+                s -= l[i][k] * w[j][k];
+            }
+            w[i][j] = s;
+            l[i][j] = s * d_inv[j];
         }
     }
-    // W = L⁻¹ (lower triangular) by forward substitution, column by column.
-    let mut w = [[0.0; N]; N];
+    // X = L⁻¹ (unit lower triangular): X_ij = −Σ_{j≤k<i} L_ik X_kj.
+    let mut x = [[0.0; N]; N];
     for j in 0..N {
-        w[j][j] = inv_diag[j];
+        x[j][j] = 1.0;
         for i in j + 1..N {
             let mut s = 0.0;
             for k in j..i {
-                s += l[i][k] * w[k][j];
+                s += l[i][k] * x[k][j];
             }
-            w[i][j] = -s * inv_diag[i];
+            x[i][j] = -s;
         }
     }
-    // B⁻¹ = Wᵀ W: entry (i, j) is Σ_{k ≥ max(i, j)} w_ki w_kj.
+    // B⁻¹ = Xᵀ D⁻¹ X: entry (i, j), i ≥ j, is Σ_{k ≥ i} X_ki (X_kj / D_k).
+    let mut scaled = [[0.0; N]; N];
+    for k in 0..N {
+        for j in 0..=k {
+            scaled[k][j] = x[k][j] * d_inv[k];
+        }
+    }
     let mut inverse = SMatrix::<f64, N, N>::zeros();
     for i in 0..N {
         for j in 0..=i {
             let mut s = 0.0;
-            for row in w.iter().skip(i) {
-                s += row[i] * row[j];
+            for k in i..N {
+                s += x[k][i] * scaled[k][j];
             }
             inverse[(i, j)] = s;
             inverse[(j, i)] = s;
         }
     }
     Some(inverse)
-}
-
-/// `aᵀ b` of two equally long slices.
-#[inline]
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 #[cfg(test)]

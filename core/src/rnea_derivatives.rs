@@ -308,7 +308,7 @@ fn backward<T: Lanes, const N: usize>(
 ///
 /// 1. `B_ij = (I^C_i S_i) · S_j + δ_ij armature_i` for `i ≥ j` (the CRBA in
 ///    world axes) and `n_i = S_i · F_i`, the torque at `q̈ = 0`;
-/// 2. `B⁻¹` by Cholesky ([`crate::cholesky`]) and `q̈ = B⁻¹ (τ − n)`;
+/// 2. `B⁻¹` by `LDLᵀ` ([`crate::cholesky`]) and `q̈ = B⁻¹ (τ − n)`;
 /// 3. the stage at `q̈`: the accelerations grow by `A_j = Σ_{k ≤ j} S_k q̈_k`,
 ///    so `Ψ̈_j += A_{j−1} × S_j` and the composite wrench
 ///    `F_j += I^C_j A_{j−1} + Σ_{m ≥ j} (I^C_m S_m) q̈_m`;
@@ -374,8 +374,8 @@ pub fn forward_dynamics_derivatives<const N: usize>(
 
 /// The arithmetic [`forward_dynamics_derivatives`] does for `n` joints
 /// beyond [`assemble`]'s (whose rows `I^C S` it shares), as its formulas
-/// are written: `B` and `n` (a 6-term dot per entry), the Cholesky inverse
-/// (about `n³/2` multiply–adds, `n` divisions and square roots), `q̈` (a
+/// are written: `B` and `n` (a 6-term dot per entry), the `LDLᵀ` inverse
+/// (about `n³/2` multiply–adds and `n` divisions), `q̈` (a
 /// matrix–vector product), the stage at `q̈` (54 mul, 57 add per joint),
 /// the viscous diagonal and the two products by `B⁻¹`.
 #[must_use]
@@ -394,7 +394,6 @@ pub const fn forward_dynamics_ops(n: u32) -> OpCount {
             + n
             + 2 * n * n * n.saturating_sub(1),
         div: n,
-        sqrt: n,
         ..OpCount::ZERO
     }
 }
