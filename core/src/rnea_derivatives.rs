@@ -369,7 +369,8 @@ pub fn forward_dynamics_derivatives<const N: usize>(
     for (i, v) in viscous.iter().enumerate() {
         d_qd[(i, i)] += v;
     }
-    (-(b_inv * d_q), -(b_inv * d_qd), b_inv)
+    let neg_inv = -b_inv;
+    (neg_inv * d_q, neg_inv * d_qd, b_inv)
 }
 
 /// The arithmetic [`forward_dynamics_derivatives`] does for `n` joints
@@ -377,7 +378,8 @@ pub fn forward_dynamics_derivatives<const N: usize>(
 /// are written: `B` and `n` (a 6-term dot per entry), the `LDLᵀ` inverse
 /// (about `n³/2` multiply–adds and `n` divisions), `q̈` (a
 /// matrix–vector product), the stage at `q̈` (54 mul, 57 add per joint),
-/// the viscous diagonal and the two products by `B⁻¹`.
+/// the viscous diagonal and the two products by `−B⁻¹` (whose negation is
+/// not counted).
 #[must_use]
 pub const fn forward_dynamics_ops(n: u32) -> OpCount {
     let lower = n * (n + 1) / 2;
