@@ -37,8 +37,10 @@ pub fn spd_inverse<const N: usize>(b: &SMatrix<f64, N, N>) -> Option<SMatrix<f64
             l[i][j] = s * d_inv[j];
         }
     }
-    // X = L⁻¹ (unit lower triangular): X_ij = −Σ_{j≤k<i} L_ik X_kj.
+    // X = L⁻¹ (unit lower triangular): X_ij = −Σ_{j≤k<i} L_ik X_kj. Indexed
+    // loops: an iterator over X's rows measured twice as slow here.
     let mut x = [[0.0; N]; N];
+    #[allow(clippy::needless_range_loop)]
     for j in 0..N {
         x[j][j] = 1.0;
         for i in j + 1..N {
