@@ -137,8 +137,54 @@ impl Body {
     }
 
     /// The statements as tokens.
+    ///
+    /// Each `let` opens a lexical scope inside the previous one, and
+    /// rustc's debug info nests them: a function of about 2 500 `let`s
+    /// crashes LLVM's DWARF writer in a debug build (SIGSEGV, its recursion
+    /// over nested scopes; a 12-joint arm's `C` has 3 300). Beyond
+    /// [`PLAIN_LETS`] statements the values are therefore declared
+    /// [`DECLARED_TOGETHER`] at a time, `let (t1, t2, …);`, and assigned in
+    /// order, which keeps the nesting to one scope per group.
     pub fn let_tokens(&self) -> TokenStream {
-        let lets = self.lets.iter().map(|l| match l {
+        if self.lets.len() <= PLAIN_LETS {
+            let lets = self.lets.iter().map(Let::tokens);
+            return quote! { #(#lets)* };
+        }
+        let groups = self.lets.chunks(DECLARED_TOGETHER).map(|group| {
+            let names: Vec<Ident> = group
+                .iter()
+                .filter_map(|l| match l {
+                    Let::Value(name, _) => Some(ident(name)),
+                    Let::SinCos(..) | Let::SinCosArray(_) => None,
+                })
+                .collect();
+            let statements = group.iter().map(|l| match l {
+                Let::Value(name, value) => {
+                    let (name, value) = (ident(name), value.tokens());
+                    quote! { #name = #value; }
+                }
+                Let::SinCos(..) | Let::SinCosArray(_) => l.tokens(),
+            });
+            let declare = (!names.is_empty()).then(|| quote! { let (#(#names,)*); });
+            quote! {
+                #declare
+                #(#statements)*
+            }
+        });
+        quote! { #(#groups)* }
+    }
+}
+
+/// Most statements a body emits as plain `let`s (see [`Body::let_tokens`]).
+pub const PLAIN_LETS: usize = 1024;
+
+/// Values declared by one `let (…);` in a longer body.
+pub const DECLARED_TOGETHER: usize = 256;
+
+impl Let {
+    /// The statement as a `let`.
+    fn tokens(&self) -> TokenStream {
+        match self {
             Let::Value(name, value) => {
                 let name = ident(name);
                 let value = value.tokens();
@@ -157,8 +203,7 @@ impl Body {
                     let ([#(#s),*], [#(#c),*]) = ::symdyn::math::sin_cos_array([#(#args),*]);
                 }
             }
-        });
-        quote! { #(#lets)* }
+        }
     }
 }
 
@@ -362,6 +407,32 @@ mod tests {
             Box::new(Code::Product(vec![var("b"), var("c")])),
         );
         assert_eq!(text(&e), "a / (b * c)");
+    }
+
+    /// A long body's values are declared in groups, so its scopes nest
+    /// one level per group, and each value is still computed in order.
+    #[test]
+    fn long_bodies_declare_their_values_in_groups() {
+        let n = PLAIN_LETS + 300;
+        let mut body = Body::default();
+        body.lets.push(Let::Value("t0".into(), var("x")));
+        for i in 1..n {
+            let previous = var(&format!("t{}", i - 1));
+            let value = Code::Sum(vec![(false, previous), (false, Code::Num(1.0))]);
+            body.lets.push(Let::Value(format!("t{i}"), value));
+        }
+        let text = body.let_tokens().to_string();
+        assert_eq!(text.matches("let").count(), n.div_ceil(DECLARED_TOGETHER));
+        assert!(text.starts_with("let (t0 , t1 ,"), "{}", &text[..40]);
+        assert!(text.contains("t1 = t0 + 1.0 ;"));
+        let short = Body {
+            lets: body.lets[..3].to_vec(),
+            outputs: vec![],
+        };
+        assert_eq!(
+            short.let_tokens().to_string(),
+            "let t0 = x ; let t1 = t0 + 1.0 ; let t2 = t1 + 1.0 ;"
+        );
     }
 
     #[test]

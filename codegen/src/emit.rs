@@ -92,7 +92,7 @@ pub fn robot(type_name: &str, out: &Outputs) -> Result<(TokenStream, Vec<Functio
     // `FRAC_1_SQRT_2`): the literal is the value the derivation computed.
     let tokens = quote! {
         #[automatically_derived]
-        #[allow(clippy::approx_constant)]
+        #[allow(clippy::approx_constant, clippy::needless_late_init)]
         impl #ty {
             #header
             #regressor_consts

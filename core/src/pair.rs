@@ -37,7 +37,7 @@ impl Lanes for f64 {
 impl PairOf<f64> for wide::f64x2 {
     #[inline(always)]
     fn new(a: f64, b: f64) -> Self {
-        wide::f64x2::new([a, b])
+        wide::f64x2::from([a, b])
     }
 
     #[inline(always)]

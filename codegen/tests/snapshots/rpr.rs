@@ -1,5 +1,5 @@
 #[automatically_derived]
-#[allow(clippy::approx_constant)]
+#[allow(clippy::approx_constant, clippy::needless_late_init)]
 impl Rpr {
     /// Number of joints (degrees of freedom).
     pub const DOF: usize = 3;

@@ -134,11 +134,70 @@ derivatives!(general7_derivatives, General7, 7, spec("general7"));
 #[robot(spec = "tests/robots/general6_drives.toml")]
 struct General6Drives;
 
-derivatives!(general6_drives_derivatives, General6Drives, 6, {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/tests/robots/general6_drives.toml"
-    );
-    let text = std::fs::read_to_string(path).expect(path);
-    symdyn::model::toml_spec::from_str(&text).expect(path)
-});
+/// A test robot's spec, `tests/robots/<stem>.toml`.
+fn test_robot(stem: &str) -> Spec {
+    let path = format!("{}/tests/robots/{stem}.toml", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    symdyn::model::toml_spec::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+derivatives!(
+    general6_drives_derivatives,
+    General6Drives,
+    6,
+    test_robot("general6_drives")
+);
+
+/// A 12-joint arm (`MAX_DOF`, two prismatic joints, nothing aligned): the
+/// largest chain the derive takes, its derivatives staged at `N = 12`. Its
+/// `C` and `Ḃ` have over 3 000 statements each: compiling this test in the
+/// dev profile crashed rustc (LLVM's debug info over 3 000 nested `let`
+/// scopes) until the emitter declared long bodies' values in groups.
+#[derive(symdyn::Robot, Clone, Copy, Debug, Default)]
+#[robot(spec = "tests/robots/general12.toml", skip(regressor))]
+struct General12;
+
+derivatives!(
+    general12_derivatives,
+    General12,
+    12,
+    test_robot("general12")
+);
+
+/// The 12-joint arm's kinematics and dynamics against the numeric model.
+#[test]
+fn general12_matches_the_numeric_model() {
+    let spec = test_robot("general12");
+    let model = numeric::<12>(&spec);
+    let mut states = States::<12>::new(&spec);
+    for k in 0..50 {
+        let (q, qd, qdd) = states.next();
+        let at = |f: &str| format!("general12 {f}, state {k}: q = {q}");
+        assert_close(&General12::fkine(&q), &model.fkine(&q), 1e-9, &at("fkine"));
+        assert_close(
+            &General12::jacobian(&q),
+            &model.jacobian(&q),
+            1e-9,
+            &at("J"),
+        );
+        assert_close(
+            &General12::mass_matrix(&q),
+            &model.mass_matrix(&q),
+            1e-9,
+            &at("B"),
+        );
+        assert_close(
+            &General12::inverse_dynamics(&q, &qd, &qdd),
+            &model.inverse_dynamics(&q, &qd, &qdd),
+            1e-9,
+            &at("τ"),
+        );
+        assert_close(
+            &General12::coriolis(&q, &qd),
+            &model.coriolis(&q, &qd),
+            1e-9,
+            &at("C"),
+        );
+        assert_close(&General12::gravity(&q), &model.gravity(&q), 1e-9, &at("g"));
+    }
+}
