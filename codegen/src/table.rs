@@ -322,7 +322,7 @@ pub const FUNCTIONS: &[Descriptor] = &[
     },
     Descriptor {
         name: "forward_dynamics",
-        doc: "Forward dynamics: the `q̈` with `inverse_dynamics(q, q̇, q̈) = τ` (friction included exactly as there), `q̈ = B⁻¹ (τ − τ_f − C q̇ − g)` by an unrolled LDLᵀ factorisation of `B` (no pivoting: `B` is positive definite), straight-line and allocation-free.",
+        doc: "Forward dynamics: the `q̈` with `inverse_dynamics(q, q̇, q̈) = τ` (friction included exactly as there), `q̈ = B⁻¹ (τ − τ_f − C q̇ − g)` by an unrolled LDLᵀ factorisation of `B`, tip joint first (no pivoting: `B` is positive definite), with `C q̇ + g` from one Newton–Euler pass; straight-line and allocation-free.",
         inputs: &[Q, Qd, Tau],
         shape: Shape::Vector,
         group: Group::Always,
@@ -330,7 +330,7 @@ pub const FUNCTIONS: &[Descriptor] = &[
     },
     Descriptor {
         name: "mass_matrix_inverse",
-        doc: "Inverse inertia matrix `B⁻¹(q) = L⁻ᵀ D⁻¹ L⁻¹` from the unrolled LDLᵀ factorisation of `B` (symmetric; each pair computed once).",
+        doc: "Inverse inertia matrix `B⁻¹(q) = L⁻ᵀ D⁻¹ L⁻¹` from the unrolled LDLᵀ factorisation of `B`, tip joint first (symmetric; each pair computed once).",
         inputs: &[Q],
         shape: Shape::Symmetric,
         group: Group::Always,

@@ -563,7 +563,7 @@ impl Rpr {
         let potential = 44.8317 * q2 + 2.837052 * c3 + 22.1734449;
         potential
     }
-    /// Forward dynamics: the `q̈` with `inverse_dynamics(q, q̇, q̈) = τ` (friction included exactly as there), `q̈ = B⁻¹ (τ − τ_f − C q̇ − g)` by an unrolled LDLᵀ factorisation of `B` (no pivoting: `B` is positive definite), straight-line and allocation-free. Emitted entry by entry, each from its cheaper derivation: 2 from the derivation, 1 from the expanded, trigonometry-collected (s² + c² = 1) derivation (of 3).
+    /// Forward dynamics: the `q̈` with `inverse_dynamics(q, q̇, q̈) = τ` (friction included exactly as there), `q̈ = B⁻¹ (τ − τ_f − C q̇ − g)` by an unrolled LDLᵀ factorisation of `B`, tip joint first (no pivoting: `B` is positive definite), with `C q̇ + g` from one Newton–Euler pass; straight-line and allocation-free. Emitted entry by entry, each from its cheaper derivation: 2 from the derivation, 1 from the expanded, trigonometry-collected (s² + c² = 1) derivation (of 3).
     #[inline]
     #[must_use]
     pub fn forward_dynamics(
@@ -594,7 +594,7 @@ impl Rpr {
         let qdd3 = 21.379360721482158 * t7 - 6.182911120652641 * s3 * t10 * t8;
         ::symdyn::vector([qdd1, qdd2, qdd3])
     }
-    /// Inverse inertia matrix `B⁻¹(q) = L⁻ᵀ D⁻¹ L⁻¹` from the unrolled LDLᵀ factorisation of `B` (symmetric; each pair computed once). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
+    /// Inverse inertia matrix `B⁻¹(q) = L⁻ᵀ D⁻¹ L⁻¹` from the unrolled LDLᵀ factorisation of `B`, tip joint first (symmetric; each pair computed once). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
     #[inline]
     #[must_use]
     pub fn mass_matrix_inverse(

@@ -72,7 +72,8 @@ pub struct Derivation {
     /// `∂τ/∂q̇` (Coulomb friction is piecewise constant in `q̇`).
     pub tau_derivatives: PairForms,
     /// `q̈ = B⁻¹ (τ − C q̇ − g)` in the symbols `tau1..tauN` (which stand for
-    /// `τ − τ_f`): an unrolled LDLᵀ of the CRBA's `B`.
+    /// `τ − τ_f`): an unrolled LDLᵀ of the CRBA's `B`, tip joint first, with
+    /// `C q̇ + g` from one RNE pass.
     pub forward_dynamics: DVector<Expr>,
     /// `B⁻¹(q) = L⁻ᵀ D⁻¹ L⁻¹` from the same factorisation.
     pub mass_matrix_inverse: DMatrix<Expr>,
