@@ -282,22 +282,24 @@ fn backward<T: Lanes, const N: usize>(
         let row_inertia = rows[i].map(splat);
         let c = composite.coriolis_transpose(&stage.axis[i]);
         let row_coriolis = [c.x, c.y, c.z].map(splat);
+        // Eq. 13, j ≤ i: (∂τ_i/∂q_j, ∂τ_i/∂q̇_j) = I^C_i S_i · (Ψ̈_j, 2Ψ̇_j) + B^Cᵀ_i S_i · (Ψ̇_j, S_j).
         for j in 0..=i {
-            let [by_q, by_qd] = (pair::dot(&row_inertia, &motion[j])
+            let [dq, dqd] = (pair::dot(&row_inertia, &motion[j])
                 + pair::dot(&row_coriolis, &angular[j]))
             .lanes();
-            d_q[at(i, j)] = by_q;
-            d_qd[at(i, j)] = by_qd;
+            d_q[at(i, j)] = dq;
+            d_qd[at(i, j)] = dqd;
         }
+        // Eq. 13, k < i: S_k · (S_i ×* F_i + I^C_i Ψ̈_i + B^C_i Ψ̇_i, 2 I^C_i Ψ̇_i + B^C_i S_i).
         let moved = cross_force(&stage.axis[i], &force[i]);
         let inertial = composite.inertia_pairs(&motion[i]);
         let coriolis = composite.coriolis_pairs(&angular[i]);
         let subtree: [T::Pair; 6] =
             core::array::from_fn(|k| inertial[k] + coriolis[k] + pair(moved[k], T::zero()));
         for k in 0..i {
-            let [by_q, by_qd] = pair::dot(&axis[k], &subtree).lanes();
-            d_q[at(k, i)] = by_q;
-            d_qd[at(k, i)] = by_qd;
+            let [dq, dqd] = pair::dot(&axis[k], &subtree).lanes();
+            d_q[at(k, i)] = dq;
+            d_qd[at(k, i)] = dqd;
         }
     }
 }
