@@ -22,7 +22,11 @@ use symdyn_model::{NumericModel, RegressorModel, RobotModel};
 use symdyn_robots::{General6, General7, Panda, Puma560, Rpr, Stanford};
 use symdyn_testkit::ThreadCpuTime;
 
-/// Times `f` on the next state each iteration.
+/// Times `f` on the next state each iteration. Its result goes through
+/// `black_box` where it was written and is not returned: returned, criterion
+/// copies it once more, and reading a just-written 6×6 matrix back stalls
+/// store forwarding (20–30 ns a call; Pinocchio's harness escapes its
+/// result in place too).
 fn time<M: Measurement + 'static, const N: usize, T>(
     c: &mut Criterion<M>,
     id: &str,
@@ -31,7 +35,9 @@ fn time<M: Measurement + 'static, const N: usize, T>(
 ) {
     let mut cycle = Cycle::new(states);
     c.bench_function(id, |b| {
-        b.iter(|| black_box(f(black_box(cycle.next_state()))))
+        b.iter(|| {
+            black_box(f(black_box(cycle.next_state())));
+        })
     });
 }
 
