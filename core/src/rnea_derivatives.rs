@@ -146,6 +146,11 @@ impl<T: Field> Composite<T> {
         core::array::from_fn(|j| Composite::new(stage, j))
     }
 
+    /// Each joint's row `I^C_i S_i`, which `B` and the backward loops share.
+    fn rows<const N: usize>(composites: &[Self; N], stage: &Stage<T, N>) -> [[T; 6]; N] {
+        core::array::from_fn(|i| composites[i].inertia(&stage.axis[i]))
+    }
+
     /// `I x = (Ī x_ω + h × x_v, m x_v − h × x_ω)`.
     fn inertia(&self, x: &[T; 6]) -> [T; 6] {
         let (w, v) = halves(x);
@@ -230,7 +235,7 @@ pub fn assemble<T: Lanes, const N: usize>(
     stage: &Stage<T, N>,
 ) -> (SMatrix<T, N, N>, SMatrix<T, N, N>) {
     let composites = Composite::all(stage);
-    let rows = core::array::from_fn(|i| composites[i].inertia(&stage.axis[i]));
+    let rows = Composite::rows(&composites, stage);
     let mut d_q = SMatrix::<T, N, N>::zeros();
     let mut d_qd = SMatrix::<T, N, N>::zeros();
     backward(
@@ -327,7 +332,7 @@ pub fn forward_dynamics_derivatives<const N: usize>(
     viscous: &[f64; N],
 ) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
     let composites = Composite::all(stage);
-    let rows: [[f64; 6]; N] = core::array::from_fn(|j| composites[j].inertia(&stage.axis[j]));
+    let rows = Composite::rows(&composites, stage);
     let mut b = SMatrix::<f64, N, N>::zeros();
     for i in 0..N {
         for j in 0..=i {
