@@ -61,6 +61,8 @@ const S: [f64; 6] = [
     f64::from_bits(0xBE5A_E5E6_8A2B_9CEB),
     f64::from_bits(0x3DE5_D93A_5ACF_D57C),
 ];
+/// [`S`] negated, as [`kernel_sin`] sums it.
+const MINUS_S: [f64; 6] = [-S[0], -S[1], -S[2], -S[3], -S[4], -S[5]];
 /// cos x ≈ 1 − x²/2 + x⁴·(C1 + x²·(C2 + … + x⁸·C6)) on [−π/4, π/4] (fdlibm
 /// `__kernel_cos`; 1/24, −1/720, … perturbed to a minimax fit).
 const C: [f64; 6] = [
@@ -160,12 +162,12 @@ fn sin_cos_lanes(
         n[i] = shifted - TO_INT;
     }
     let mut y0 = [0.0; MAX_UNROLLED];
-    let mut y1 = [0.0; MAX_UNROLLED];
+    let mut minus_y1 = [0.0; MAX_UNROLLED];
     // A bit per lane rather than `&&`, so the test stays branch-free.
     let mut short_ok = true;
     for i in 0..len {
         let r = reduce_short(x[i], n[i]);
-        (y0[i], y1[i]) = r;
+        (y0[i], minus_y1[i]) = r;
         // NaN compares false, so NaN and ±∞ fail here too.
         short_ok &= (abs(x[i]) <= FAST_LIMIT) & (abs(r.0) >= abs(n[i]) * SHORT_MIN_RATIO);
     }
@@ -175,8 +177,8 @@ fn sin_cos_lanes(
     let mut sin = [0.0; MAX_UNROLLED];
     let mut cos = [0.0; MAX_UNROLLED];
     for i in 0..len {
-        let s = kernel_sin(y0[i], y1[i]);
-        let c = kernel_cos(y0[i], y1[i]);
+        let s = kernel_sin(y0[i], minus_y1[i]);
+        let c = kernel_cos(y0[i], minus_y1[i]);
         (sin[i], cos[i]) = rotate(s, c, quadrant[i]);
     }
     (sin, cos)
@@ -204,8 +206,12 @@ fn sin_cos_precise(x: f64) -> (f64, f64) {
     }
     let shifted = x * INV_PIO2 + TO_INT;
     let n = shifted - TO_INT;
-    let (y0, y1) = reduce(x, n);
-    rotate(kernel_sin(y0, y1), kernel_cos(y0, y1), shifted.to_bits())
+    let (y0, minus_y1) = reduce(x, n);
+    rotate(
+        kernel_sin(y0, minus_y1),
+        kernel_cos(y0, minus_y1),
+        shifted.to_bits(),
+    )
 }
 
 /// `(sin, cos)` of `r + n·π/2` from `(sin r, cos r)` and the low bits of `n`
@@ -223,7 +229,8 @@ fn rotate(s: f64, c: f64, quadrant: u64) -> (f64, f64) {
     )
 }
 
-/// `x − n·π/2` as a double-double `(y₀, y₁)` with the two-part constant
+/// `x − n·π/2` as a double-double `y₀ + y₁`, returned as `(y₀, −y₁)` (see
+/// [`kernel_sin`]), with the two-part constant
 /// (fdlibm's first medium step): `x − n·P1` is exact and `n·P1T` is off by
 /// at most `|n|·2⁻⁸⁵`, as is `P1 + P1T` from π/2, so the error is below
 /// `|n|·2⁻⁸⁴`. Where `|y₀| ≥ |n|·`[`SHORT_MIN_RATIO`] that is at most 2⁻⁶⁰
@@ -236,10 +243,11 @@ fn reduce_short(x: f64, n: f64) -> (f64, f64) {
     let r = x - n * PIO2_1;
     let w = n * PIO2_1T;
     let y0 = r - w;
-    (y0, (r - y0) - w)
+    (y0, w - (r - y0))
 }
 
-/// `x − n·π/2` as a double-double `(y₀, y₁)`, good to ~118 bits even for the
+/// `x − n·π/2` as a double-double `y₀ + y₁`, returned as `(y₀, −y₁)`, good
+/// to ~118 bits even for the
 /// double nearest a multiple of π/2: every product `n·Pᵢ` is exact, every
 /// subtraction's rounding error is recovered ([`two_diff`]) and summed with
 /// the last tail.
@@ -251,7 +259,7 @@ fn reduce(x: f64, n: f64) -> (f64, f64) {
     let (r3, e3) = two_diff(r2, n * PIO2_3);
     let low = (e2 + e3) - n * PIO2_3T;
     let y0 = r3 + low;
-    (y0, low - (y0 - r3))
+    (y0, (y0 - r3) - low)
 }
 
 /// `a − b` rounded and its exact rounding error (Knuth's TwoSum, no
@@ -264,26 +272,30 @@ fn two_diff(a: f64, b: f64) -> (f64, f64) {
     (d, (a - a_part) - (b - b_part))
 }
 
-/// sin(x + y) for |x| ≤ π/4, |y| ≤ ulp(x)/2 (fdlibm `__kernel_sin` with the tail).
+/// sin(x + y) for |x| ≤ π/4, |y| ≤ ulp(x)/2, from `x` and `minus_y = −y`:
+/// fdlibm's `__kernel_sin` polynomial `x + x³·(S1 + x²·P)` plus the tail's
+/// first-order term `y` (fdlibm adds `y·(1 − x²/2)`; the dropped `x²y/2` is
+/// below 0.16 ulp of the result). Summed as `x − (x³·(−S1 − x²·P) + (−y))`
+/// so that the small terms are `+0` for `x = −0`, whose sine keeps its sign.
 #[inline(always)]
-fn kernel_sin(x: f64, y: f64) -> f64 {
+fn kernel_sin(x: f64, minus_y: f64) -> f64 {
     let z = x * x;
     let w = z * z;
-    let r = S[1] + z * (S[2] + z * S[3]) + z * w * (S[4] + z * S[5]);
-    let v = z * x;
-    x - ((z * (0.5 * y - v * r) - y) - v * S[0])
+    let s = &MINUS_S;
+    let minus_p = s[0] + z * (s[1] + z * (s[2] + z * s[3]) + z * w * (s[4] + z * s[5]));
+    x - (z * x * minus_p + minus_y)
 }
 
-/// cos(x + y) for |x| ≤ π/4, |y| ≤ ulp(x)/2 (fdlibm `__kernel_cos`): 1 − x²/2
-/// is formed with its rounding error recovered.
+/// cos(x + y) for |x| ≤ π/4, |y| ≤ ulp(x)/2, from `x` and `minus_y = −y`:
+/// fdlibm's `__kernel_cos` polynomial summed as `1 + ((x⁴·P − x·y) − x²/2)`,
+/// the last addition the one rounding of size (fdlibm also recovers
+/// `1 − x²/2`'s, a quarter ulp, at three more operations).
 #[inline(always)]
-fn kernel_cos(x: f64, y: f64) -> f64 {
+fn kernel_cos(x: f64, minus_y: f64) -> f64 {
     let z = x * x;
     let w = z * z;
     let r = z * (C[0] + z * (C[1] + z * C[2])) + w * w * (C[3] + z * (C[4] + z * C[5]));
-    let hz = 0.5 * z;
-    let one_minus_hz = 1.0 - hz;
-    one_minus_hz + (((1.0 - one_minus_hz) - hz) + (z * r - x * y))
+    1.0 + ((z * r + x * minus_y) - 0.5 * z)
 }
 
 /// `|x|` by clearing the sign bit (`f64::abs` is not in `core` on every

@@ -19,7 +19,8 @@
 //! for both, `DIR,DIR,…` takes each benchmark's least median over several
 //! runs' result directories: on a shared machine disturbances only add
 //! time),
-//! `--pinocchio FILE` (default `benches/pinocchio/results.json`),
+//! `--pinocchio FILE` (default `benches/pinocchio/results.json`; `FILE,FILE,…`
+//! takes each cell's least median over several harness runs, as for ours),
 //! `--ns-per-op X --ns-per-sincos Y` (this core's scalar throughput, from
 //! `core_throughput`: the limit columns are `(mul + add + div) · X`, a
 //! bound for scalar code, and that `+ trig · Y`, an estimate that assumes
@@ -157,13 +158,31 @@ fn results(dirs: &Path) -> Result<BTreeMap<String, f64>, String> {
     Ok(least)
 }
 
-/// Pinocchio's thread-CPU medians from the harness's `results.json`:
-/// `(robot, quantity, build) → ns` (a record without `build` is `native`,
-/// the only build of older harness runs).
-fn pinocchio(path: &Path) -> Result<BTreeMap<(String, String, String), f64>, String> {
-    if !path.is_file() {
-        return Ok(BTreeMap::new());
+/// Pinocchio's thread-CPU medians from the harness's `results.json` files
+/// (comma-separated), each cell's least over them: `(robot, quantity, build)
+/// → ns` (a record without `build` is `native`, the only build of older
+/// harness runs). A file that does not exist contributes nothing.
+fn pinocchio(paths: &Path) -> Result<BTreeMap<Cell, f64>, String> {
+    let mut least = BTreeMap::new();
+    for path in paths.to_string_lossy().split(',').map(Path::new) {
+        if !path.is_file() {
+            continue;
+        }
+        for (cell, ns) in pinocchio_run(path)? {
+            least
+                .entry(cell)
+                .and_modify(|m: &mut f64| *m = m.min(ns))
+                .or_insert(ns);
+        }
     }
+    Ok(least)
+}
+
+/// A Pinocchio cell: `(robot, quantity, build)`.
+type Cell = (String, String, String);
+
+/// The cells of one harness run's `results.json`.
+fn pinocchio_run(path: &Path) -> Result<Vec<(Cell, f64)>, String> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let json: Value =
@@ -172,7 +191,7 @@ fn pinocchio(path: &Path) -> Result<BTreeMap<(String, String, String), f64>, Str
         .get("times")
         .and_then(Value::as_array)
         .ok_or_else(|| format!("{}: no `times` list", path.display()))?;
-    let mut out = BTreeMap::new();
+    let mut out = Vec::new();
     for t in times {
         let field = |k: &str| t.get(k).and_then(Value::as_str).map(str::to_owned);
         let (Some(robot), Some(quantity), Some(ns)) = (
@@ -183,7 +202,7 @@ fn pinocchio(path: &Path) -> Result<BTreeMap<(String, String, String), f64>, Str
             return Err(format!("{}: malformed time record {t}", path.display()));
         };
         let build = field("build").unwrap_or_else(|| "native".into());
-        out.insert((robot, quantity, build), ns);
+        out.push(((robot, quantity, build), ns));
     }
     Ok(out)
 }
