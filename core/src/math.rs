@@ -122,14 +122,19 @@ pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
 
 /// Lane `i` of `x`, or past its end a padding lane: with one-register
 /// chunks (AVX) 0, which needs no reduction; with SSE2's long chunks the
-/// last lane repeated (taking that lane's path), a load like the others
-/// (whichever measured faster on this machine).
+/// last lane plus ½ (finite where it is, so it takes that lane's path).
+/// Not the last lane itself: LLVM then merges the two lanes and shuffles
+/// the results apart, which cost an odd N more instructions than N + 1
+/// (callgrind, 5 angles: 420 instructions against 407 for 6; 7: 536
+/// against 520); padded so, an odd N costs what N + 1 does.
 #[inline(always)]
 fn pad<const N: usize>(x: &[f64; N], i: usize) -> f64 {
     if MAX_UNROLLED == LANES {
         if i < N { x[i] } else { 0.0 }
+    } else if i < N {
+        x[i]
     } else {
-        x[i.min(N - 1)]
+        x[N - 1] + 0.5
     }
 }
 
