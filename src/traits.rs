@@ -1,4 +1,5 @@
-//! The trait impls of a derived robot, emitted as `::symdyn::__impl_traits!(Type, N[, P])`.
+//! The trait impls of a derived robot, emitted as
+//! `::symdyn::__impl_traits!(Type, N[, P][; no_derivatives])`.
 //!
 //! A macro in the facade rather than tokens from the derive, because whether
 //! the traits exist depends on this crate's `std` feature, which the derive
@@ -13,6 +14,47 @@
 #[macro_export]
 macro_rules! __impl_traits {
     ($ty:ident, $n:literal) => {
+        $crate::__impl_traits!(@robot $ty, $n, {
+            #[inline]
+            fn inverse_dynamics_derivatives(
+                &self,
+                q: &$crate::nalgebra::SVector<f64, $n>,
+                qd: &$crate::nalgebra::SVector<f64, $n>,
+                qdd: &$crate::nalgebra::SVector<f64, $n>,
+            ) -> (
+                $crate::nalgebra::SMatrix<f64, $n, $n>,
+                $crate::nalgebra::SMatrix<f64, $n, $n>,
+            ) {
+                <$ty>::inverse_dynamics_derivatives(q, qd, qdd)
+            }
+            #[inline]
+            fn forward_dynamics_derivatives(
+                &self,
+                q: &$crate::nalgebra::SVector<f64, $n>,
+                qd: &$crate::nalgebra::SVector<f64, $n>,
+                tau: &$crate::nalgebra::SVector<f64, $n>,
+            ) -> (
+                $crate::nalgebra::SMatrix<f64, $n, $n>,
+                $crate::nalgebra::SMatrix<f64, $n, $n>,
+                $crate::nalgebra::SMatrix<f64, $n, $n>,
+            ) {
+                <$ty>::forward_dynamics_derivatives(q, qd, tau)
+            }
+        });
+    };
+    // `skip(derivatives)`: the trait's default derivative methods.
+    ($ty:ident, $n:literal; no_derivatives) => {
+        $crate::__impl_traits!(@robot $ty, $n, {});
+    };
+    ($ty:ident, $n:literal, $p:literal) => {
+        $crate::__impl_traits!($ty, $n);
+        $crate::__impl_traits!(@regressor $ty, $n, $p);
+    };
+    ($ty:ident, $n:literal, $p:literal; no_derivatives) => {
+        $crate::__impl_traits!($ty, $n; no_derivatives);
+        $crate::__impl_traits!(@regressor $ty, $n, $p);
+    };
+    (@robot $ty:ident, $n:literal, { $($derivatives:tt)* }) => {
         #[automatically_derived]
         impl $crate::model::RobotModel<$n> for $ty {
             #[inline]
@@ -122,35 +164,10 @@ macro_rules! __impl_traits {
                     )))
                 }
             }
-            #[inline]
-            fn inverse_dynamics_derivatives(
-                &self,
-                q: &$crate::nalgebra::SVector<f64, $n>,
-                qd: &$crate::nalgebra::SVector<f64, $n>,
-                qdd: &$crate::nalgebra::SVector<f64, $n>,
-            ) -> (
-                $crate::nalgebra::SMatrix<f64, $n, $n>,
-                $crate::nalgebra::SMatrix<f64, $n, $n>,
-            ) {
-                <$ty>::inverse_dynamics_derivatives(q, qd, qdd)
-            }
-            #[inline]
-            fn forward_dynamics_derivatives(
-                &self,
-                q: &$crate::nalgebra::SVector<f64, $n>,
-                qd: &$crate::nalgebra::SVector<f64, $n>,
-                tau: &$crate::nalgebra::SVector<f64, $n>,
-            ) -> (
-                $crate::nalgebra::SMatrix<f64, $n, $n>,
-                $crate::nalgebra::SMatrix<f64, $n, $n>,
-                $crate::nalgebra::SMatrix<f64, $n, $n>,
-            ) {
-                <$ty>::forward_dynamics_derivatives(q, qd, tau)
-            }
+            $($derivatives)*
         }
     };
-    ($ty:ident, $n:literal, $p:literal) => {
-        $crate::__impl_traits!($ty, $n);
+    (@regressor $ty:ident, $n:literal, $p:literal) => {
         #[automatically_derived]
         impl $crate::model::RegressorModel<$n, $p> for $ty {
             #[inline]

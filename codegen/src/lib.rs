@@ -46,6 +46,11 @@ pub struct Options {
     pub type_name: String,
     /// Emit `regressor`, `PARAMETERS` and the `RegressorModel` impl.
     pub regressor: bool,
+    /// Emit `inverse_dynamics_derivatives` and `forward_dynamics_derivatives`
+    /// (without them the `RobotModel` methods of those names are the
+    /// trait's defaults: central differences of `inverse_dynamics`, and
+    /// `−B⁻¹` times those).
+    pub derivatives: bool,
     /// Also emit `pub struct TypeName;` with a doc comment (for `build.rs` and
     /// `symdyn generate`; the derive has the user's struct).
     pub emit_struct: bool,
@@ -57,6 +62,7 @@ impl Options {
         Options {
             type_name: type_name.into(),
             regressor: true,
+            derivatives: true,
             emit_struct: false,
         }
     }
@@ -116,7 +122,7 @@ pub fn generate(spec: &Spec, options: &Options) -> Result<TokenStream, Error> {
         return Err(Error::TypeName(options.type_name.clone()));
     }
     spec.validate().map_err(|e| Error::Invalid(e.to_string()))?;
-    let outputs = derive::outputs(spec, options.regressor, true)?;
+    let outputs = derive::outputs(spec, options.regressor, options.derivatives)?;
     let (items, _) = emit::robot(&options.type_name, &outputs)?;
     let ty = format_ident!("{}", options.type_name);
     let reductions = reductions(spec, &ty);
@@ -184,7 +190,7 @@ pub fn doc_text(s: &str) -> String {
 /// (what the `*_OPS` constants hold).
 pub fn op_counts(spec: &Spec, options: &Options) -> Result<Vec<emit::FunctionOps>, Error> {
     spec.validate().map_err(|e| Error::Invalid(e.to_string()))?;
-    let outputs = derive::outputs(spec, options.regressor, true)?;
+    let outputs = derive::outputs(spec, options.regressor, options.derivatives)?;
     Ok(emit::robot(&options.type_name, &outputs)?.1)
 }
 
@@ -229,6 +235,22 @@ mod tests {
         assert!(
             full.contains("fn regressor") && full.contains("::symdyn::__impl_traits!(Rpr, 3, 30);")
         );
+    }
+
+    #[test]
+    fn skipping_the_derivatives_drops_them_and_their_trait_methods() {
+        let mut options = Options::new("Rpr");
+        options.derivatives = false;
+        let source = generate_source(&Spec::study_rpr(), &options).unwrap();
+        assert!(
+            !source.contains("fn inverse_dynamics_derivatives")
+                && !source.contains("fn forward_dynamics_derivatives")
+        );
+        assert!(source.contains("fn forward_dynamics") && source.contains("fn regressor"));
+        assert!(source.contains("::symdyn::__impl_traits!(Rpr, 3, 30; no_derivatives);"));
+        options.regressor = false;
+        let source = generate_source(&Spec::study_rpr(), &options).unwrap();
+        assert!(source.contains("::symdyn::__impl_traits!(Rpr, 3; no_derivatives);"));
     }
 
     #[test]

@@ -7,7 +7,7 @@ use crate::constant::{self, ValueError};
 use crate::errors::Errors;
 use crate::parse::{self, Attr, Entry, EntryValue, Input, Value, ValueKind};
 use crate::spans::Spans;
-use crate::symbol::{REGRESSOR, ROBOT_KEYS, RobotKey, Symbol, names};
+use crate::symbol::{DERIVATIVES, REGRESSOR, ROBOT_KEYS, RobotKey, Symbol, names};
 use crate::transform;
 use proc_macro2::Span;
 use std::path::PathBuf;
@@ -342,25 +342,25 @@ fn skip(entry: &Entry, options: &mut Options) -> Result<(), ValueError> {
     let EntryValue::List(tokens, span) = &entry.value else {
         return Err(ValueError {
             span: entry.value_span(),
-            message: "write `skip(regressor)`".into(),
+            message: "write `skip(regressor)`, `skip(derivatives)` or both".into(),
         });
     };
     let items = parse::list_values(tokens).map_err(syntax)?;
     if items.is_empty() {
         return Err(ValueError {
             span: *span,
-            message: "`skip()` lists what not to emit: `skip(regressor)`".into(),
+            message: "`skip()` lists what not to emit: `skip(regressor, derivatives)`".into(),
         });
     }
     for item in items {
         match &item.kind {
             ValueKind::Ident(i) if *i == REGRESSOR => options.regressor = false,
+            ValueKind::Ident(i) if *i == DERIVATIVES => options.derivatives = false,
             _ => {
                 return Err(ValueError {
                     span: item.span,
-                    message:
-                        "only `regressor` can be skipped (everything else is part of `RobotModel`)"
-                            .into(),
+                    message: "only `regressor` and `derivatives` can be skipped (everything else is part of `RobotModel`)"
+                        .into(),
                 });
             }
         }
@@ -424,6 +424,19 @@ mod tests {
         );
         assert_eq!(spec, Spec::study_rpr());
         assert!(c.options.regressor);
+        assert!(c.options.derivatives);
+    }
+
+    #[test]
+    fn both_outputs_can_be_skipped() {
+        let c = checked(syn::parse_quote! {
+            #[robot(skip(regressor, derivatives))]
+            #[dh(theta = q1, d = 0, a = 0.4, alpha = 0)]
+            #[inertial(mass = 1.0, com = [-0.2, 0, 0], inertia = box(0.4, 0.05, 0.05))]
+            struct One;
+        })
+        .unwrap_or_else(|e| panic!("{:?}", messages(e)));
+        assert!(!c.options.regressor && !c.options.derivatives);
     }
 
     #[test]
@@ -440,7 +453,10 @@ mod tests {
         let m = messages(e);
         let has = |s: &str| m.iter().any(|x| x.contains(s));
         assert!(has("unknown convention `craig`"), "{m:?}");
-        assert!(has("only `regressor` can be skipped"), "{m:?}");
+        assert!(
+            has("only `regressor` and `derivatives` can be skipped"),
+            "{m:?}"
+        );
         assert!(
             has("unknown key `alfa`") && has("did you mean `alpha`"),
             "{m:?}"
@@ -503,6 +519,7 @@ mod tests {
         assert_eq!(s.name, "two");
         assert_eq!(s.convention, Convention::Modified);
         assert!(!c.options.regressor);
+        assert!(c.options.derivatives);
         assert_eq!(s.joints[0].name.as_deref(), Some("shoulder"));
         assert_eq!(s.joints[0].limits.position, Some([-1.0, 1.0]));
         assert_eq!(s.joints[0].drive.coulomb, [0.2, -0.3]);

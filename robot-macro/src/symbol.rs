@@ -63,8 +63,9 @@ pub const MASS: Symbol = Symbol("mass");
 pub const COM: Symbol = Symbol("com");
 pub const INERTIA: Symbol = Symbol("inertia");
 
-/// The skippable output of `skip(…)`.
+/// The skippable outputs of `skip(…)`.
 pub const REGRESSOR: Symbol = Symbol("regressor");
+pub const DERIVATIVES: Symbol = Symbol("derivatives");
 
 /// What a `#[robot(…)]` key sets.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

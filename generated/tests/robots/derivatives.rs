@@ -201,3 +201,35 @@ fn general12_matches_the_numeric_model() {
         assert_close(&General12::gravity(&q), &model.gravity(&q), 1e-9, &at("g"));
     }
 }
+
+/// The Puma 560 derived with `skip(derivatives)`: no derivative functions
+/// are emitted, so its `RobotModel` derivative methods are the trait's
+/// defaults (central differences of the generated `inverse_dynamics`).
+#[derive(symdyn::Robot, Clone, Copy, Debug, Default)]
+#[robot(spec = "../robots/puma560.toml", skip(derivatives))]
+struct Puma560NoDerivatives;
+
+/// Without its derivative functions the robot still answers the trait's
+/// derivative methods, by the defaults, and they agree with the numeric
+/// model's analytical derivatives (to the finite differences' accuracy).
+#[test]
+fn skipped_derivatives_fall_back_to_the_trait_defaults() {
+    let spec = spec("puma560");
+    let model = numeric::<6>(&spec);
+    let robot = Puma560NoDerivatives;
+    let mut states = States::<6>::new(&spec);
+    for k in 0..STATES {
+        let (q, qd, qdd) = states.next();
+        let at = |f: &str| format!("skip(derivatives) {f}, state {k}");
+        let (dq, dqd) = RobotModel::inverse_dynamics_derivatives(&robot, &q, &qd, &qdd);
+        let (rq, rqd) = model.inverse_dynamics_derivatives(&q, &qd, &qdd);
+        assert_close(&dq, &rq, FD_TOL, &at("∂τ/∂q"));
+        assert_close(&dqd, &rqd, FD_TOL, &at("∂τ/∂q̇"));
+        let tau = robot.inverse_dynamics(&q, &qd, &qdd);
+        let (aq, aqd, minv) = RobotModel::forward_dynamics_derivatives(&robot, &q, &qd, &tau);
+        let (bq, bqd, binv) = model.forward_dynamics_derivatives(&q, &qd, &tau);
+        assert_close(&aq, &bq, FD_TOL, &at("∂q̈/∂q"));
+        assert_close(&aqd, &bqd, FD_TOL, &at("∂q̈/∂q̇"));
+        assert_close(&minv, &binv, 1e-9, &at("B⁻¹"));
+    }
+}
