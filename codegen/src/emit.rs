@@ -84,12 +84,12 @@ pub fn robot(type_name: &str, out: &Outputs) -> Result<(TokenStream, Vec<Functio
         }
         None => (TokenStream::new(), None),
     };
-    let traits = match (p, out.derivatives.is_some()) {
-        (Some(p), true) => quote! { ::symdyn::__impl_traits!(#ty, #nn, #p); },
-        (None, true) => quote! { ::symdyn::__impl_traits!(#ty, #nn); },
-        (Some(p), false) => quote! { ::symdyn::__impl_traits!(#ty, #nn, #p; no_derivatives); },
-        (None, false) => quote! { ::symdyn::__impl_traits!(#ty, #nn; no_derivatives); },
-    };
+    let regressor = p.map(|p| quote! { , #p });
+    let no_derivatives = out
+        .derivatives
+        .is_none()
+        .then(|| quote! { ; no_derivatives });
+    let traits = quote! { ::symdyn::__impl_traits!(#ty, #nn #regressor #no_derivatives); };
     // A folded constant may equal a named one (cos π/4 from a URDF's rpy is
     // `FRAC_1_SQRT_2`): the literal is the value the derivation computed.
     let tokens = quote! {

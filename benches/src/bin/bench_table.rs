@@ -146,16 +146,13 @@ fn sincos_array_costs(value: &str) -> Result<BTreeMap<u32, f64>, String> {
 /// Criterion medians under `dirs` (comma-separated), each benchmark's least
 /// over them; a directory that does not exist contributes nothing.
 fn results(dirs: &Path) -> Result<BTreeMap<String, f64>, String> {
-    let mut least: BTreeMap<String, f64> = BTreeMap::new();
+    let mut runs = Vec::new();
     for dir in dirs.to_string_lossy().split(',').map(Path::new) {
-        if !dir.is_dir() {
-            continue;
-        }
-        for (id, ns) in medians(dir)? {
-            least.entry(id).and_modify(|m| *m = m.min(ns)).or_insert(ns);
+        if dir.is_dir() {
+            runs.extend(medians(dir)?);
         }
     }
-    Ok(least)
+    Ok(least(runs))
 }
 
 /// Pinocchio's thread-CPU medians from the harness's `results.json` files
@@ -163,19 +160,25 @@ fn results(dirs: &Path) -> Result<BTreeMap<String, f64>, String> {
 /// → ns` (a record without `build` is `native`, the only build of older
 /// harness runs). A file that does not exist contributes nothing.
 fn pinocchio(paths: &Path) -> Result<BTreeMap<Cell, f64>, String> {
-    let mut least = BTreeMap::new();
+    let mut runs = Vec::new();
     for path in paths.to_string_lossy().split(',').map(Path::new) {
-        if !path.is_file() {
-            continue;
-        }
-        for (cell, ns) in pinocchio_run(path)? {
-            least
-                .entry(cell)
-                .and_modify(|m: &mut f64| *m = m.min(ns))
-                .or_insert(ns);
+        if path.is_file() {
+            runs.extend(pinocchio_run(path)?);
         }
     }
-    Ok(least)
+    Ok(least(runs))
+}
+
+/// Each key's least time over several runs (disturbances only add time).
+fn least<K: Ord>(times: impl IntoIterator<Item = (K, f64)>) -> BTreeMap<K, f64> {
+    let mut least = BTreeMap::new();
+    for (key, ns) in times {
+        least
+            .entry(key)
+            .and_modify(|m: &mut f64| *m = m.min(ns))
+            .or_insert(ns);
+    }
+    least
 }
 
 /// A Pinocchio cell: `(robot, quantity, build)`.
