@@ -150,6 +150,14 @@ const SIMPLIFY_MAX_DOF: usize = 3;
 /// 59 KB (README, "Performance").
 const STRAIGHT_LINE_LIMIT: u32 = 4000;
 
+/// Above this [DAG estimate](symdyn_expr::dag_cost) in every form, a
+/// derivative function is emitted staged without scheduling its forms
+/// first: scheduling removes at most 42 % of the estimate on the shipped
+/// robots (the analytical recursion's forms; 13–27 % for the others), so
+/// such a function could not come in under [`STRAIGHT_LINE_LIMIT`], and
+/// scheduling the forms only to find that out was half of a 7-DoF derive.
+const STAGED_ESTIMATE: u32 = 2 * STRAIGHT_LINE_LIMIT;
+
 /// One function and its op count.
 fn function(d: &Descriptor, out: &Outputs) -> Result<(TokenStream, Ops), Error> {
     let n = out.dof;
@@ -171,26 +179,42 @@ fn function(d: &Descriptor, out: &Outputs) -> Result<(TokenStream, Ops), Error> 
             (body, note, None)
         }
         Content::Derivatives(source, stage) => {
-            let (body, note, _) = choose(d, &source(out), n)?;
-            let straight = body.op_count();
-            if straight.cost() > STRAIGHT_LINE_LIMIT {
-                let staged_form = stage(out);
-                let run_time = match staged_form.kind {
-                    StagedKind::Tau => {
-                        "whose backward products and dot products (eq. 13) `symdyn::rnea_derivatives::assemble` takes at run time"
-                    }
-                    StagedKind::ForwardDynamics => {
-                        "at q̈ = 0, from which `symdyn::rnea_derivatives::forward_dynamics_derivatives` finds `B`, `q̈`, `B⁻¹` (Cholesky), the vectors at `q̈` and `−B⁻¹ ∂τ` at run time"
-                    }
-                };
-                let (body, tail) = staged(d, &staged_form, out)?;
-                let note = format!(
-                    "Emitted staged: the analytical recursion (Carpentier & Mansard 2018) as straight-line code up to its per-joint vectors, {run_time} (the whole function straight-line would be {} operations, more than fits the instruction cache).",
-                    straight.mul + straight.add
-                );
-                (body, Some(note), Some(tail))
+            let source = source(out);
+            let estimate = source
+                .forms
+                .iter()
+                .map(|(_, form)| symdyn_expr::dag_cost(form))
+                .min()
+                .unwrap_or(0);
+            let straight = if estimate > STAGED_ESTIMATE {
+                None
             } else {
-                (body, note, None)
+                let (body, note, _) = choose(d, &source, n)?;
+                let ops = body.op_count();
+                Some((body, note, ops))
+            };
+            match straight {
+                Some((body, note, ops)) if ops.cost() <= STRAIGHT_LINE_LIMIT => (body, note, None),
+                straight => {
+                    let staged_form = stage(out);
+                    let run_time = match staged_form.kind {
+                        StagedKind::Tau => {
+                            "whose backward products and dot products (eq. 13) `symdyn::rnea_derivatives::assemble` takes at run time"
+                        }
+                        StagedKind::ForwardDynamics => {
+                            "at q̈ = 0, from which `symdyn::rnea_derivatives::forward_dynamics_derivatives` finds `B`, `q̈`, `B⁻¹` (Cholesky), the vectors at `q̈` and `−B⁻¹ ∂τ` at run time"
+                        }
+                    };
+                    let (body, tail) = staged(d, &staged_form, out)?;
+                    let note = format!(
+                        "Emitted staged: the analytical recursion (Carpentier & Mansard 2018) as straight-line code up to its per-joint vectors, {run_time} (the whole function straight-line would be {}, more than fits the instruction cache).",
+                        match straight {
+                            Some((_, _, ops)) => format!("{} operations", ops.mul + ops.add),
+                            None => format!("~{estimate} operations (DAG estimate)"),
+                        }
+                    );
+                    (body, Some(note), Some(tail))
+                }
             }
         }
     };
@@ -395,12 +419,22 @@ fn cheapest(
                     .unwrap_or(0)
             })
             .collect();
-        if pick.iter().any(|&k| k != pick[0]) {
-            let mixed: Vec<Expr> = pick
+        let mixed: Vec<Expr> = pick
+            .iter()
+            .enumerate()
+            .map(|(e, &k)| forms[k].1[e])
+            .collect();
+        // Mixing forms loses what their entries shared; the shared DAG's
+        // estimate sees that, so a mixture no cheaper by it than every
+        // whole form is not scheduled (on the shipped robots the mixtures
+        // that won were all cheaper by it too).
+        let promising = || {
+            let estimate = symdyn_expr::dag_cost(&mixed);
+            forms
                 .iter()
-                .enumerate()
-                .map(|(e, &k)| forms[k].1[e])
-                .collect();
+                .all(|(_, whole)| estimate < symdyn_expr::dag_cost(whole))
+        };
+        if pick.iter().any(|&k| k != pick[0]) && promising() {
             let body = lower(&mixed, names, &mut fresh_names(d, n))?;
             let c = body.op_count().cost();
             if best.as_ref().is_none_or(|b| c < b.0) {

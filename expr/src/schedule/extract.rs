@@ -2,12 +2,15 @@
 //! shares with another, up to one scale factor, becomes a node of its own
 //! and is offered to [`reuse`](super::reuse).
 
+use std::rc::Rc;
+
 use rustc_hash::FxHashMap;
 
 use crate::node::{Id, Node};
 use crate::num::Num;
 
 use super::lower::{Lowering, degree};
+use super::reuse::{Candidate, signature};
 
 /// At most this many sums (products) containing one term (factor) are
 /// compared when looking for shared partial sums (products).
@@ -36,17 +39,18 @@ impl Lowering<'_> {
             .collect();
         let mut postings: FxHashMap<Id, Vec<(Id, Num)>> = FxHashMap::default();
         for &s in &sums {
-            for (k, t) in self.split_sum(s).1 {
+            for &(k, t) in &self.split_sum(s).1 {
                 postings.entry(t).or_default().push((s, k));
             }
         }
         for &s in &sums {
-            let (_, parts) = self.split_sum(s);
+            let split = self.split_sum(s);
+            let parts = &split.1;
             if parts.len() < 3 {
                 continue;
             }
             let mut overlap: FxHashMap<(Id, u64), usize> = FxHashMap::default();
-            for &(k, t) in &parts {
+            for &(k, t) in parts {
                 let Some(list) = postings.get(&t) else {
                     continue;
                 };
@@ -69,7 +73,8 @@ impl Lowering<'_> {
             let Some(((other, _), _)) = best else {
                 continue;
             };
-            let (_, other_parts) = self.split_sum(other);
+            let other_split = self.split_sum(other);
+            let other_parts = &other_split.1;
             let theirs: FxHashMap<Id, Num> = other_parts.iter().map(|p| (p.1, p.0)).collect();
             let first = parts
                 .iter()
@@ -99,14 +104,20 @@ impl Lowering<'_> {
     }
     /// Makes `i` a candidate for reuse.
     pub(super) fn offer_sum(&mut self, i: Id) {
-        let (_, parts) = self.split_sum(i);
+        let split = self.split_sum(i);
+        let parts = &split.1;
         if parts.len() < 2 {
             return;
         }
         let list = self.sums_by_first.entry(parts[0].1).or_default();
-        if !list.iter().any(|e| e.1 == i) {
-            list.push((parts.len(), i));
-            list.sort_by(|a, b| b.0.cmp(&a.0).then(a.1.cmp(&b.1)));
+        if !list.iter().any(|e| e.id == i) {
+            list.push(Candidate {
+                size: parts.len(),
+                id: i,
+                signature: signature(parts.iter().map(|p| p.1)),
+                split: Rc::clone(&split),
+            });
+            list.sort_by(Candidate::largest_first);
         }
     }
     /// The products' counterpart of [`Lowering::extract_common_sums`]:
@@ -119,17 +130,18 @@ impl Lowering<'_> {
             .collect();
         let mut postings: FxHashMap<(Id, i32), Vec<Id>> = FxHashMap::default();
         for &p in &products {
-            for f in self.split_product(p).1 {
+            for &f in &self.split_product(p).1 {
                 postings.entry(f).or_default().push(p);
             }
         }
         for &p in &products {
-            let (_, fs) = self.split_product(p);
+            let split = self.split_product(p);
+            let fs = &split.1;
             if fs.len() < 3 {
                 continue;
             }
             let mut overlap: FxHashMap<Id, usize> = FxHashMap::default();
-            for f in &fs {
+            for f in fs {
                 for &other in postings.get(f).into_iter().flatten().take(MAX_POSTINGS) {
                     if other != p {
                         *overlap.entry(other).or_default() += 1;
@@ -141,7 +153,8 @@ impl Lowering<'_> {
                 .filter(|&(_, n)| n >= 2 && n < fs.len())
                 .max_by(|a, b| a.1.cmp(&b.1).then(b.0.cmp(&a.0)));
             let Some((other, _)) = best else { continue };
-            let (_, other_fs) = self.split_product(other);
+            let other_split = self.split_product(other);
+            let other_fs = &other_split.1;
             let common: Vec<(Id, i32)> = fs
                 .iter()
                 .copied()
@@ -152,11 +165,17 @@ impl Lowering<'_> {
             }
             let i = self.g.product(Num::ONE, &common);
             if matches!(self.g.node(i), Node::Mul(..)) {
-                let (_, ifs) = self.split_product(i);
+                let split = self.split_product(i);
+                let ifs = &split.1;
                 let list = self.products_by_first.entry(ifs[0].0).or_default();
-                if !list.iter().any(|e| e.1 == i) {
-                    list.push((degree(&ifs), i));
-                    list.sort_by(|a, b| b.0.cmp(&a.0).then(a.1.cmp(&b.1)));
+                if !list.iter().any(|e| e.id == i) {
+                    list.push(Candidate {
+                        size: degree(ifs),
+                        id: i,
+                        signature: signature(ifs.iter().map(|f| f.0)),
+                        split: Rc::clone(&split),
+                    });
+                    list.sort_by(Candidate::largest_first);
                 }
             }
         }

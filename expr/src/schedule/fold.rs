@@ -2,10 +2,20 @@
 //! `f64` constants merged into the coefficient of their term, and a float
 //! scale within rounding of ±1 is ±1.
 
+use std::rc::Rc;
+
 use crate::node::{Id, Node};
 use crate::num::Num;
 
 use super::lower::Lowering;
+
+/// A sum with its symbol-free parts folded: the constant and the other
+/// terms `(coefficient, term)`, sorted by term. Shared, not copied: the
+/// passes read the same splits many times.
+pub(super) type SplitSum = Rc<(f64, Vec<(Num, Id)>)>;
+/// A product with its symbol-free factors folded: the scale and the other
+/// factors `(factor, exponent)`.
+pub(super) type SplitProduct = Rc<(Num, Vec<(Id, i32)>)>;
 
 /// A float scale within this relative distance of ±1 is ±1: the float
 /// products that build it (a few roundings of 2⁻⁵³ each) cannot tell more.
@@ -53,9 +63,9 @@ impl Lowering<'_> {
         Num::float(v).unwrap_or(Num::Float(v))
     }
     /// The terms of a sum with constant parts folded.
-    pub(super) fn split_sum(&mut self, id: Id) -> (f64, Vec<(Num, Id)>) {
+    pub(super) fn split_sum(&mut self, id: Id) -> SplitSum {
         if let Some(s) = self.split_sums.get(&id) {
-            return s.clone();
+            return Rc::clone(s);
         }
         let Node::Add(c, ts) = self.g.node(id).clone() else {
             unreachable!()
@@ -85,8 +95,9 @@ impl Lowering<'_> {
             }
         }
         merged.retain(|p| !p.0.is_zero());
-        self.split_sums.insert(id, (constant, merged.clone()));
-        (constant, merged)
+        let split = Rc::new((constant, merged));
+        self.split_sums.insert(id, Rc::clone(&split));
+        split
     }
     /// `(Π constant factors, other factors)`.
     pub(super) fn split_factors(&mut self, fs: &[(Id, i32)]) -> (f64, Vec<(Id, i32)>) {
@@ -101,17 +112,17 @@ impl Lowering<'_> {
         }
         (scale, rest)
     }
-    pub(super) fn split_product(&mut self, id: Id) -> (Num, Vec<(Id, i32)>) {
+    pub(super) fn split_product(&mut self, id: Id) -> SplitProduct {
         if let Some(s) = self.split_products.get(&id) {
-            return s.clone();
+            return Rc::clone(s);
         }
         let Node::Mul(c, fs) = self.g.node(id).clone() else {
             unreachable!()
         };
         let (scale, rest) = self.split_factors(&fs);
-        let s = (c * Self::num(scale), rest);
-        self.split_products.insert(id, s.clone());
-        s
+        let split = Rc::new((c * Self::num(scale), rest));
+        self.split_products.insert(id, Rc::clone(&split));
+        split
     }
 }
 

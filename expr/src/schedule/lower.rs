@@ -20,6 +20,8 @@
 //! 6. [`emit`](super::emit): nodes read more than once and sin/cos pairs of
 //!    one argument become temporaries, everything else is inlined.
 
+use std::rc::Rc;
+
 use rustc_hash::{FxHashMap, FxHashSet};
 
 use crate::error::EvalError;
@@ -30,6 +32,8 @@ use crate::num::Num;
 use crate::schedule::{Operand, Schedule};
 
 use super::emit;
+use super::fold::{SplitProduct, SplitSum};
+use super::reuse::{Candidate, signature};
 
 /// How an id is computed, after constant folding, reuse and factoring.
 #[derive(Clone, Debug)]
@@ -66,12 +70,12 @@ pub(super) fn degree(fs: &[(Id, i32)]) -> usize {
 pub(super) struct Lowering<'g> {
     pub(super) g: &'g mut Graph,
     pub(super) constants: FxHashMap<Id, f64>,
-    pub(super) split_sums: FxHashMap<Id, (f64, Vec<(Num, Id)>)>,
-    pub(super) split_products: FxHashMap<Id, (Num, Vec<(Id, i32)>)>,
+    pub(super) split_sums: FxHashMap<Id, SplitSum>,
+    pub(super) split_products: FxHashMap<Id, SplitProduct>,
     /// Needed sums by their first term, largest first.
-    pub(super) sums_by_first: FxHashMap<Id, Vec<(usize, Id)>>,
+    pub(super) sums_by_first: FxHashMap<Id, Vec<Candidate<SplitSum>>>,
     /// Needed products by their first factor, largest first.
-    pub(super) products_by_first: FxHashMap<Id, Vec<(usize, Id)>>,
+    pub(super) products_by_first: FxHashMap<Id, Vec<Candidate<SplitProduct>>>,
     pub(super) forms: FxHashMap<Id, Form>,
     pub(super) in_progress: FxHashSet<Id>,
 }
@@ -127,32 +131,43 @@ impl Lowering<'_> {
             }
             match self.g.node(id) {
                 Node::Add(..) => {
-                    let (_, parts) = self.split_sum(id);
+                    let split = self.split_sum(id);
+                    let parts = &split.1;
                     if parts.len() >= 2 {
                         self.sums_by_first
                             .entry(parts[0].1)
                             .or_default()
-                            .push((parts.len(), id));
+                            .push(Candidate {
+                                size: parts.len(),
+                                id,
+                                signature: signature(parts.iter().map(|p| p.1)),
+                                split: Rc::clone(&split),
+                            });
                     }
                 }
                 Node::Mul(..) => {
-                    let (_, fs) = self.split_product(id);
-                    if degree(&fs) >= 2 && fs.iter().all(|f| f.1 > 0) {
+                    let split = self.split_product(id);
+                    let fs = &split.1;
+                    if degree(fs) >= 2 && fs.iter().all(|f| f.1 > 0) {
                         self.products_by_first
                             .entry(fs[0].0)
                             .or_default()
-                            .push((degree(&fs), id));
+                            .push(Candidate {
+                                size: degree(fs),
+                                id,
+                                signature: signature(fs.iter().map(|f| f.0)),
+                                split: Rc::clone(&split),
+                            });
                     }
                 }
                 _ => {}
             }
         }
-        for v in self
-            .sums_by_first
-            .values_mut()
-            .chain(self.products_by_first.values_mut())
-        {
-            v.sort_by(|a, b| b.0.cmp(&a.0).then(a.1.cmp(&b.1)));
+        for v in self.sums_by_first.values_mut() {
+            v.sort_by(Candidate::largest_first);
+        }
+        for v in self.products_by_first.values_mut() {
+            v.sort_by(Candidate::largest_first);
         }
     }
 
@@ -210,11 +225,11 @@ impl Lowering<'_> {
                 Form::Sum(0.0, vec![(Num::MINUS_ONE, n)])
             }
             Node::Add(..) => {
-                let (c, parts) = self.split_sum(id);
+                let split = self.split_sum(id);
                 if !rewrite {
-                    return Form::Sum(c, parts);
+                    return Form::Sum(split.0, split.1.clone());
                 }
-                let (c, parts) = self.reuse_sums(id, c, parts);
+                let (c, parts) = self.reuse_sums(id, split.0, &split.1);
                 let factored = self.factor_coefficients(parts.clone());
                 // A sum that is one coefficient times itself gains nothing.
                 if factored.iter().any(|p| p.1 == id) {
@@ -223,11 +238,11 @@ impl Lowering<'_> {
                 Form::Sum(c, factored)
             }
             Node::Mul(..) => {
-                let (c, fs) = self.split_product(id);
+                let split = self.split_product(id);
                 if !rewrite {
-                    return Form::Product(c, fs);
+                    return Form::Product(split.0, split.1.clone());
                 }
-                let (c, fs) = self.reuse_products(id, c, fs);
+                let (c, fs) = self.reuse_products(id, split.0, &split.1);
                 Form::Product(c, fs)
             }
             node => Form::Call(node),

@@ -2,12 +2,14 @@
 //! needed, smaller sum (product, or a power of one) reads that one
 //! (`p₂ = p₁ + R·d`).
 
+use std::cmp::Ordering;
+
 use rustc_hash::FxHashMap;
 
 use crate::node::Id;
 use crate::num::Num;
 
-use super::fold::snap_unit;
+use super::fold::{SplitProduct, SplitSum, snap_unit};
 use super::lower::{Lowering, degree};
 
 /// At most this many candidates are tried per term when looking for reuse.
@@ -17,28 +19,60 @@ pub(super) const MAX_CANDIDATES: usize = 32;
 /// changes a value by more than rounding.
 pub(super) const REUSE_TOLERANCE: f64 = 1e-15;
 
+/// A needed sum (product) that a bigger one may read.
+#[derive(Clone, Debug)]
+pub(super) struct Candidate<S> {
+    /// Its number of terms (its total degree).
+    pub(super) size: usize,
+    /// Its node.
+    pub(super) id: Id,
+    /// Its terms (factors) as a 64-bit set ([`signature`]).
+    pub(super) signature: u64,
+    /// Its terms (factors).
+    pub(super) split: S,
+}
+
+impl<S> Candidate<S> {
+    /// The order the passes try candidates in: largest first, then by node.
+    pub(super) fn largest_first(a: &Self, b: &Self) -> Ordering {
+        b.size.cmp(&a.size).then(a.id.cmp(&b.id))
+    }
+}
+
+/// A set of nodes as the bits `id mod 64`: a candidate with a bit that the
+/// terms at hand lack cannot be among them, decided without a lookup per
+/// term (most candidates fail so).
+pub(super) fn signature(ids: impl Iterator<Item = Id>) -> u64 {
+    ids.fold(0, |s, id| s | 1 << (id.index() % 64))
+}
+
 impl Lowering<'_> {
     /// Replaces groups of terms that form another needed sum by that sum.
     pub(super) fn reuse_sums(
-        &mut self,
+        &self,
         id: Id,
         mut c: f64,
-        parts: Vec<(Num, Id)>,
+        parts: &[(Num, Id)],
     ) -> (f64, Vec<(Num, Id)>) {
         let mut left: FxHashMap<Id, Num> = parts.iter().map(|p| (p.1, p.0)).collect();
+        // Terms only leave `left`, so this stays a superset of its signature.
+        let present = signature(parts.iter().map(|p| p.1));
         let mut out = Vec::with_capacity(parts.len());
-        for &(k, t) in &parts {
+        for &(k, t) in parts {
             if !left.contains_key(&t) {
                 continue;
             }
-            let candidates = self.sums_by_first.get(&t).cloned().unwrap_or_default();
-            let mut matched = None;
-            for &(size, d) in candidates
+            let candidates = self.sums_by_first.get(&t).map_or(&[][..], Vec::as_slice);
+            let mut matched: Option<(Id, Num, &SplitSum)> = None;
+            for candidate in candidates
                 .iter()
-                .filter(|c| c.0 <= left.len() && c.0 < parts.len() && c.1 != id)
+                .filter(|c| c.size <= left.len() && c.size < parts.len() && c.id != id)
                 .take(MAX_CANDIDATES)
             {
-                let (cd, dparts) = self.split_sum(d);
+                if candidate.signature & !present != 0 {
+                    continue;
+                }
+                let (cd, dparts) = (candidate.split.0, &candidate.split.1);
                 let Some(lambda) = dparts[0].0.recip().map(|r| snap_unit(k * r)) else {
                     continue;
                 };
@@ -48,17 +82,17 @@ impl Lowering<'_> {
                 });
                 let const_fits =
                     cd == 0.0 || (c - lambda.to_f64() * cd).abs() <= REUSE_TOLERANCE * c.abs();
-                if fits && const_fits && size >= 2 {
-                    matched = Some((d, lambda, cd, dparts));
+                if fits && const_fits && candidate.size >= 2 {
+                    matched = Some((candidate.id, lambda, &candidate.split));
                     break;
                 }
             }
             match matched {
-                Some((d, lambda, cd, dparts)) => {
-                    for (_, u) in dparts {
-                        left.remove(&u);
+                Some((d, lambda, split)) => {
+                    for (_, u) in &split.1 {
+                        left.remove(u);
                     }
-                    if cd != 0.0 {
+                    if split.0 != 0.0 {
                         c = 0.0;
                     }
                     out.push((lambda, d));
@@ -74,24 +108,32 @@ impl Lowering<'_> {
     /// Replaces factors that form (a power of) another needed, smaller
     /// product by it: `x²y²` reads `(xy)²`, `x²·y·z` reads `(xy)·(xz)`.
     pub(super) fn reuse_products(
-        &mut self,
+        &self,
         id: Id,
         mut c: Num,
-        fs: Vec<(Id, i32)>,
+        fs: &[(Id, i32)],
     ) -> (Num, Vec<(Id, i32)>) {
         let mut left: FxHashMap<Id, i32> = fs.iter().copied().collect();
+        // Factors only leave `left`, so this stays a superset of its signature.
+        let present = signature(fs.iter().map(|f| f.0));
         let mut out = Vec::with_capacity(fs.len());
-        for &(f, _) in &fs {
+        for &(f, _) in fs {
             while let Some(&e) = left.get(&f) {
                 let left_degree: usize = left.values().map(|e| e.unsigned_abs() as usize).sum();
-                let candidates = self.products_by_first.get(&f).cloned().unwrap_or_default();
-                let mut matched = None;
-                for &(_, d) in candidates
+                let candidates = self
+                    .products_by_first
+                    .get(&f)
+                    .map_or(&[][..], Vec::as_slice);
+                let mut matched: Option<(Id, &SplitProduct, i32)> = None;
+                for candidate in candidates
                     .iter()
-                    .filter(|c| c.0 <= left_degree && c.1 != id)
+                    .filter(|c| c.size <= left_degree && c.id != id)
                     .take(MAX_CANDIDATES)
                 {
-                    let (cd, dfs) = self.split_product(d);
+                    if candidate.signature & !present != 0 {
+                        continue;
+                    }
+                    let dfs = &candidate.split.1;
                     let power = dfs
                         .iter()
                         .map(|(u, eu)| {
@@ -101,17 +143,17 @@ impl Lowering<'_> {
                         })
                         .min()
                         .unwrap_or(0);
-                    if power >= 1 && degree(&dfs) < degree(&fs) {
-                        matched = Some((d, cd, dfs, power));
+                    if power >= 1 && degree(dfs) < degree(fs) {
+                        matched = Some((candidate.id, &candidate.split, power));
                         break;
                     }
                 }
-                let Some((d, cd, dfs, power)) = matched else {
+                let Some((d, split, power)) = matched else {
                     left.remove(&f);
                     out.push((f, e));
                     break;
                 };
-                for (u, eu) in dfs {
+                for &(u, eu) in &split.1 {
                     let el = left.get_mut(&u).map_or(0, |el| {
                         *el -= eu * power;
                         *el
@@ -120,7 +162,11 @@ impl Lowering<'_> {
                         left.remove(&u);
                     }
                 }
-                c = c * cd.recip().and_then(|r| r.powi(power)).unwrap_or(Num::ONE);
+                c = c * split
+                    .0
+                    .recip()
+                    .and_then(|r| r.powi(power))
+                    .unwrap_or(Num::ONE);
                 out.push((d, power));
             }
         }
