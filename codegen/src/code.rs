@@ -145,34 +145,55 @@ impl Body {
     /// [`PLAIN_LETS`] statements the values are therefore declared
     /// [`DECLARED_TOGETHER`] at a time, `let (t1, t2, …);`, and assigned in
     /// order, which keeps the nesting to one scope per group.
+    ///
+    /// The statements are written as source text and parsed once: in a
+    /// procedural macro every token built one at a time crosses the bridge
+    /// to the compiler, which was a third of a 7-DoF derive.
     pub fn let_tokens(&self) -> TokenStream {
+        let mut out = String::new();
         if self.lets.len() <= PLAIN_LETS {
-            let lets = self.lets.iter().map(Let::tokens);
-            return quote! { #(#lets)* };
+            for l in &self.lets {
+                l.write(&mut out);
+            }
+            return parse(&out);
         }
-        let groups = self.lets.chunks(DECLARED_TOGETHER).map(|group| {
-            let names: Vec<Ident> = group
+        for group in self.lets.chunks(DECLARED_TOGETHER) {
+            let names: Vec<&str> = group
                 .iter()
                 .filter_map(|l| match l {
-                    Let::Value(name, _) => Some(ident(name)),
+                    Let::Value(name, _) => Some(name.as_str()),
                     Let::SinCos(..) | Let::SinCosArray(_) => None,
                 })
                 .collect();
-            let statements = group.iter().map(|l| match l {
-                Let::Value(name, value) => {
-                    let (name, value) = (ident(name), value.tokens());
-                    quote! { #name = #value; }
+            if !names.is_empty() {
+                out.push_str("let (");
+                for name in names {
+                    out.push_str(name);
+                    out.push_str(", ");
                 }
-                Let::SinCos(..) | Let::SinCosArray(_) => l.tokens(),
-            });
-            let declare = (!names.is_empty()).then(|| quote! { let (#(#names,)*); });
-            quote! {
-                #declare
-                #(#statements)*
+                out.push_str(");\n");
             }
-        });
-        quote! { #(#groups)* }
+            for l in group {
+                match l {
+                    Let::Value(name, value) => {
+                        out.push_str(name);
+                        out.push_str(" = ");
+                        value.write(&mut out);
+                        out.push_str(";\n");
+                    }
+                    Let::SinCos(..) | Let::SinCosArray(_) => l.write(&mut out),
+                }
+            }
+        }
+        parse(&out)
     }
+}
+
+/// Tokens of source text this module wrote (always valid Rust).
+fn parse(source: &str) -> TokenStream {
+    source
+        .parse()
+        .unwrap_or_else(|e| unreachable!("emitted code does not lex ({e}): {source}"))
 }
 
 /// Most statements a body emits as plain `let`s (see [`Body::let_tokens`]).
@@ -182,28 +203,44 @@ pub const PLAIN_LETS: usize = 1024;
 pub const DECLARED_TOGETHER: usize = 256;
 
 impl Let {
-    /// The statement as a `let`.
-    fn tokens(&self) -> TokenStream {
+    /// The statement as a `let`, in source text.
+    fn write(&self, out: &mut String) {
         match self {
             Let::Value(name, value) => {
-                let name = ident(name);
-                let value = value.tokens();
-                quote! { let #name = #value; }
+                out.push_str("let ");
+                out.push_str(name);
+                out.push_str(" = ");
+                value.write(out);
             }
             Let::SinCos(s, c, arg) => {
-                let (s, c) = (ident(s), ident(c));
-                let arg = arg.tokens();
-                quote! { let (#s, #c) = ::symdyn::math::sin_cos(#arg); }
+                out.push_str(&format!("let ({s}, {c}) = ::symdyn::math::sin_cos("));
+                arg.write(out);
+                out.push(')');
             }
             Let::SinCosArray(lanes) => {
-                let s = lanes.iter().map(|l| ident(&l.0));
-                let c = lanes.iter().map(|l| ident(&l.1));
-                let args = lanes.iter().map(|l| l.2.tokens());
-                quote! {
-                    let ([#(#s),*], [#(#c),*]) = ::symdyn::math::sin_cos_array([#(#args),*]);
+                let names = |pick: fn(&(String, String, Code)) -> &String| {
+                    lanes
+                        .iter()
+                        .map(pick)
+                        .cloned()
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                };
+                out.push_str(&format!(
+                    "let ([{}], [{}]) = ::symdyn::math::sin_cos_array([",
+                    names(|l| &l.0),
+                    names(|l| &l.1)
+                ));
+                for (i, lane) in lanes.iter().enumerate() {
+                    if i > 0 {
+                        out.push_str(", ");
+                    }
+                    lane.2.write(out);
                 }
+                out.push_str("])");
             }
         }
+        out.push_str(";\n");
     }
 }
 
@@ -217,21 +254,33 @@ pub fn ident(name: &str) -> Ident {
 /// ([`Body::first_non_finite`]) and reports an error; here it becomes the
 /// `f64` constant, never a panic.
 pub fn float(x: f64) -> TokenStream {
+    let mut out = String::new();
+    write_float(x, &mut out);
+    parse(&out)
+}
+
+/// [`float`] in source text: `Display` of the magnitude (shortest
+/// round-trip digits, never an exponent), `.0` appended to an integer.
+fn write_float(x: f64, out: &mut String) {
     if x.is_nan() {
-        return quote! { f64::NAN };
+        out.push_str("f64::NAN");
+        return;
     }
     if x.is_infinite() {
-        return if x > 0.0 {
-            quote! { f64::INFINITY }
+        out.push_str(if x > 0.0 {
+            "f64::INFINITY"
         } else {
-            quote! { f64::NEG_INFINITY }
-        };
+            "f64::NEG_INFINITY"
+        });
+        return;
     }
-    let lit = Literal::f64_unsuffixed(x.abs());
     if x.is_sign_negative() && x != 0.0 {
-        quote! { -#lit }
-    } else {
-        quote! { #lit }
+        out.push('-');
+    }
+    let digits = x.abs().to_string();
+    out.push_str(&digits);
+    if !digits.contains('.') {
+        out.push_str(".0");
     }
 }
 
@@ -300,79 +349,79 @@ impl Code {
 
     /// The expression as Rust tokens, parenthesised where precedence needs it.
     pub fn tokens(&self) -> TokenStream {
+        let mut out = String::new();
+        self.write(&mut out);
+        parse(&out)
+    }
+
+    /// The expression as Rust source text, parenthesised where precedence
+    /// needs it.
+    pub fn write(&self, out: &mut String) {
         // `inner` wraps a sub-expression that binds looser than `level`.
-        let inner = |c: &Code, level: u8| {
-            let t = c.tokens();
+        let inner = |c: &Code, level: u8, out: &mut String| {
             if precedence(c) < level {
-                quote! { (#t) }
+                out.push('(');
+                c.write(out);
+                out.push(')');
             } else {
-                t
+                c.write(out);
             }
         };
-        match self {
-            Code::Num(x) => float(*x),
-            Code::Var(name) => {
-                let name = ident(name);
-                quote! { #name }
-            }
-            Code::Sum(terms) => {
-                let mut out = TokenStream::new();
-                for (i, (negative, term)) in terms.iter().enumerate() {
-                    // A term after `-` binds tighter than a sum: `a - (b + c)`.
-                    let t = inner(term, if *negative { 2 } else { 1 });
-                    match (i, negative) {
-                        (0, false) => out.extend(t),
-                        (0, true) => out.extend(quote! { -#t }),
-                        (_, false) => out.extend(quote! { + #t }),
-                        (_, true) => out.extend(quote! { - #t }),
-                    }
+        let call = |function: &str, args: &[&Code], out: &mut String| {
+            out.push_str("::symdyn::math::");
+            out.push_str(function);
+            out.push('(');
+            for (i, a) in args.iter().enumerate() {
+                if i > 0 {
+                    out.push_str(", ");
                 }
-                out
+                a.write(out);
+            }
+            out.push(')');
+        };
+        match self {
+            Code::Num(x) => write_float(*x, out),
+            Code::Var(name) => out.push_str(name),
+            Code::Sum(terms) => {
+                for (i, (negative, term)) in terms.iter().enumerate() {
+                    match (i, negative) {
+                        (0, false) => {}
+                        (0, true) => out.push_str("- "),
+                        (_, false) => out.push_str(" + "),
+                        (_, true) => out.push_str(" - "),
+                    }
+                    // A term after `-` binds tighter than a sum: `a - (b + c)`.
+                    inner(term, if *negative { 2 } else { 1 }, out);
+                }
             }
             Code::Product(fs) => {
-                let mut out = TokenStream::new();
                 for (i, f) in fs.iter().enumerate() {
-                    let f = inner(f, 3);
-                    out.extend(if i == 0 {
-                        f
-                    } else {
-                        quote! { * #f }
-                    });
+                    if i > 0 {
+                        out.push_str(" * ");
+                    }
+                    inner(f, 3, out);
                 }
-                out
             }
             Code::Div(a, b) => {
-                let (a, b) = (inner(a, 2), inner(b, 3));
-                quote! { #a / #b }
+                inner(a, 2, out);
+                out.push_str(" / ");
+                inner(b, 3, out);
             }
             Code::Neg(a) => {
-                let a = inner(a, 3);
-                quote! { -#a }
+                out.push_str("- ");
+                inner(a, 3, out);
             }
-            Code::Sqrt(a) => {
-                let a = a.tokens();
-                quote! { ::symdyn::math::sqrt(#a) }
-            }
-            Code::Sin(a) => {
-                let a = a.tokens();
-                quote! { ::symdyn::math::sin(#a) }
-            }
-            Code::Cos(a) => {
-                let a = a.tokens();
-                quote! { ::symdyn::math::cos(#a) }
-            }
-            Code::Atan2(y, x) => {
-                let (y, x) = (y.tokens(), x.tokens());
-                quote! { ::symdyn::math::atan2(#y, #x) }
-            }
-            Code::Abs(a) => {
-                let a = a.tokens();
-                quote! { ::symdyn::math::abs(#a) }
-            }
+            Code::Sqrt(a) => call("sqrt", &[a], out),
+            Code::Sin(a) => call("sin", &[a], out),
+            Code::Cos(a) => call("cos", &[a], out),
+            Code::Atan2(y, x) => call("atan2", &[y, x], out),
+            Code::Abs(a) => call("abs", &[a], out),
             Code::Coulomb { speed, pos, neg } => {
-                let speed = ident(speed);
-                let (pos, neg) = (float(*pos), float(*neg));
-                quote! { (if #speed > 0.0 { #pos } else if #speed < 0.0 { #neg } else { 0.0 }) }
+                out.push_str(&format!("(if {speed} > 0.0 {{ "));
+                write_float(*pos, out);
+                out.push_str(&format!(" }} else if {speed} < 0.0 {{ "));
+                write_float(*neg, out);
+                out.push_str(" } else { 0.0 })");
             }
         }
     }

@@ -68,8 +68,8 @@ pub(super) fn emit(
         if !is_temp.contains(&id) || e.temp_of.contains_key(&id) {
             continue;
         }
-        match l.forms[&id].clone() {
-            Form::Call(Node::Sin(a) | Node::Cos(a)) if paired(&l.forms[&id]) => {
+        match &l.forms[&id] {
+            &Form::Call(Node::Sin(a) | Node::Cos(a)) if paired(&l.forms[&id]) => {
                 let (Some(s), Some(c)) = trig[&a] else {
                     unreachable!()
                 };

@@ -49,15 +49,17 @@ pub(super) enum Form {
 }
 
 impl Form {
-    pub(super) fn children(&self) -> Vec<(Id, usize)> {
+    /// Each child with how often this form reads it, last child first (the
+    /// order a depth-first stack visits them first to last).
+    fn for_each_child_rev(&self, mut f: impl FnMut(Id, usize)) {
         match self {
-            Form::Leaf(..) => Vec::new(),
-            Form::Sum(_, ps) => ps.iter().map(|p| (p.1, 1)).collect(),
+            Form::Leaf(..) => {}
+            Form::Sum(_, ps) => ps.iter().rev().for_each(|p| f(p.1, 1)),
             Form::Product(_, fs) => fs
                 .iter()
-                .map(|f| (f.0, f.1.unsigned_abs() as usize))
-                .collect(),
-            Form::Call(n) => n.children().into_iter().map(|c| (c, 1)).collect(),
+                .rev()
+                .for_each(|p| f(p.0, p.1.unsigned_abs() as usize)),
+            Form::Call(n) => n.children().into_iter().rev().for_each(|c| f(c, 1)),
         }
     }
 }
@@ -188,27 +190,24 @@ impl Lowering<'_> {
             if !seen.insert(id) {
                 continue;
             }
-            let form = self.form(id);
             stack.push((id, true));
-            let children = form.children();
-            for &(c, n) in children.iter().rev() {
+            self.form(id).for_each_child_rev(|c, n| {
                 *uses.entry(c).or_default() += n;
                 if !seen.contains(&c) {
                     stack.push((c, false));
                 }
-            }
+            });
         }
     }
 
-    pub(super) fn form(&mut self, id: Id) -> Form {
-        if let Some(f) = self.forms.get(&id) {
-            return f.clone();
+    pub(super) fn form(&mut self, id: Id) -> &Form {
+        if !self.forms.contains_key(&id) {
+            let first_visit = self.in_progress.insert(id);
+            let form = self.compute_form(id, first_visit);
+            self.in_progress.remove(&id);
+            self.forms.insert(id, form);
         }
-        let first_visit = self.in_progress.insert(id);
-        let form = self.compute_form(id, first_visit);
-        self.in_progress.remove(&id);
-        self.forms.insert(id, form.clone());
-        form
+        &self.forms[&id]
     }
 
     pub(super) fn compute_form(&mut self, id: Id, rewrite: bool) -> Form {

@@ -20,7 +20,19 @@ impl Lowering<'_> {
         uses: &FxHashMap<Id, usize>,
     ) -> bool {
         let mut changed = false;
+        let mergeable = |forms: &FxHashMap<Id, Form>, k: Num, t: Id| {
+            !k.abs().is_one()
+                && uses.get(&t) == Some(&1)
+                && matches!(forms.get(&t), Some(Form::Sum(..)))
+        };
         for &id in order {
+            let candidate = match &self.forms[&id] {
+                Form::Sum(_, parts) => parts.iter().any(|&(k, t)| mergeable(&self.forms, k, t)),
+                _ => false,
+            };
+            if !candidate {
+                continue;
+            }
             let Form::Sum(mut c, mut parts) = self.forms[&id].clone() else {
                 continue;
             };
