@@ -152,10 +152,11 @@ const STRAIGHT_LINE_LIMIT: u32 = 4000;
 
 /// Above this [DAG estimate](symdyn_expr::dag_cost) in every form, a
 /// derivative function is emitted staged without scheduling its forms
-/// first: scheduling removes at most 42 % of the estimate on the shipped
-/// robots (the analytical recursion's forms; 13–27 % for the others), so
-/// such a function could not come in under [`STRAIGHT_LINE_LIMIT`], and
-/// scheduling the forms only to find that out was half of a 7-DoF derive.
+/// first: on the shipped robots scheduling removed at most 43 % of a
+/// form's estimate (the analytical recursion's `∂τ` of general7, 10 411 →
+/// 5 999), so such a function could not come in under
+/// [`STRAIGHT_LINE_LIMIT`], and scheduling the forms only to find that out
+/// was half of a 7-DoF derive.
 const STAGED_ESTIMATE: u32 = 2 * STRAIGHT_LINE_LIMIT;
 
 /// One function and its op count.
@@ -709,5 +710,37 @@ mod tests {
                 && note.contains(Algorithm::Crba.describe()),
             "{note}"
         );
+    }
+
+    /// The staged shortcut (`STAGED_ESTIMATE`) assumes that scheduling a
+    /// derivative form removes less than half of its DAG estimate: checked
+    /// on every form of a straight-line arm (the Puma 560) and of a staged
+    /// one (general6).
+    #[test]
+    fn scheduling_a_derivative_form_keeps_over_half_its_estimate() {
+        for stem in ["puma560", "general6"] {
+            let path = format!("{}/../robots/{stem}.toml", env!("CARGO_MANIFEST_DIR"));
+            let text = std::fs::read_to_string(&path).unwrap();
+            let spec = symdyn_model::toml_spec::from_str(&text).unwrap();
+            let out = crate::derive::outputs(&spec, false, true).unwrap();
+            for d in FUNCTIONS {
+                let Content::Derivatives(source, _) = d.content else {
+                    continue;
+                };
+                let source = source(&out);
+                for (algorithm, form) in &source.forms {
+                    let estimate = symdyn_expr::dag_cost(form);
+                    let scheduled = lower(form, &source.names, &mut fresh_names(d, out.dof))
+                        .unwrap()
+                        .op_count()
+                        .cost();
+                    assert!(
+                        2 * scheduled > estimate,
+                        "{stem} {} {algorithm:?}: {estimate} estimated, {scheduled} scheduled",
+                        d.name
+                    );
+                }
+            }
+        }
     }
 }
