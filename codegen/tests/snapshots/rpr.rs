@@ -215,9 +215,9 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::regressor`], counted on the emitted code: 52 mul, 24 add, 1 sin/cos.
+    /// Operations of [`Self::regressor`], counted on the emitted code: 52 mul, 21 add, 1 sin/cos.
     pub const REGRESSOR_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 24,
+        add: 21,
         mul: 52,
         div: 0,
         trig: 1,
@@ -375,7 +375,7 @@ impl Rpr {
             euler,
         )
     }
-    /// Time derivative `J̇_A(q, q̇)` of the analytical Jacobian (operational-space inverse dynamics needs `J̇_A q̇`), or the representation singularity. The `T(φ)⁻¹` terms are applied by `symdyn::analytic` (not counted in `ANALYTIC_JACOBIAN_DOT_OPS`). Emitted entry by entry, each from its cheaper derivation: 43 from the time derivative Σ_k ∂/∂q_k · q̇_k, 2 from the expanded, trigonometry-collected (s² + c² = 1) form of the time derivative Σ_k ∂/∂q_k · q̇_k (of 45).
+    /// Time derivative `J̇_A(q, q̇)` of the analytical Jacobian (operational-space inverse dynamics needs `J̇_A q̇`), or the representation singularity. The `T(φ)⁻¹` terms are applied by `symdyn::analytic` (not counted in `ANALYTIC_JACOBIAN_DOT_OPS`). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of the time derivative Σ_k ∂/∂q_k · q̇_k.
     #[inline]
     #[must_use]
     pub fn analytic_jacobian_dot(
@@ -737,7 +737,7 @@ impl Rpr {
             ]),
         )
     }
-    /// Dynamic regressor `Y(q, q̇, q̈)`: `τ = Y π` with [`Self::PARAMETERS`] (friction excluded), N × 10N. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
+    /// Dynamic regressor `Y(q, q̇, q̈)`: `τ = Y π` with [`Self::PARAMETERS`] (friction excluded), N × 10N. Emitted entry by entry, each from its cheaper derivation: 81 from the derivation, 9 from the expanded, trigonometry-collected (s² + c² = 1) derivation (of 90).
     #[inline]
     #[must_use]
     pub fn regressor(
@@ -753,37 +753,36 @@ impl Rpr {
         let y12 = 0.8 * qdd1;
         let y2_11 = qdd2 + 9.81;
         let t1 = qd1 * qd3;
-        let t2 = t1 * c3;
-        let t3 = 0.192 * (t2 + qdd1 * s3);
-        let t4 = t1 * s3;
-        let t5 = t4 * c3;
-        let t6 = qdd1 * s3;
-        let y1_28 = 2.0 * t5 + t6 * s3;
-        let t7 = qd3 * qd3 * c3 + qdd3 * s3;
-        let t8 = qd1 * qd1 * s3;
-        let y3_25 = t8 * c3;
-        let t9 = 0.0576 * (qdd3 - y3_25);
-        let t10 = qd1 * qd1 * c3;
+        let t2 = 2.0 * t1 * c3 + qdd1 * s3;
+        let t3 = 0.4 * qdd1 - 0.24 * t2;
+        let t4 = qd3 * qd3 * c3 + qdd3 * s3;
+        let t5 = qd1 * qd1 * c3;
+        let t6 = 0.4 * t5 - s3 * y2_11;
+        let t7 = qd1 * qd1 * s3;
+        let y3_25 = t7 * c3;
+        let t8 = qdd3 - y3_25;
         let y3_27 = qdd1 * c3;
-        let t11 = 2.0 * (t2 * c3 - t4 * s3 + y3_27 * s3);
+        let t9 = 2.0 * t1 * s3 - y3_27;
+        let t10 = s3 * t9;
         let y1_27 = qdd3 * c3 - qd3 * qd3 * s3;
-        let y3_26 = t10 * c3 - t8 * s3;
-        let y1_21 = 0.16 * qdd1 - t3 + 0.0576 * y1_28;
-        let y2_21 = qdd2 - 0.24 * t7 + 9.81;
-        let y3_21 = t9 + 0.096 * t10 - s3 * (0.24 * qdd2 + 2.3544);
-        let y1_22 = 0.48 * y1_28 - 4.166666666666667 * t3;
-        let y2_22 = -t7;
-        let y3_22 = 8.333333333333334 * t9 + 0.4 * t10 - s3 * y2_11;
-        let y1_23 = 0.8 * (t4 - y3_27) + 0.24 * t11;
+        let y3_26 = t5 * c3 - t7 * s3;
+        let y1_21 = 0.4 * t3 - 0.24 * s3 * t3;
+        let y2_21 = qdd2 - 0.24 * t4 + 9.81;
+        let y3_21 = 0.24 * (t6 + 0.24 * t8);
+        let y1_22 = -(0.4 * t2 + s3 * (0.4 * qdd1 - 0.48 * t2));
+        let y2_22 = -t4;
+        let y3_22 = t6 + 0.48 * t8;
+        let y1_23 = 0.4 * t9 - 0.24 * t10 - c3 * t3;
         let y2_23 = -y1_27;
-        let y3_23 = -(0.4 * t8 + 0.24 * y3_26 + c3 * y2_11);
+        let y3_23 = -(0.4 * t7 + 0.24 * y3_26 + c3 * y2_11);
         let y1_24 = -(0.24 * y1_27);
         let y3_24 = -(0.24 * qdd1 * c3);
-        let y1_25 = y3_27 * c3 - 2.0 * t5;
-        let y1_26 = -t11;
-        let y3_28 = -(t8 * c3);
-        let y1_29 = -t7;
-        let y3_29 = -t6;
+        let y1_25 = -(c3 * t9);
+        let y1_26 = t10 - c3 * t2;
+        let y1_28 = s3 * t2;
+        let y3_28 = -(t7 * c3);
+        let y1_29 = -t4;
+        let y3_29 = -(qdd1 * s3);
         ::symdyn::from_columns([
             [y11, 0.0, 0.0],
             [y12, 0.0, 0.0],

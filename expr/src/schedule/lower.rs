@@ -13,7 +13,9 @@
 //!    needed nodes become nodes of their own.
 //! 3. [`reuse`](super::reuse): a sum (product) whose terms (factors) include
 //!    all those of another needed, smaller sum (product), up to one common
-//!    scale factor, reads that one instead of recomputing it.
+//!    scale factor, reads that one instead of recomputing it; terms that
+//!    share a factor and whose quotients are another needed sum read that
+//!    sum times the factor (`c₁c₂c₃ − c₁s₂s₃` → `c₁·c₂₃`).
 //! 4. [`factor`](super::factor): `2a + 2b + c` → `2·(a + b) + c`.
 //! 5. [`merge`](super::merge): a scaled sum read once merges into its parent
 //!    when that is cheaper ([`OpCount::cost`](crate::OpCount::cost)).
@@ -229,6 +231,7 @@ impl Lowering<'_> {
                     return Form::Sum(split.0, split.1.clone());
                 }
                 let (c, parts) = self.reuse_sums(id, split.0, &split.1);
+                let parts = self.reuse_cofactors(id, parts);
                 let factored = self.factor_coefficients(parts.clone());
                 // A sum that is one coefficient times itself gains nothing.
                 if factored.iter().any(|p| p.1 == id) {

@@ -6,7 +6,9 @@ use std::cmp::Ordering;
 
 use rustc_hash::FxHashMap;
 
-use crate::node::Id;
+use std::rc::Rc;
+
+use crate::node::{Id, Node};
 use crate::num::Num;
 
 use super::fold::{SplitProduct, SplitSum, snap_unit};
@@ -105,6 +107,100 @@ impl Lowering<'_> {
         }
         (c, out)
     }
+    /// Replaces groups of terms that are one factor times the terms of
+    /// another needed sum by that product: `c₁c₂c₃ − c₁s₂s₃` reads
+    /// `c₁·(c₂c₃ − s₂s₃)` when `c₂c₃ − s₂s₃` (the cosine of `q₂ + q₃`) is
+    /// computed anyway, one multiplication for the group's products and sum.
+    pub(super) fn reuse_cofactors(&mut self, id: Id, parts: Vec<(Num, Id)>) -> Vec<(Num, Id)> {
+        if parts.len() < 2 {
+            return parts;
+        }
+        let factors: Vec<Option<SplitProduct>> = parts
+            .iter()
+            .map(|&(_, t)| {
+                (!self.g.is_constant(t) && matches!(self.g.node(t), Node::Mul(..)))
+                    .then(|| self.split_product(t))
+            })
+            .collect();
+        let mut occurrences: FxHashMap<Id, usize> = FxHashMap::default();
+        for split in factors.iter().flatten() {
+            for &(f, e) in &split.1 {
+                if e >= 1 {
+                    *occurrences.entry(f).or_default() += 1;
+                }
+            }
+        }
+        let mut shared: Vec<Id> = occurrences
+            .into_iter()
+            .filter(|&(_, n)| n >= 2)
+            .map(|(f, _)| f)
+            .collect();
+        shared.sort_unstable();
+        let mut used = vec![false; parts.len()];
+        let mut read: Vec<(Num, Id)> = Vec::new();
+        for f in shared {
+            // The unused terms divisible by f: quotient → (coefficient, index).
+            let mut left: FxHashMap<Id, (Num, usize)> = FxHashMap::default();
+            let mut quotients: Vec<Id> = Vec::new();
+            for (i, split) in factors.iter().enumerate() {
+                let Some(split) = split.as_ref().filter(|_| !used[i]) else {
+                    continue;
+                };
+                if !split.1.iter().any(|&(g, e)| g == f && e >= 1) {
+                    continue;
+                }
+                let rest: Vec<(Id, i32)> = split
+                    .1
+                    .iter()
+                    .map(|&(g, e)| (g, if g == f { e - 1 } else { e }))
+                    .filter(|p| p.1 != 0)
+                    .collect();
+                let q = self.g.product(Num::ONE, &rest);
+                left.insert(q, (parts[i].0, i));
+                quotients.push(q);
+            }
+            for q in quotients {
+                let Some(&(k, _)) = left.get(&q) else {
+                    continue;
+                };
+                let candidates = self.sums_by_first.get(&q).map_or(&[][..], Vec::as_slice);
+                let matched = candidates
+                    .iter()
+                    .filter(|c| c.size >= 2 && c.size <= left.len() && c.id != id)
+                    .take(MAX_CANDIDATES)
+                    .find_map(|candidate| {
+                        let (cd, dparts) = (candidate.split.0, &candidate.split.1);
+                        let lambda = snap_unit(k * dparts[0].0.recip()?);
+                        let fits = cd == 0.0
+                            && dparts.iter().all(|&(kd, u)| {
+                                left.get(&u).is_some_and(|&(ku, _)| {
+                                    ku.approx_eq(kd * lambda, REUSE_TOLERANCE)
+                                })
+                            });
+                        fits.then(|| (candidate.id, lambda, Rc::clone(&candidate.split)))
+                    });
+                if let Some((d, lambda, split)) = matched {
+                    for (_, u) in &split.1 {
+                        if let Some((_, i)) = left.remove(u) {
+                            used[i] = true;
+                        }
+                    }
+                    read.push((lambda, self.g.product(Num::ONE, &[(f, 1), (d, 1)])));
+                }
+            }
+        }
+        if read.is_empty() {
+            return parts;
+        }
+        let mut out: Vec<(Num, Id)> = parts
+            .into_iter()
+            .zip(used)
+            .filter(|(_, u)| !u)
+            .map(|(p, _)| p)
+            .collect();
+        out.extend(read);
+        out
+    }
     /// Replaces factors that form (a power of) another needed, smaller
     /// product by it: `x²y²` reads `(xy)²`, `x²·y·z` reads `(xy)·(xz)`.
     pub(super) fn reuse_products(
@@ -177,6 +273,26 @@ impl Lowering<'_> {
 #[cfg(test)]
 mod tests {
     use super::super::table::{Row, am, check};
+
+    #[test]
+    fn terms_sharing_a_factor_read_a_needed_sum_of_the_rest() {
+        let rows: [Row; 2] = [
+            // b·c + d, then a·(b·c + d): 2 multiplications, 1 addition
+            // (not a·b·c + a·d: 3 and 2).
+            (
+                "bc+d and abc+ad",
+                |[a, b, c, d]| vec![b * c + d, a * b * c + a * d],
+                am(1, 2),
+            ),
+            // Up to a scale and beside another term: 3a·(b − c) + d.
+            (
+                "b−c and 3ab−3ac+d",
+                |[a, b, c, d]| vec![b - c, a * b * 3.0 - a * c * 3.0 + d],
+                am(2, 2),
+            ),
+        ];
+        check(&rows);
+    }
 
     #[test]
     fn a_node_containing_a_needed_one_reads_it() {
