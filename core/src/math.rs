@@ -35,6 +35,10 @@ pub const LANES: usize = if cfg!(target_feature = "avx") { 4 } else { 2 };
 /// NaN and ±∞) a lane takes the scalar `libm` path.
 pub const FAST_LIMIT: f64 = 1.0e6;
 
+/// Largest `|n| = |round(2x/π)|` of the vectorised path: `⌊FAST_LIMIT·2/π⌋`, so
+/// its angles stay within [`FAST_LIMIT`] (to half a quadrant).
+const FAST_QUADRANTS: f64 = 636_619.0;
+
 /// `2/π`.
 const INV_PIO2: f64 = f64::from_bits(0x3FE4_5F30_6DC9_C883);
 // π/2 = P1 + P2 + P3 + P3T to ~150 bits; P1, P2 and P3 carry at most 33
@@ -173,8 +177,11 @@ fn sin_cos_lanes(
     for i in 0..len {
         let r = reduce_short(x[i], n[i]);
         (y0[i], minus_y1[i]) = r;
-        // NaN compares false, so NaN and ±∞ fail here too.
-        short_ok &= (abs(x[i]) <= FAST_LIMIT) & (abs(r.0) >= abs(n[i]) * SHORT_MIN_RATIO);
+        // NaN compares false, so NaN and ±∞ (whose n is not finite) fail
+        // here too; |n| bounds |x| with the absolute value the second test
+        // needs anyway.
+        let abs_n = abs(n[i]);
+        short_ok &= (abs_n <= FAST_QUADRANTS) & (abs(r.0) >= abs_n * SHORT_MIN_RATIO);
     }
     if !short_ok {
         return sin_cos_each(x);
@@ -221,16 +228,19 @@ fn sin_cos_precise(x: f64) -> (f64, f64) {
 
 /// `(sin, cos)` of `r + n·π/2` from `(sin r, cos r)` and the low bits of `n`
 /// (`quadrant`): sin is ±sin r for even `n` and ±cos r for odd `n`, its sign
-/// flipped in quadrants 2, 3, and cos's in 1, 2. Bit blends, no selects.
+/// flipped in quadrants 2, 3, and cos's in 1, 2. Bit operations, no
+/// selects: the swap is `s ^ ((s ^ c) & odd)`, cos's sign bit 1 ^ bit 0 of `n`.
 #[inline(always)]
 fn rotate(s: f64, c: f64, quadrant: u64) -> (f64, f64) {
     let odd = 0u64.wrapping_sub(quadrant & 1);
     let (s, c) = (s.to_bits(), c.to_bits());
-    let sin = (s & !odd) | (c & odd);
-    let cos = (c & !odd) | (s & odd);
+    let swap = (s ^ c) & odd;
+    let sin_sign = (quadrant & 2) << 62;
+    // cos changes sign in quadrants 1 and 2: bit 1 of n + 1 = bit 1 ^ bit 0 of n.
+    let cos_sign = sin_sign ^ (quadrant << 63);
     (
-        f64::from_bits(sin ^ ((quadrant & 2) << 62)),
-        f64::from_bits(cos ^ ((quadrant.wrapping_add(1) & 2) << 62)),
+        f64::from_bits(s ^ swap ^ sin_sign),
+        f64::from_bits(c ^ swap ^ cos_sign),
     )
 }
 
