@@ -148,14 +148,21 @@ impl Body {
     ///
     /// The statements are written as source text and parsed once: in a
     /// procedural macro every token built one at a time crosses the bridge
-    /// to the compiler, which was a third of a 7-DoF derive.
+    /// to the compiler, which was a third of a 7-DoF derive. (The derive
+    /// itself takes [`Body::let_source`]: `proc_macro2` checks a string
+    /// with its own lexer before the compiler's, unoptimised in a dev build.)
     pub fn let_tokens(&self) -> TokenStream {
+        parse(&self.let_source())
+    }
+
+    /// The statements of [`Body::let_tokens`] as source text.
+    pub fn let_source(&self) -> String {
         let mut out = String::new();
         if self.lets.len() <= PLAIN_LETS {
             for l in &self.lets {
                 l.write(&mut out);
             }
-            return parse(&out);
+            return out;
         }
         for group in self.lets.chunks(DECLARED_TOGETHER) {
             let names: Vec<&str> = group
@@ -185,7 +192,7 @@ impl Body {
                 }
             }
         }
-        parse(&out)
+        out
     }
 }
 

@@ -22,15 +22,53 @@ use symdyn_core::rnea_derivatives::{self, Stage};
 /// A generated function's name and operation count.
 pub type FunctionOps = (&'static str, Ops);
 
-/// The generated items of one robot (`type_name` is the type the impls are for).
-pub fn robot(type_name: &str, out: &Outputs) -> Result<(TokenStream, Vec<FunctionOps>), Error> {
+/// Function bodies kept as source text, each standing in the tokens as a
+/// placeholder identifier until [`Bodies::fill`] puts the text back: the
+/// derive then hands the compiler one string to lex (see
+/// [`crate::generate_text`]).
+#[derive(Debug, Default)]
+pub struct Bodies(Vec<String>);
+
+impl Bodies {
+    /// A placeholder for `text` (fixed width, so none is a prefix of another).
+    fn placeholder(&mut self, text: String) -> proc_macro2::Ident {
+        self.0.push(text);
+        format_ident!("__symdyn_body_{:05}", self.0.len() - 1)
+    }
+
+    /// `source` (printed tokens) with every placeholder replaced by its text.
+    pub fn fill(&self, source: &str) -> String {
+        let mut out =
+            String::with_capacity(source.len() + self.0.iter().map(String::len).sum::<usize>());
+        let mut rest = source;
+        for (k, text) in self.0.iter().enumerate() {
+            let placeholder = format!("__symdyn_body_{k:05}");
+            let at = rest
+                .find(&placeholder)
+                .unwrap_or_else(|| unreachable!("every placeholder is in the tokens, in order"));
+            out.push_str(&rest[..at]);
+            out.push_str(text);
+            rest = &rest[at + placeholder.len()..];
+        }
+        out.push_str(rest);
+        out
+    }
+}
+
+/// The generated items of one robot (`type_name` is the type the impls are
+/// for); with `bodies`, the function bodies are left in it as text.
+pub fn robot(
+    type_name: &str,
+    out: &Outputs,
+    mut bodies: Option<&mut Bodies>,
+) -> Result<(TokenStream, Vec<FunctionOps>), Error> {
     let n = out.dof;
     let ty = format_ident!("{}", type_name);
     let mut items = Vec::new();
     let mut op_consts = Vec::new();
     let mut counts = Vec::new();
     for d in FUNCTIONS.iter().filter(|d| emitted(d, out)) {
-        let (tokens, ops) = function(d, out)?;
+        let (tokens, ops) = function(d, out, bodies.as_deref_mut())?;
         items.push(tokens);
         counts.push((d.name, ops));
         let name = format_ident!("{}_OPS", d.name.to_uppercase());
@@ -160,7 +198,11 @@ const STRAIGHT_LINE_LIMIT: u32 = 4000;
 const STAGED_ESTIMATE: u32 = 2 * STRAIGHT_LINE_LIMIT;
 
 /// One function and its op count.
-fn function(d: &Descriptor, out: &Outputs) -> Result<(TokenStream, Ops), Error> {
+fn function(
+    d: &Descriptor,
+    out: &Outputs,
+    bodies: Option<&mut Bodies>,
+) -> Result<(TokenStream, Ops), Error> {
     let n = out.dof;
     let (body, note, tail) = match d.content {
         Content::Friction => {
@@ -229,7 +271,7 @@ fn function(d: &Descriptor, out: &Outputs) -> Result<(TokenStream, Ops), Error> 
         Some(note) => format!(" {} {note}", d.doc),
         None => format!(" {}", d.doc),
     };
-    Ok(finish(d, &doc, &body, out, tail))
+    Ok(finish(d, &doc, &body, out, tail, bodies))
 }
 
 /// The end of a staged function: its return value, the operations it
@@ -484,6 +526,7 @@ fn finish(
     body: &Body,
     out: &Outputs,
     tail: Option<Tail>,
+    bodies: Option<&mut Bodies>,
 ) -> (TokenStream, Ops) {
     let n = out.dof;
     let ops = body.op_count() + tail.as_ref().map_or(Ops::default(), |t| t.ops);
@@ -514,7 +557,13 @@ fn finish(
             unpack.push(quote! { let [#(#pats),*] = #param.data.0[0]; });
         }
     }
-    let lets = body.let_tokens();
+    let lets = match bodies {
+        Some(bodies) => {
+            let placeholder = bodies.placeholder(body.let_source());
+            quote! { #placeholder }
+        }
+        None => body.let_tokens(),
+    };
     let ret = return_type(d.shape, n);
     let value = match tail {
         Some(tail) => tail.tokens,

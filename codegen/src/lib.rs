@@ -118,12 +118,30 @@ impl std::error::Error for Error {}
 /// Runs the symbolic derivation on this thread's expression graph, which it
 /// resets first (every `symdyn_expr::Expr` made before is invalid after).
 pub fn generate(spec: &Spec, options: &Options) -> Result<TokenStream, Error> {
+    generate_with(spec, options, None)
+}
+
+/// [`generate`] as Rust source text (unformatted), for the derive: it hands
+/// the compiler this one string to lex (`proc_macro::TokenStream::from_str`),
+/// where building the function bodies as tokens, or as `proc_macro2` tokens
+/// from strings, costs the unoptimised macro of a dev build far more.
+pub fn generate_text(spec: &Spec, options: &Options) -> Result<String, Error> {
+    let mut bodies = emit::Bodies::default();
+    let tokens = generate_with(spec, options, Some(&mut bodies))?;
+    Ok(bodies.fill(&tokens.to_string()))
+}
+
+fn generate_with(
+    spec: &Spec,
+    options: &Options,
+    bodies: Option<&mut emit::Bodies>,
+) -> Result<TokenStream, Error> {
     if syn::parse_str::<syn::Ident>(&options.type_name).is_err() {
         return Err(Error::TypeName(options.type_name.clone()));
     }
     spec.validate().map_err(|e| Error::Invalid(e.to_string()))?;
     let outputs = derive::outputs(spec, options.regressor, options.derivatives)?;
-    let (items, _) = emit::robot(&options.type_name, &outputs)?;
+    let (items, _) = emit::robot(&options.type_name, &outputs, bodies)?;
     let ty = format_ident!("{}", options.type_name);
     let reductions = reductions(spec, &ty);
     if !options.emit_struct {
@@ -191,7 +209,7 @@ pub fn doc_text(s: &str) -> String {
 pub fn op_counts(spec: &Spec, options: &Options) -> Result<Vec<emit::FunctionOps>, Error> {
     spec.validate().map_err(|e| Error::Invalid(e.to_string()))?;
     let outputs = derive::outputs(spec, options.regressor, options.derivatives)?;
-    Ok(emit::robot(&options.type_name, &outputs)?.1)
+    Ok(emit::robot(&options.type_name, &outputs, None)?.1)
 }
 
 /// The expressions every generated function computes, in emission order,
@@ -251,6 +269,21 @@ mod tests {
         options.regressor = false;
         let source = generate_source(&Spec::study_rpr(), &options).unwrap();
         assert!(source.contains("::symdyn::__impl_traits!(Rpr, 3; no_derivatives);"));
+    }
+
+    /// The derive's text path (bodies as source text, spliced into the
+    /// printed tokens) lexes to exactly the tokens of [`generate`].
+    #[test]
+    fn the_text_path_is_the_token_path() {
+        let spec = Spec::study_rpr();
+        let options = Options::new("Rpr").with_struct();
+        let text = generate_text(&spec, &options).unwrap();
+        assert!(!text.contains("__symdyn_body"), "a placeholder was left");
+        let lexed: TokenStream = text.parse().unwrap();
+        assert_eq!(
+            lexed.to_string(),
+            generate(&spec, &options).unwrap().to_string()
+        );
     }
 
     #[test]
@@ -314,7 +347,7 @@ mod tests {
         let spec = Spec::study_rpr();
         let mut out = derive::outputs(&spec, true, true).unwrap();
         out.gravity[1] += symdyn_expr::Expr::num(1e300) * 1e300;
-        match emit::robot("Rpr", &out) {
+        match emit::robot("Rpr", &out, None) {
             Err(Error::NonFinite { function, .. }) => assert_eq!(function, "gravity"),
             other => panic!("{:?}", other.map(|_| ())),
         }

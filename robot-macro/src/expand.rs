@@ -61,10 +61,18 @@ fn try_derive(input: &DeriveInput) -> Result<TokenStream, Failed> {
         );
     }
     errors.finish(()).map_err(failed)?;
-    let mut tokens = symdyn_codegen::generate(&spec, &options).map_err(|e| {
+    let text = symdyn_codegen::generate_text(&spec, &options).map_err(|e| {
         failed(syn::Error::new(
             input.ident.span(),
             format!("symdyn code generation failed: {e}"),
+        ))
+    })?;
+    // Lexed by the compiler in one piece (`proc_macro2`'s `from_str` would
+    // first check it with its own lexer, unoptimised in a dev build).
+    let mut tokens = lex(&text).map_err(|e| {
+        failed(syn::Error::new(
+            input.ident.span(),
+            format!("symdyn emitted code that does not lex ({e}); please report this robot"),
         ))
     })?;
     // Rebuild when a spec file changes: the compiler tracks `include_bytes!`.
@@ -73,4 +81,16 @@ fn try_derive(input: &DeriveInput) -> Result<TokenStream, Failed> {
         tokens.extend(quote! { const _: &[u8] = ::core::include_bytes!(#path); });
     }
     Ok(tokens)
+}
+
+/// Rust source text as tokens: the compiler's lexer inside the macro, the
+/// fallback's elsewhere (the crate's own unit tests).
+fn lex(text: &str) -> Result<TokenStream, String> {
+    if proc_macro::is_available() {
+        text.parse::<proc_macro::TokenStream>()
+            .map(TokenStream::from)
+            .map_err(|e| e.to_string())
+    } else {
+        text.parse::<TokenStream>().map_err(|e| e.to_string())
+    }
 }
