@@ -539,7 +539,11 @@ fn finish(
         Input::Qd => matches!(d.shape, Shape::Analytic { dot: true }) || tau_less_friction,
         _ => read_whole.contains(&input),
     };
-    let uses = |input: Input| input_names(input, n).iter().any(|l| used.contains(l));
+    let uses = |input: Input| {
+        input_names(input, n)
+            .iter()
+            .any(|l| used.contains(l.as_str()))
+    };
     let params = parameters(d, n, |input| whole(input) || uses(input));
     let prelude = (tau_less_friction && (uses(Input::Tau) || whole(Input::Tau)))
         .then(|| quote! { let tau = &(tau - Self::friction(qd)); });
@@ -548,7 +552,7 @@ fn finish(
         if uses(input) {
             let param = format_ident!("{}", input.name());
             let pats = input_names(input, n).into_iter().map(|l| {
-                if used.contains(&l) {
+                if used.contains(l.as_str()) {
                     ident(&l)
                 } else {
                     ident("_")
@@ -614,13 +618,13 @@ fn add_friction(body: &mut Body, friction: &[Friction]) {
     }
 }
 
-fn used_locals(body: &Body) -> BTreeSet<String> {
+fn used_locals(body: &Body) -> BTreeSet<&str> {
     let mut used = BTreeSet::new();
-    fn walk(c: &Code, used: &mut BTreeSet<String>) {
+    fn walk<'a>(c: &'a Code, used: &mut BTreeSet<&'a str>) {
         match c {
             Code::Num(_) => {}
             Code::Coulomb { speed: v, .. } | Code::Var(v) => {
-                used.insert(v.clone());
+                used.insert(v.as_str());
             }
             Code::Sum(ts) => ts.iter().for_each(|t| walk(&t.1, used)),
             Code::Product(fs) => fs.iter().for_each(|f| walk(f, used)),

@@ -34,6 +34,11 @@ pub struct Graph {
     pub(crate) simplify_memo: FxHashMap<Id, Id>,
     /// Number of monomials of the full expansion (saturating), memoised.
     pub(crate) monomials_memo: FxHashMap<Id, u64>,
+    /// [`dag_cost`]'s visited marks: node `i` was seen by the walk numbered
+    /// `visit_marks[i]` (a walk per call, no set to clear or hash).
+    visit_marks: Vec<u32>,
+    /// The number of the last [`dag_cost`] walk.
+    visit_walk: u32,
 }
 
 thread_local! {
@@ -193,14 +198,22 @@ impl Graph {
 /// its price, for choices made many times over (codegen's per-entry choice).
 pub fn dag_cost(outputs: &[crate::Expr]) -> u32 {
     with_graph(|g| {
-        let mut seen = rustc_hash::FxHashSet::default();
+        let mut marks = std::mem::take(&mut g.visit_marks);
+        marks.resize(g.len(), 0);
+        g.visit_walk = g.visit_walk.wrapping_add(1);
+        if g.visit_walk == 0 {
+            marks.fill(0);
+            g.visit_walk = 1;
+        }
+        let walk = g.visit_walk;
         let mut pending: Vec<Id> = outputs.iter().map(|e| e.0).collect();
         let mut cost = 0u32;
         let unit = |n: Num| n == Num::ONE || n == -Num::ONE;
         while let Some(id) = pending.pop() {
-            if !seen.insert(id) {
+            if marks[id.index()] == walk {
                 continue;
             }
+            marks[id.index()] = walk;
             let node = g.node(id);
             cost += match node {
                 Node::Num(_) | Node::Pi | Node::Sym(_) | Node::Undefined => 0,
@@ -217,8 +230,9 @@ pub fn dag_cost(outputs: &[crate::Expr]) -> u32 {
                 Node::Sqrt(_) => 4,
                 Node::Abs(_) => 1,
             };
-            pending.extend(node.children());
+            node.for_each_child(|c| pending.push(c));
         }
+        g.visit_marks = marks;
         cost
     })
 }
