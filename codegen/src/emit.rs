@@ -29,29 +29,35 @@ pub type FunctionOps = (&'static str, Ops);
 #[derive(Debug, Default)]
 pub struct Bodies(Vec<String>);
 
+/// The prefix of [`Bodies`]' placeholders.
+const PLACEHOLDER: &str = "__symdyn_body_";
+
 impl Bodies {
     /// A placeholder for `text` (fixed width, so none is a prefix of another).
     fn placeholder(&mut self, text: String) -> proc_macro2::Ident {
         self.0.push(text);
-        format_ident!("__symdyn_body_{:05}", self.0.len() - 1)
+        format_ident!("{PLACEHOLDER}{:05}", self.0.len() - 1)
     }
 
-    /// `source` (printed tokens) with every placeholder replaced by its text.
-    pub fn fill(&self, source: &str) -> String {
+    /// `source` (printed tokens) with every placeholder replaced by its
+    /// text; `None` when the placeholders' prefix occurs in `source` other
+    /// than as the placeholders (a user's joint or robot name holding it).
+    pub fn fill(&self, source: &str) -> Option<String> {
+        if source.matches(PLACEHOLDER).count() != self.0.len() {
+            return None;
+        }
         let mut out =
             String::with_capacity(source.len() + self.0.iter().map(String::len).sum::<usize>());
         let mut rest = source;
         for (k, text) in self.0.iter().enumerate() {
-            let placeholder = format!("__symdyn_body_{k:05}");
-            let at = rest
-                .find(&placeholder)
-                .unwrap_or_else(|| unreachable!("every placeholder is in the tokens, in order"));
+            let placeholder = format!("{PLACEHOLDER}{k:05}");
+            let at = rest.find(&placeholder)?;
             out.push_str(&rest[..at]);
             out.push_str(text);
             rest = &rest[at + placeholder.len()..];
         }
         out.push_str(rest);
-        out
+        Some(out)
     }
 }
 

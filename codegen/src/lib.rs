@@ -128,7 +128,11 @@ pub fn generate(spec: &Spec, options: &Options) -> Result<TokenStream, Error> {
 pub fn generate_text(spec: &Spec, options: &Options) -> Result<String, Error> {
     let mut bodies = emit::Bodies::default();
     let tokens = generate_with(spec, options, Some(&mut bodies))?;
-    Ok(bodies.fill(&tokens.to_string()))
+    match bodies.fill(&tokens.to_string()) {
+        Some(text) => Ok(text),
+        // A name in the spec holds the placeholders' prefix: the slow path.
+        None => Ok(generate(spec, options)?.to_string()),
+    }
 }
 
 fn generate_with(
@@ -279,6 +283,15 @@ mod tests {
         let options = Options::new("Rpr").with_struct();
         let text = generate_text(&spec, &options).unwrap();
         assert!(!text.contains("__symdyn_body"), "a placeholder was left");
+        let lexed: TokenStream = text.parse().unwrap();
+        assert_eq!(
+            lexed.to_string(),
+            generate(&spec, &options).unwrap().to_string()
+        );
+        // A joint named like a placeholder stays a name.
+        let mut spec = Spec::study_rpr();
+        spec.joints[0].name = Some("__symdyn_body_00000".into());
+        let text = generate_text(&spec, &options).unwrap();
         let lexed: TokenStream = text.parse().unwrap();
         assert_eq!(
             lexed.to_string(),
