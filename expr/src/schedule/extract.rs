@@ -2,15 +2,13 @@
 //! shares with another, up to one scale factor, becomes a node of its own
 //! and is offered to [`reuse`](super::reuse).
 
-use std::rc::Rc;
-
 use rustc_hash::FxHashMap;
 
 use crate::node::{Id, Node};
 use crate::num::Num;
 
-use super::lower::{Lowering, degree};
-use super::reuse::{Candidate, signature};
+use super::lower::Lowering;
+use super::reuse::Candidate;
 
 /// At most this many sums (products) containing one term (factor) are
 /// compared when looking for shared partial sums (products).
@@ -110,15 +108,7 @@ impl Lowering<'_> {
             return;
         }
         let list = self.sums_by_first.entry(parts[0].1).or_default();
-        if !list.iter().any(|e| e.id == i) {
-            list.push(Candidate {
-                size: parts.len(),
-                id: i,
-                signature: signature(parts.iter().map(|p| p.1)),
-                split: Rc::clone(&split),
-            });
-            list.sort_by(Candidate::largest_first);
-        }
+        Candidate::offer(list, Candidate::sum(i, &split));
     }
     /// The products' counterpart of [`Lowering::extract_common_sums`]:
     /// shared sets of factors (same exponents) become a product node.
@@ -168,15 +158,7 @@ impl Lowering<'_> {
                 let split = self.split_product(i);
                 let ifs = &split.1;
                 let list = self.products_by_first.entry(ifs[0].0).or_default();
-                if !list.iter().any(|e| e.id == i) {
-                    list.push(Candidate {
-                        size: degree(ifs),
-                        id: i,
-                        signature: signature(ifs.iter().map(|f| f.0)),
-                        split: Rc::clone(&split),
-                    });
-                    list.sort_by(Candidate::largest_first);
-                }
+                Candidate::offer(list, Candidate::product(i, &split));
             }
         }
     }

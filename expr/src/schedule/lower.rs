@@ -22,8 +22,6 @@
 //! 6. [`emit`](super::emit): nodes read more than once and sin/cos pairs of
 //!    one argument become temporaries, everything else is inlined.
 
-use std::rc::Rc;
-
 use rustc_hash::{FxHashMap, FxHashSet};
 
 use crate::error::EvalError;
@@ -35,7 +33,7 @@ use crate::schedule::{Operand, Schedule};
 
 use super::emit;
 use super::fold::{SplitProduct, SplitSum};
-use super::reuse::{Candidate, signature};
+use super::reuse::Candidate;
 
 /// How an id is computed, after constant folding, reuse and factoring.
 #[derive(Clone, Debug)]
@@ -141,12 +139,7 @@ impl Lowering<'_> {
                         self.sums_by_first
                             .entry(parts[0].1)
                             .or_default()
-                            .push(Candidate {
-                                size: parts.len(),
-                                id,
-                                signature: signature(parts.iter().map(|p| p.1)),
-                                split: Rc::clone(&split),
-                            });
+                            .push(Candidate::sum(id, &split));
                     }
                 }
                 Node::Mul(..) => {
@@ -156,12 +149,7 @@ impl Lowering<'_> {
                         self.products_by_first
                             .entry(fs[0].0)
                             .or_default()
-                            .push(Candidate {
-                                size: degree(fs),
-                                id,
-                                signature: signature(fs.iter().map(|f| f.0)),
-                                split: Rc::clone(&split),
-                            });
+                            .push(Candidate::product(id, &split));
                     }
                 }
                 _ => {}

@@ -41,9 +41,7 @@ impl Lowering<'_> {
             while i < parts.len() {
                 let (k, t) = parts[i];
                 let (ct, tparts) = match self.forms.get(&t) {
-                    Some(Form::Sum(ct, tparts))
-                        if !k.abs().is_one() && uses.get(&t) == Some(&1) =>
-                    {
+                    Some(Form::Sum(ct, tparts)) if mergeable(&self.forms, k, t) => {
                         (*ct, tparts.clone())
                     }
                     _ => {

@@ -34,7 +34,39 @@ pub(super) struct Candidate<S> {
     pub(super) split: S,
 }
 
+impl Candidate<SplitSum> {
+    /// The needed sum `id` with its terms.
+    pub(super) fn sum(id: Id, split: &SplitSum) -> Self {
+        Candidate {
+            size: split.1.len(),
+            id,
+            signature: signature(split.1.iter().map(|p| p.1)),
+            split: Rc::clone(split),
+        }
+    }
+}
+
+impl Candidate<SplitProduct> {
+    /// The needed product `id` with its factors.
+    pub(super) fn product(id: Id, split: &SplitProduct) -> Self {
+        Candidate {
+            size: degree(&split.1),
+            id,
+            signature: signature(split.1.iter().map(|f| f.0)),
+            split: Rc::clone(split),
+        }
+    }
+}
+
 impl<S> Candidate<S> {
+    /// Adds `candidate` to `list` (kept largest first) unless its node is there.
+    pub(super) fn offer(list: &mut Vec<Self>, candidate: Self) {
+        if !list.iter().any(|e| e.id == candidate.id) {
+            list.push(candidate);
+            list.sort_by(Candidate::largest_first);
+        }
+    }
+
     /// The order the passes try candidates in: largest first, then by node.
     pub(super) fn largest_first(a: &Self, b: &Self) -> Ordering {
         b.size.cmp(&a.size).then(a.id.cmp(&b.id))
