@@ -44,19 +44,19 @@ impl Rpr {
         0.0,
         0.046774083333333334,
     ]);
-    /// Operations of [`Self::fkine`], counted on the emitted code: 11 mul, 4 add, 2 sin/cos.
+    /// Operations of [`Self::fkine`], counted on the emitted code: 9 mul, 4 add, 2 sin/cos.
     pub const FKINE_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
         add: 4,
-        mul: 11,
+        mul: 9,
         div: 0,
         trig: 2,
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::frames`], counted on the emitted code: 13 mul, 5 add, 2 sin/cos.
+    /// Operations of [`Self::frames`], counted on the emitted code: 11 mul, 5 add, 2 sin/cos.
     pub const FRAMES_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
         add: 5,
-        mul: 13,
+        mul: 11,
         div: 0,
         trig: 2,
         sqrt: 0,
@@ -80,19 +80,19 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::analytic_jacobian`], counted on the emitted code: 15 mul, 2 add, 2 sin/cos.
+    /// Operations of [`Self::analytic_jacobian`], counted on the emitted code: 11 mul, 2 add, 2 sin/cos.
     pub const ANALYTIC_JACOBIAN_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
         add: 2,
-        mul: 15,
+        mul: 11,
         div: 0,
         trig: 2,
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::analytic_jacobian_dot`], counted on the emitted code: 29 mul, 6 add, 2 sin/cos.
+    /// Operations of [`Self::analytic_jacobian_dot`], counted on the emitted code: 25 mul, 6 add, 2 sin/cos.
     pub const ANALYTIC_JACOBIAN_DOT_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
         add: 6,
-        mul: 29,
+        mul: 25,
         div: 0,
         trig: 2,
         sqrt: 0,
@@ -107,19 +107,19 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::mass_matrix_dot`], counted on the emitted code: 6 mul, 1 add, 1 sin/cos.
+    /// Operations of [`Self::mass_matrix_dot`], counted on the emitted code: 5 mul, 1 add, 1 sin/cos.
     pub const MASS_MATRIX_DOT_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
         add: 1,
-        mul: 6,
+        mul: 5,
         div: 0,
         trig: 1,
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::coriolis`], counted on the emitted code: 11 mul, 1 add, 1 sin/cos.
+    /// Operations of [`Self::coriolis`], counted on the emitted code: 9 mul, 1 add, 1 sin/cos.
     pub const CORIOLIS_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
         add: 1,
-        mul: 11,
+        mul: 9,
         div: 0,
         trig: 1,
         sqrt: 0,
@@ -197,10 +197,10 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::inverse_dynamics_derivatives`], counted on the emitted code: 33 mul, 12 add, 1 sin/cos.
+    /// Operations of [`Self::inverse_dynamics_derivatives`], counted on the emitted code: 32 mul, 12 add, 1 sin/cos.
     pub const INVERSE_DYNAMICS_DERIVATIVES_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
         add: 12,
-        mul: 33,
+        mul: 32,
         div: 0,
         trig: 1,
         sqrt: 0,
@@ -215,10 +215,10 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::regressor`], counted on the emitted code: 52 mul, 21 add, 1 sin/cos.
+    /// Operations of [`Self::regressor`], counted on the emitted code: 49 mul, 21 add, 1 sin/cos.
     pub const REGRESSOR_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
         add: 21,
-        mul: 52,
+        mul: 49,
         div: 0,
         trig: 1,
         sqrt: 0,
@@ -232,14 +232,16 @@ impl Rpr {
     ) -> ::symdyn::nalgebra::Matrix4<f64> {
         let [q1, q2, q3] = q.data.0[0];
         let ([s1, s3], [c1, c3]) = ::symdyn::math::sin_cos_array([q1, q3]);
-        let t11 = -(c1 * s3);
-        let t21 = -(s1 * s3);
+        let t1 = c1 * s3;
+        let t2 = s1 * s3;
+        let t11 = -t1;
+        let t21 = -t2;
         let t12 = -(c1 * c3);
         let t22 = -(s1 * c3);
         let t32 = -s3;
         let t23 = -c1;
-        let t14 = 0.4 * c1 - 0.24 * c1 * s3;
-        let t24 = 0.4 * s1 - 0.24 * s1 * s3;
+        let t14 = 0.4 * c1 - 0.24 * t1;
+        let t24 = 0.4 * s1 - 0.24 * t2;
         let t34 = q2 + 0.24 * c3 + 0.45;
         ::symdyn::from_columns([
             [t11, t21, c3, 0.0],
@@ -258,17 +260,19 @@ impl Rpr {
         let ([s1, s3], [c1, c3]) = ::symdyn::math::sin_cos_array([q1, q3]);
         let f1_14 = 0.4 * c1;
         let f1_24 = 0.4 * s1;
+        let t1 = c1 * s3;
+        let t2 = s1 * s3;
         let f1_12 = -s1;
         let f2_23 = -c1;
         let f2_34 = q2 + 0.45;
-        let f3_11 = -(c1 * s3);
-        let f3_21 = -(s1 * s3);
+        let f3_11 = -t1;
+        let f3_21 = -t2;
         let f3_12 = -(c1 * c3);
         let f3_22 = -(s1 * c3);
         let f3_32 = -s3;
         let f3_23 = -c1;
-        let f3_14 = 0.4 * c1 - 0.24 * c1 * s3;
-        let f3_24 = 0.4 * s1 - 0.24 * s1 * s3;
+        let f3_14 = 0.4 * c1 - 0.24 * t1;
+        let f3_24 = 0.4 * s1 - 0.24 * t2;
         let f3_34 = q2 + 0.24 * c3 + 0.45;
         [
             ::symdyn::from_columns([
@@ -291,7 +295,7 @@ impl Rpr {
             ]),
         ]
     }
-    /// Geometric Jacobian `J(q)` of the end effector in the world frame, rows `[v; ω]` (linear velocity of the end-effector origin, then angular velocity): `[v; ω] = J q̇`. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
+    /// Geometric Jacobian `J(q)` of the end effector in the world frame, rows `[v; ω]` (linear velocity of the end-effector origin, then angular velocity): `[v; ω] = J q̇`.
     #[inline]
     #[must_use]
     pub fn jacobian(
@@ -336,7 +340,7 @@ impl Rpr {
             [jd13, jd23, jd33, jd43, jd53, 0.0],
         ])
     }
-    /// Analytical Jacobian `J_A(q) = diag(I, T(φ)⁻¹) J(q)` for the Euler angles `φ` of the end-effector rotation (world frame, rows `[ṗ; φ̇]`), or the representation singularity. `T(φ)⁻¹` is applied by `symdyn::analytic` from the rotation's entries (no trigonometry; one square root, two divisions), which `ANALYTIC_JACOBIAN_OPS` does not count. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
+    /// Analytical Jacobian `J_A(q) = diag(I, T(φ)⁻¹) J(q)` for the Euler angles `φ` of the end-effector rotation (world frame, rows `[ṗ; φ̇]`), or the representation singularity. `T(φ)⁻¹` is applied by `symdyn::analytic` from the rotation's entries (no trigonometry; one square root, two divisions), which `ANALYTIC_JACOBIAN_OPS` does not count.
     #[inline]
     #[must_use]
     pub fn analytic_jacobian(
@@ -348,16 +352,20 @@ impl Rpr {
     > {
         let [q1, _, q3] = q.data.0[0];
         let ([s1, s3], [c1, c3]) = ::symdyn::math::sin_cos_array([q1, q3]);
-        let r11 = -(c1 * s3);
-        let r21 = -(s1 * s3);
-        let r12 = -(c1 * c3);
-        let r22 = -(s1 * c3);
+        let t1 = c1 * s3;
+        let t2 = s1 * s3;
+        let t3 = c1 * c3;
+        let t4 = s1 * c3;
+        let r11 = -t1;
+        let r21 = -t2;
+        let r12 = -t3;
+        let r22 = -t4;
         let r32 = -s3;
         let r23 = -c1;
-        let j11 = 0.24 * s1 * s3 - 0.4 * s1;
-        let j21 = 0.4 * c1 - 0.24 * c1 * s3;
-        let j13 = -(0.24 * c1 * c3);
-        let j23 = -(0.24 * s1 * c3);
+        let j11 = 0.24 * t2 - 0.4 * s1;
+        let j21 = 0.4 * c1 - 0.24 * t1;
+        let j13 = -(0.24 * t3);
+        let j23 = -(0.24 * t4);
         let j33 = -(0.24 * s3);
         let j53 = -c1;
         let r = ::symdyn::from_columns([
@@ -391,27 +399,29 @@ impl Rpr {
         let ([s1, s3], [c1, c3]) = ::symdyn::math::sin_cos_array([q1, q3]);
         let t1 = c1 * s3;
         let t2 = s1 * s3;
-        let t3 = 0.4 * s1 - 0.24 * s1 * s3;
-        let j21 = 0.4 * c1 - 0.24 * c1 * s3;
-        let t4 = 0.24 * qd3 * c3;
+        let t3 = c1 * c3;
+        let t4 = s1 * c3;
+        let t5 = 0.4 * s1 - 0.24 * t2;
+        let j21 = 0.4 * c1 - 0.24 * t1;
+        let t6 = 0.24 * qd3 * c3;
         let jd53 = qd1 * s1;
         let jd43 = qd1 * c1;
         let r11 = -t1;
         let r21 = -t2;
-        let r12 = -(c1 * c3);
-        let r22 = -(s1 * c3);
+        let r12 = -t3;
+        let r22 = -t4;
         let r32 = -s3;
         let r23 = -c1;
-        let j11 = -t3;
-        let j13 = -(0.24 * c1 * c3);
-        let j23 = -(0.24 * s1 * c3);
+        let j11 = -t5;
+        let j13 = -(0.24 * t3);
+        let j23 = -(0.24 * t4);
         let j33 = -(0.24 * s3);
         let j53 = -c1;
-        let jd11 = t4 * s1 - qd1 * j21;
-        let jd21 = -(t4 * c1 + qd1 * t3);
+        let jd11 = t6 * s1 - qd1 * j21;
+        let jd21 = -(t6 * c1 + qd1 * t5);
         let jd13 = 0.24 * (qd3 * t1 + jd53 * c3);
         let jd23 = 0.24 * (qd3 * t2 - jd43 * c3);
-        let jd33 = -t4;
+        let jd33 = -t6;
         let r = ::symdyn::from_columns([
             [r11, r21, c3],
             [r12, r22, r32],
@@ -449,7 +459,7 @@ impl Rpr {
             [0.0, b23, 0.046774083333333334],
         ])
     }
-    /// Time derivative `Ḃ(q, q̇)` of the inertia matrix (symmetric; `Ḃ − 2C` is skew-symmetric). Emitted form: the time derivative Σ_k ∂/∂q_k · q̇_k.
+    /// Time derivative `Ḃ(q, q̇)` of the inertia matrix (symmetric; `Ḃ − 2C` is skew-symmetric). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of C + Cᵀ.
     #[inline]
     #[must_use]
     pub fn mass_matrix_dot(
@@ -459,8 +469,9 @@ impl Rpr {
         let [_, _, q3] = q.data.0[0];
         let [_, _, qd3] = qd.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let bd11 = -(qd3 * (0.23136 * c3 - 0.09153983333333333 * c3 * s3));
-        let bd23 = -(0.2892 * qd3 * c3);
+        let t1 = qd3 * c3;
+        let bd11 = 0.09153983333333333 * t1 * s3 - 0.23136 * t1;
+        let bd23 = -(0.2892 * t1);
         ::symdyn::from_columns([[bd11, 0.0, 0.0], [0.0, 0.0, bd23], [0.0, bd23, 0.0]])
     }
     /// Coriolis and centrifugal matrix `C(q, q̇)` of the Christoffel symbols `c_ijk = ½(∂b_ij/∂q_k + ∂b_ik/∂q_j − ∂b_jk/∂q_i)`, `C_ij = Σ_k c_ijk q̇_k`, so `Ḃ − 2C` is skew-symmetric. Emitted form: the Christoffel symbols of ∂B/∂q.
@@ -474,9 +485,9 @@ impl Rpr {
         let [qd1, _, qd3] = qd.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
         let t1 = 0.23136 * c3 - 0.09153983333333333 * c3 * s3;
-        let c11 = -(0.5 * qd3 * t1);
         let c31 = 0.5 * qd1 * t1;
-        let c13 = -(0.5 * qd1 * t1);
+        let c11 = -(0.5 * qd3 * t1);
+        let c13 = -c31;
         let c23 = -(0.2892 * qd3 * c3);
         ::symdyn::from_columns([[c11, 0.0, c31], [0.0, 0.0, 0.0], [c13, c23, 0.0]])
     }
@@ -497,7 +508,7 @@ impl Rpr {
         let h3 = 0.11568 * t2 - 0.04576991666666667 * t2 * s3;
         ::symdyn::vector([h1, h2, h3])
     }
-    /// Gravity torques `g(q) = ∂U/∂q` (the robot's gravity vector in the world frame). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
+    /// Gravity torques `g(q) = ∂U/∂q` (the robot's gravity vector in the world frame).
     #[inline]
     #[must_use]
     pub fn gravity(
@@ -560,7 +571,7 @@ impl Rpr {
     pub fn potential_energy(q: &::symdyn::nalgebra::SVector<f64, 3>) -> f64 {
         let [_, q2, q3] = q.data.0[0];
         let c3 = ::symdyn::math::cos(q3);
-        let potential = 44.8317 * q2 + 2.837052 * c3 + 22.1734449;
+        let potential = 44.8317 * q2 + 2.837052 * c3 + 22.173444900000003;
         potential
     }
     /// Forward dynamics: the `q̈` with `inverse_dynamics(q, q̇, q̈) = τ` (friction included exactly as there), `q̈ = B⁻¹ (τ − τ_f − C q̇ − g)` by an unrolled LDLᵀ factorisation of `B`, tip joint first (no pivoting: `B` is positive definite), with `C q̇ + g` from one Newton–Euler pass; straight-line and allocation-free. Emitted entry by entry, each from its cheaper derivation: 2 from the derivation, 1 from the expanded, trigonometry-collected (s² + c² = 1) derivation (of 3).
@@ -640,7 +651,7 @@ impl Rpr {
         let dqd11 = 0.09153983333333332 * t4 * s3 - 0.23136 * t4;
         let dqd31 = 0.23136 * t3 - 0.09153983333333333 * t6;
         let dqd13 = 0.09153983333333332 * t6 - 0.23136 * t3;
-        let dqd23 = -(0.5784 * qd3 * c3);
+        let dqd23 = -(0.5784 * t4);
         (
             ::symdyn::from_columns([
                 [0.0, 0.0, 0.0],
@@ -753,36 +764,37 @@ impl Rpr {
         let y12 = 0.8 * qdd1;
         let y2_11 = qdd2 + 9.81;
         let t1 = qd1 * qd3;
-        let t2 = 2.0 * t1 * c3 + qdd1 * s3;
-        let t3 = 0.4 * qdd1 - 0.24 * t2;
-        let t4 = qd3 * qd3 * c3 + qdd3 * s3;
-        let t5 = qd1 * qd1 * c3;
-        let t6 = 0.4 * t5 - s3 * y2_11;
-        let t7 = qd1 * qd1 * s3;
-        let y3_25 = t7 * c3;
-        let t8 = qdd3 - y3_25;
+        let t2 = qdd1 * s3;
+        let t3 = 2.0 * t1 * c3 + t2;
+        let t4 = 0.4 * qdd1 - 0.24 * t3;
+        let t5 = qd3 * qd3 * c3 + qdd3 * s3;
+        let t6 = qd1 * qd1 * c3;
+        let t7 = 0.4 * t6 - s3 * y2_11;
+        let t8 = qd1 * qd1 * s3;
+        let y3_25 = t8 * c3;
+        let t9 = qdd3 - y3_25;
         let y3_27 = qdd1 * c3;
-        let t9 = 2.0 * t1 * s3 - y3_27;
-        let t10 = s3 * t9;
+        let t10 = 2.0 * t1 * s3 - y3_27;
+        let t11 = s3 * t10;
         let y1_27 = qdd3 * c3 - qd3 * qd3 * s3;
-        let y3_26 = t5 * c3 - t7 * s3;
-        let y1_21 = 0.4 * t3 - 0.24 * s3 * t3;
-        let y2_21 = qdd2 - 0.24 * t4 + 9.81;
-        let y3_21 = 0.24 * (t6 + 0.24 * t8);
-        let y1_22 = -(0.4 * t2 + s3 * (0.4 * qdd1 - 0.48 * t2));
-        let y2_22 = -t4;
-        let y3_22 = t6 + 0.48 * t8;
-        let y1_23 = 0.4 * t9 - 0.24 * t10 - c3 * t3;
+        let y3_26 = t6 * c3 - t8 * s3;
+        let y1_21 = 0.4 * t4 - 0.24 * s3 * t4;
+        let y2_21 = qdd2 - 0.24 * t5 + 9.81;
+        let y3_21 = 0.24 * (t7 + 0.24 * t9);
+        let y1_22 = -(0.4 * t3 + s3 * (0.4 * qdd1 - 0.48 * t3));
+        let y2_22 = -t5;
+        let y3_22 = t7 + 0.48 * t9;
+        let y1_23 = 0.4 * t10 - 0.24 * t11 - c3 * t4;
         let y2_23 = -y1_27;
-        let y3_23 = -(0.4 * t7 + 0.24 * y3_26 + c3 * y2_11);
+        let y3_23 = -(0.4 * t8 + 0.24 * y3_26 + c3 * y2_11);
         let y1_24 = -(0.24 * y1_27);
-        let y3_24 = -(0.24 * qdd1 * c3);
-        let y1_25 = -(c3 * t9);
-        let y1_26 = t10 - c3 * t2;
-        let y1_28 = s3 * t2;
-        let y3_28 = -(t7 * c3);
-        let y1_29 = -t4;
-        let y3_29 = -(qdd1 * s3);
+        let y3_24 = -(0.24 * y3_27);
+        let y1_25 = -(c3 * t10);
+        let y1_26 = t11 - c3 * t3;
+        let y1_28 = s3 * t3;
+        let y3_28 = -y3_25;
+        let y1_29 = -t5;
+        let y3_29 = -t2;
         ::symdyn::from_columns([
             [y11, 0.0, 0.0],
             [y12, 0.0, 0.0],

@@ -196,10 +196,23 @@ impl Emitter {
                         }),
                     }
                 }
-                if c != 0.0 {
+                // An inlined unit-coefficient sum brings its own terms: a
+                // symbol or temporary it subtracts where the parent adds it
+                // (or the reverse) cancels, and its constant joins the
+                // parent's, so that no addition is spent on either.
+                cancel_opposite_terms(&mut terms);
+                let mut constant = c;
+                terms.retain(|t| match t.value {
+                    Operand::Const(k) => {
+                        constant += if t.negated { -k } else { k };
+                        false
+                    }
+                    _ => true,
+                });
+                if constant != 0.0 {
                     terms.push(Term {
-                        negated: c < 0.0,
-                        value: Operand::Const(c.abs()),
+                        negated: constant < 0.0,
+                        value: Operand::Const(constant.abs()),
                     });
                 }
                 let negated = match terms.iter().position(|t| !t.negated) {
@@ -289,6 +302,28 @@ impl Emitter {
     }
 }
 
+/// Removes each pair of terms `x` and `−x` (`x` a symbol or a temporary: a
+/// cheap comparison, and what inlined sums repeat).
+fn cancel_opposite_terms(terms: &mut Vec<Term>) {
+    let mut i = 0;
+    while i < terms.len() {
+        let opposite = matches!(terms[i].value, Operand::Sym(_) | Operand::Temp(_))
+            .then(|| {
+                (i + 1..terms.len()).find(|&j| {
+                    terms[j].negated != terms[i].negated && terms[j].value == terms[i].value
+                })
+            })
+            .flatten();
+        match opposite {
+            Some(j) => {
+                terms.remove(j);
+                terms.remove(i);
+            }
+            None => i += 1,
+        }
+    }
+}
+
 /// The factors with their constants multiplied into one leading constant,
 /// dropped when it is 1 (inlined inner products bring their own).
 fn leading_constant(factors: Vec<Operand>) -> Vec<Operand> {
@@ -338,7 +373,7 @@ fn scaled(a: f64, v: Operand) -> Operand {
 #[cfg(test)]
 mod tests {
     use super::super::table::{Row, am, check};
-    use crate::OpCount;
+    use crate::{Expr, OpCount};
 
     #[test]
     fn temporaries_only_for_shared_values_and_sin_cos_pairs() {
@@ -368,6 +403,39 @@ mod tests {
         ];
         let steps: Vec<usize> = check(&rows).iter().map(|s| s.steps.len()).collect();
         assert_eq!(steps, [1, 0, 1, 0]);
+    }
+
+    #[test]
+    fn inlined_sums_cancel_their_opposite_terms_and_fold_constants() {
+        let rows: [Row; 4] = [
+            (
+                "b − 2((a + d + ½)/2 + (b + 3(a + ½)/2)/2): b cancels",
+                |[a, b, _, d]| {
+                    let half = Expr::from(0.5);
+                    vec![
+                        a / 2.0 + b,
+                        b - ((a + d + half) / 2.0 + (b + (a + half) * 3.0 / 2.0) / 2.0) * 2.0,
+                    ]
+                },
+                am(5, 2),
+            ),
+            (
+                "b − (2(b + c − 2) − ½)/2 − 2 is ¼ − c",
+                |[_, b, c, _]| vec![b - ((b + c - 2.0) * 2.0 - 0.5) / 2.0 - 2.0],
+                am(1, 0),
+            ),
+            (
+                "b − (2(bd + c − 2) − ½)/2 − 2: one constant",
+                |[_, b, c, d]| vec![b - ((b * d + c - 2.0) * 2.0 - 0.5) / 2.0 - 2.0],
+                am(3, 1),
+            ),
+            (
+                "ab − (2(ab + c) − 1)/2 is ½ − c",
+                |[a, b, c, _]| vec![a * b - ((a * b + c) * 2.0 - 1.0) / 2.0],
+                am(1, 0),
+            ),
+        ];
+        check(&rows);
     }
 
     #[test]

@@ -21,6 +21,11 @@ pub(super) type SplitProduct = Rc<(Num, Vec<(Id, i32)>)>;
 /// products that build it (a few roundings of 2⁻⁵³ each) cannot tell more.
 pub(super) const UNIT_TOLERANCE: f64 = 1e-14;
 
+/// Coefficients of `sin²x` and `cos²x` that agree to this relative
+/// tolerance pair up in `sin² + cos² = 1`, as in the simplifier (floats
+/// computed along different paths differ by ulps).
+const PYTHAGORAS_TOLERANCE: f64 = 1e-12;
+
 /// A float scale within rounding error of ±1 is ±1 (no multiplication).
 pub(super) fn snap_unit(k: Num) -> Num {
     if !k.is_exact() && (k.to_f64().abs() - 1.0).abs() <= UNIT_TOLERANCE {
@@ -95,9 +100,66 @@ impl Lowering<'_> {
             }
         }
         merged.retain(|p| !p.0.is_zero());
+        while let Some(next) = self.pythagoras(&mut constant, &merged) {
+            merged = next;
+        }
         let split = Rc::new((constant, merged));
         self.split_sums.insert(id, Rc::clone(&split));
         split
+    }
+    /// The terms with one pair `k·R·sin²x + k·R·cos²x` replaced by `k·R`
+    /// (`None` when there is no such pair): the graph's simplifier does this
+    /// only on small robots, as it also expands products, but a link whose
+    /// inertia is symmetric about its joint axis (the Puma's wrist) leaves
+    /// such pairs in the composite-inertia recursion of every robot.
+    fn pythagoras(&mut self, constant: &mut f64, parts: &[(Num, Id)]) -> Option<Vec<(Num, Id)>> {
+        for (i, &(k, t)) in parts.iter().enumerate() {
+            let factors: Vec<(Id, i32)> = match self.g.node(t) {
+                Node::Mul(c, fs) if c.is_one() => fs.to_vec(),
+                _ => vec![(t, 1)],
+            };
+            for (f, &(sin, e)) in factors.iter().enumerate() {
+                let Node::Sin(x) = *self.g.node(sin) else {
+                    continue;
+                };
+                let Some(cos) = self.g.find_node(&Node::Cos(x)) else {
+                    continue;
+                };
+                if e < 2 {
+                    continue;
+                }
+                let mut rest = factors.clone();
+                rest[f].1 -= 2;
+                let mut partner = rest.clone();
+                partner.push((cos, 2));
+                let partner = self.g.product(Num::ONE, &partner);
+                let Some(j) = parts
+                    .iter()
+                    .position(|&(kp, u)| u == partner && kp.approx_eq(k, PYTHAGORAS_TOLERANCE))
+                else {
+                    continue;
+                };
+                let rest = self.g.product(Num::ONE, &rest);
+                let mut out: Vec<(Num, Id)> = parts
+                    .iter()
+                    .enumerate()
+                    .filter(|&(m, _)| m != i && m != j)
+                    .map(|(_, &p)| p)
+                    .collect();
+                if self.g.is_constant(rest) {
+                    *constant += k.to_f64() * self.constant(rest);
+                } else {
+                    match out.iter_mut().find(|p| p.1 == rest) {
+                        Some(p) => p.0 = p.0 + k,
+                        None => out.push((k, rest)),
+                    }
+                    out.retain(|p| !p.0.is_zero());
+                    out.sort_by_key(|p| p.1);
+                }
+                return Some(out);
+            }
+        }
+        None
     }
     /// `(Π constant factors, other factors)`.
     pub(super) fn split_factors(&mut self, fs: &[(Id, i32)]) -> (f64, Vec<(Id, i32)>) {
@@ -155,6 +217,42 @@ mod tests {
                 OpCount {
                     add: 2,
                     mul: 1,
+                    ..OpCount::ZERO
+                },
+            ),
+        ];
+        check(&rows);
+    }
+
+    #[test]
+    fn sine_and_cosine_squared_with_one_coefficient_are_one() {
+        let rows: [Row; 3] = [
+            (
+                "3a·sin²b + 3a·cos²b + c is 3a + c",
+                |[a, b, c, _]| {
+                    let (s, co) = b.sin_cos();
+                    vec![a * s * s * 3.0 + a * co * co * 3.0 + c]
+                },
+                am(1, 1),
+            ),
+            (
+                "2sin²b + 2cos²b + a is a + 2",
+                |[a, b, ..]| {
+                    let (s, co) = b.sin_cos();
+                    vec![s * s * 2.0 + co * co * 2.0 + a]
+                },
+                am(1, 0),
+            ),
+            (
+                "2sin²b + 3cos²b + a is not",
+                |[a, b, ..]| {
+                    let (s, co) = b.sin_cos();
+                    vec![s * s * 2.0 + co * co * 3.0 + a]
+                },
+                OpCount {
+                    add: 2,
+                    mul: 4,
+                    trig: 1,
                     ..OpCount::ZERO
                 },
             ),

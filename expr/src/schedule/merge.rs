@@ -1,5 +1,5 @@
-//! Merging: a scaled sum read only once goes back into its parent sum when
-//! its terms meet like terms there and that is cheaper.
+//! Merging: a sum read only once goes back into its parent sum when its
+//! terms meet like terms there and that is cheaper.
 
 use rustc_hash::FxHashMap;
 
@@ -10,9 +10,10 @@ use crate::num::Num;
 use super::lower::{Form, Lowering};
 
 impl Lowering<'_> {
-    /// `0.34·x + 0.09·(x − 0.032·y)` → `0.43·x − 0.00288·y`: a scaled sum read
-    /// only once is merged into its parent sum when that is cheaper by
-    /// [`OpCount::cost`] (its terms meet like terms of the parent). Returns
+    /// `0.34·x + 0.09·(x − 0.032·y)` → `0.43·x − 0.00288·y`: a sum read only
+    /// once is merged into its parent sum when that is cheaper by
+    /// [`OpCount::cost`] (its terms meet like terms of the parent; with a
+    /// unit coefficient, `a·b − (a·b + c)`, they may cancel). Returns
     /// whether any form changed.
     pub(super) fn merge_single_use_sums(
         &mut self,
@@ -20,14 +21,12 @@ impl Lowering<'_> {
         uses: &FxHashMap<Id, usize>,
     ) -> bool {
         let mut changed = false;
-        let mergeable = |forms: &FxHashMap<Id, Form>, k: Num, t: Id| {
-            !k.abs().is_one()
-                && uses.get(&t) == Some(&1)
-                && matches!(forms.get(&t), Some(Form::Sum(..)))
+        let mergeable = |forms: &FxHashMap<Id, Form>, t: Id| {
+            uses.get(&t) == Some(&1) && matches!(forms.get(&t), Some(Form::Sum(..)))
         };
         for &id in order {
             let candidate = match &self.forms[&id] {
-                Form::Sum(_, parts) => parts.iter().any(|&(k, t)| mergeable(&self.forms, k, t)),
+                Form::Sum(_, parts) => parts.iter().any(|&(_, t)| mergeable(&self.forms, t)),
                 _ => false,
             };
             if !candidate {
@@ -39,9 +38,9 @@ impl Lowering<'_> {
             let mut rewritten = false;
             let mut i = 0;
             while i < parts.len() {
-                let (k, t) = parts[i];
+                let t = parts[i].1;
                 let (ct, tparts) = match self.forms.get(&t) {
-                    Some(Form::Sum(ct, tparts)) if mergeable(&self.forms, k, t) => {
+                    Some(Form::Sum(ct, tparts)) if mergeable(&self.forms, t) => {
                         (*ct, tparts.clone())
                     }
                     _ => {

@@ -271,7 +271,12 @@ impl Lowering<'_> {
                         })
                         .min()
                         .unwrap_or(0);
-                    if power >= 1 && degree(dfs) < degree(fs) {
+                    // The same factors with another coefficient (`−a·b`
+                    // and `a·b`): the later node reads the earlier one, so
+                    // that two such never read each other.
+                    let smaller = degree(dfs) < degree(fs)
+                        || (degree(dfs) == degree(fs) && candidate.id < id);
+                    if power >= 1 && smaller {
                         matched = Some((candidate.id, &candidate.split, power));
                         break;
                     }
