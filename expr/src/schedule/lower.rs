@@ -8,16 +8,18 @@
 //! that where it pays, one pass per module:
 //!
 //! 1. [`fold`](super::fold): symbol-free subtrees (`√2/2`, `π/3`) become
-//!    `f64` constants, merged into the coefficient of their term.
+//!    `f64` constants, merged into the coefficient of their term, and
+//!    `k·R·sin²x + k·R·cos²x` in a sum is `k·R`.
 //! 2. [`extract`](super::extract): partial sums (products) shared by two
 //!    needed nodes become nodes of their own.
 //! 3. [`reuse`](super::reuse): a sum (product) whose terms (factors) include
 //!    all those of another needed, smaller sum (product), up to one common
-//!    scale factor, reads that one instead of recomputing it; terms that
+//!    scale factor, reads that one instead of recomputing it (of two
+//!    products of the same factors, the later reads the earlier); terms that
 //!    share a factor and whose quotients are another needed sum read that
 //!    sum times the factor (`c₁c₂c₃ − c₁s₂s₃` → `c₁·c₂₃`).
 //! 4. [`factor`](super::factor): `2a + 2b + c` → `2·(a + b) + c`.
-//! 5. [`merge`](super::merge): a scaled sum read once merges into its parent
+//! 5. [`merge`](super::merge): a sum read once merges into its parent
 //!    when that is cheaper ([`OpCount::cost`](crate::OpCount::cost)).
 //! 6. [`emit`](super::emit): nodes read more than once and sin/cos pairs of
 //!    one argument become temporaries, everything else is inlined.

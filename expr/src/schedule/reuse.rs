@@ -333,7 +333,7 @@ mod tests {
 
     #[test]
     fn a_node_containing_a_needed_one_reads_it() {
-        let rows: [Row; 3] = [
+        let rows: [Row; 4] = [
             (
                 "a+b+c and a+b+c+d",
                 |[a, b, c, d]| vec![a + b + c, a + b + c + d],
@@ -348,6 +348,12 @@ mod tests {
                 "ab and a²b² = (ab)²",
                 |[a, b, ..]| vec![a * b, a * a * b * b],
                 am(0, 2),
+            ),
+            // The same factors, another coefficient: 0.5·(a·b).
+            (
+                "ab + c and 0.5ab",
+                |[a, b, c, _]| vec![a * b + c, a * b * 0.5],
+                am(1, 2),
             ),
         ];
         check(&rows);
