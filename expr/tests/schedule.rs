@@ -352,3 +352,38 @@ fn the_dag_estimate_ranks_forms_as_their_schedules_do() {
         "the shared sine is counted once"
     );
 }
+
+/// Sets of sums and products built on one another — what the passes
+/// rewrite: shared parts, the same terms up to scale and constant, sums
+/// read once — drawn by a seeded generator: every schedule computes its
+/// outputs. (A cycle between a factored sum and a shifted one, a stack
+/// overflow, was found so.)
+#[test]
+fn random_sets_of_related_sums_and_products_schedule_to_their_values() {
+    let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut draw = move |n: usize| {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state % n as u64) as usize
+    };
+    for _ in 0..20_000 {
+        symdyn_expr::reset();
+        let (a, b, c, d) = syms();
+        let mut pool = vec![a, b, c, d];
+        for _ in 0..3 + draw(6) {
+            let x = pool[draw(pool.len())];
+            let y = pool[draw(pool.len())];
+            let k = [0.5, 1.5, -2.0, 0.3, 3.0, -1.0, 1.0][draw(7)];
+            pool.push(match draw(5) {
+                0 => x + y,
+                1 => x * y,
+                2 => x * k + y,
+                3 => x + k,
+                _ => (x + y) * k,
+            });
+        }
+        let n = pool.len();
+        assert_same_values(&pool[n - 1 - draw(3)..]);
+    }
+}

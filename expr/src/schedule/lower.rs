@@ -15,7 +15,9 @@
 //! 3. [`reuse`](super::reuse): a sum (product) whose terms (factors) include
 //!    all those of another needed, smaller sum (product), up to one common
 //!    scale factor, reads that one instead of recomputing it (of two
-//!    products of the same factors, the later reads the earlier); terms that
+//!    products of the same factors, the later reads the earlier; a
+//!    constant that differs is shifted, `t₁₁ = t₆ + 1.79`, also between
+//!    sums of exactly the same terms, a pass over the finished forms); terms that
 //!    share a factor and whose quotients are another needed sum read that
 //!    sum times the factor (`c₁c₂c₃ − c₁s₂s₃` → `c₁·c₂₃`).
 //! 4. [`factor`](super::factor): `2a + 2b + c` → `2·(a + b) + c`.
@@ -108,20 +110,12 @@ fn schedule_ids(g: &mut Graph, roots: &[Id]) -> Result<Schedule, EvalError> {
     l.index(&needed);
     l.extract_common_sums(&needed);
     l.extract_common_products(&needed);
-    // Forms of everything the outputs reach, and how often each is read.
-    let mut uses: FxHashMap<Id, usize> = FxHashMap::default();
-    let mut order: Vec<Id> = Vec::new();
-    let mut seen: FxHashSet<Id> = FxHashSet::default();
-    for &r in roots {
-        *uses.entry(r).or_default() += 1;
-        l.post_order(r, &mut seen, &mut order, &mut uses);
+    let (mut order, mut uses) = l.walk(roots);
+    if l.reuse_shifted_sums(&order) {
+        (order, uses) = l.walk(roots);
     }
     if l.merge_single_use_sums(&order, &uses) {
-        (uses, order, seen) = (FxHashMap::default(), Vec::new(), FxHashSet::default());
-        for &r in roots {
-            *uses.entry(r).or_default() += 1;
-            l.post_order(r, &mut seen, &mut order, &mut uses);
-        }
+        (order, uses) = l.walk(roots);
     }
     Ok(emit::emit(&l, roots, &order, &uses))
 }
@@ -163,6 +157,19 @@ impl Lowering<'_> {
         for v in self.products_by_first.values_mut() {
             v.sort_by(Candidate::largest_first);
         }
+    }
+
+    /// The forms of everything the outputs reach, in post order (a node
+    /// after all it reads), and how often each is read.
+    fn walk(&mut self, roots: &[Id]) -> (Vec<Id>, FxHashMap<Id, usize>) {
+        let mut uses: FxHashMap<Id, usize> = FxHashMap::default();
+        let mut order: Vec<Id> = Vec::new();
+        let mut seen: FxHashSet<Id> = FxHashSet::default();
+        for &r in roots {
+            *uses.entry(r).or_default() += 1;
+            self.post_order(r, &mut seen, &mut order, &mut uses);
+        }
+        (order, uses)
     }
 
     /// Post-order walk over forms, counting reads.
