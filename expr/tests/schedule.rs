@@ -356,8 +356,8 @@ fn the_dag_estimate_ranks_forms_as_their_schedules_do() {
 /// Sets of sums and products built on one another — what the passes
 /// rewrite: shared parts, the same terms up to scale and constant, sums
 /// read once — drawn by a seeded generator: every schedule computes its
-/// outputs. (A cycle between a factored sum and a shifted one, a stack
-/// overflow, was found so.)
+/// outputs. (It found a cycle, a stack overflow, in a rule tried on
+/// 2026-12-23: a sum that `factor` had just created read back its creator.)
 #[test]
 fn random_sets_of_related_sums_and_products_schedule_to_their_values() {
     let mut state: u64 = 0x9E37_79B9_7F4A_7C15;

@@ -197,10 +197,10 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::inverse_dynamics_derivatives`], counted on the emitted code: 30 mul, 11 add, 1 sin/cos.
+    /// Operations of [`Self::inverse_dynamics_derivatives`], counted on the emitted code: 32 mul, 12 add, 1 sin/cos.
     pub const INVERSE_DYNAMICS_DERIVATIVES_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 11,
-        mul: 30,
+        add: 12,
+        mul: 32,
         div: 0,
         trig: 1,
         sqrt: 0,
@@ -642,14 +642,15 @@ impl Rpr {
         let t3 = qd1 * c3;
         let t4 = qd3 * c3;
         let t5 = qd1 * qd1 * s3;
-        let dqd31 = 0.23136 * t3 - 0.09153983333333333 * t3 * s3;
+        let t6 = t3 * s3;
         let dq13 = 0.23136 * (t1 - t2) + 0.09153983333333332 * (t3 * t4 - t1 * s3)
             + 0.09153983333333333 * t2 * s3;
         let dq23 = -(0.2892 * (qdd3 * c3 - qd3 * s3 * qd3));
         let dq33 = -(0.11568 * t5 + 0.04576991666666667 * (t3 * t3 - t5 * s3)
             + c3 * (0.2892 * qdd2 + 2.837052));
         let dqd11 = 0.09153983333333332 * t4 * s3 - 0.23136 * t4;
-        let dqd13 = -dqd31;
+        let dqd31 = 0.23136 * t3 - 0.09153983333333333 * t6;
+        let dqd13 = 0.09153983333333332 * t6 - 0.23136 * t3;
         let dqd23 = -(0.5784 * t4);
         (
             ::symdyn::from_columns([

@@ -15,9 +15,7 @@
 //! 3. [`reuse`](super::reuse): a sum (product) whose terms (factors) include
 //!    all those of another needed, smaller sum (product), up to one common
 //!    scale factor, reads that one instead of recomputing it (of two
-//!    products of the same factors, the later reads the earlier; a
-//!    constant that differs is shifted, `t₁₁ = t₆ + 1.79`, also between
-//!    sums of exactly the same terms, a pass over the finished forms); terms that
+//!    products of the same factors, the later reads the earlier); terms that
 //!    share a factor and whose quotients are another needed sum read that
 //!    sum times the factor (`c₁c₂c₃ − c₁s₂s₃` → `c₁·c₂₃`).
 //! 4. [`factor`](super::factor): `2a + 2b + c` → `2·(a + b) + c`.
@@ -111,9 +109,6 @@ fn schedule_ids(g: &mut Graph, roots: &[Id]) -> Result<Schedule, EvalError> {
     l.extract_common_sums(&needed);
     l.extract_common_products(&needed);
     let (mut order, mut uses) = l.walk(roots);
-    if l.reuse_shifted_sums(&order) {
-        (order, uses) = l.walk(roots);
-    }
     if l.merge_single_use_sums(&order, &uses) {
         (order, uses) = l.walk(roots);
     }

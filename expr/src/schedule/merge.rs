@@ -69,7 +69,7 @@ impl Lowering<'_> {
 /// What `c + Σ kᵢ·xᵢ` costs as one sum: an addition per term after the
 /// first (a nonzero constant is a term), a multiplication per coefficient
 /// other than ±1.
-pub(super) fn sum_ops(c: f64, parts: &[(Num, Id)]) -> OpCount {
+fn sum_ops(c: f64, parts: &[(Num, Id)]) -> OpCount {
     let terms = parts.len() + usize::from(c != 0.0);
     let scaled = parts.iter().filter(|p| !p.0.abs().is_one()).count();
     OpCount {

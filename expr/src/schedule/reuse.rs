@@ -12,8 +12,7 @@ use crate::node::{Id, Node};
 use crate::num::Num;
 
 use super::fold::{SplitProduct, SplitSum, snap_unit};
-use super::lower::{Form, Lowering, degree};
-use super::merge::sum_ops;
+use super::lower::{Lowering, degree};
 
 /// At most this many candidates are tried per term when looking for reuse.
 pub(super) const MAX_CANDIDATES: usize = 32;
@@ -74,26 +73,6 @@ impl<S> Candidate<S> {
     }
 }
 
-/// Whether reading `λ·candidate` and shifting the constant (`c − λ·c_d`) is
-/// cheaper than the candidate's terms as they stand: one term instead of
-/// `size`, a multiplication for `λ ≠ ±1` instead of one per coefficient
-/// other than ±1, and an addition more when the sum had no constant.
-fn constant_shift_pays(
-    c: f64,
-    lambda: Num,
-    candidate: &SplitSum,
-    left: &FxHashMap<Id, Num>,
-) -> bool {
-    let scaled = candidate
-        .1
-        .iter()
-        .filter(|(_, u)| left.get(u).is_some_and(|k| !k.abs().is_one()))
-        .count();
-    let before = candidate.1.len() + scaled;
-    let after = 1 + usize::from(!lambda.abs().is_one()) + usize::from(c == 0.0);
-    after < before
-}
-
 /// A set of nodes as the bits `id mod 64`: a candidate with a bit that the
 /// terms at hand lack cannot be among them, decided without a lookup per
 /// term (most candidates fail so).
@@ -135,12 +114,9 @@ impl Lowering<'_> {
                     left.get(&u)
                         .is_some_and(|&ku| ku.approx_eq(kd * lambda, REUSE_TOLERANCE))
                 });
-                if !fits || candidate.size < 2 {
-                    continue;
-                }
                 let const_fits =
                     cd == 0.0 || (c - lambda.to_f64() * cd).abs() <= REUSE_TOLERANCE * c.abs();
-                if const_fits || constant_shift_pays(c, lambda, &candidate.split, &left) {
+                if fits && const_fits && candidate.size >= 2 {
                     matched = Some((candidate.id, lambda, &candidate.split));
                     break;
                 }
@@ -150,15 +126,8 @@ impl Lowering<'_> {
                     for (_, u) in &split.1 {
                         left.remove(u);
                     }
-                    // What the candidate's constant leaves over (nothing when
-                    // it is this sum's).
                     if split.0 != 0.0 {
-                        let rest = c - lambda.to_f64() * split.0;
-                        c = if rest.abs() <= REUSE_TOLERANCE * c.abs() {
-                            0.0
-                        } else {
-                            rest
-                        };
+                        c = 0.0;
                     }
                     out.push((lambda, d));
                 }
@@ -170,60 +139,6 @@ impl Lowering<'_> {
         }
         (c, out)
     }
-    /// `t₁₁ = t₆ + 1.79`: a sum whose terms are all those of an earlier sum
-    /// in `order`, up to one scale, with another constant, reads that sum
-    /// when [`OpCount::cost`](crate::OpCount::cost) says it is cheaper. Run
-    /// on the finished forms, as such pairs also arise from `factor`'s new
-    /// nodes, and in post order, where an earlier sum never reads a later
-    /// one: so no chain of reads comes back to where it started. Returns
-    /// whether any form changed.
-    pub(super) fn reuse_shifted_sums(&mut self, order: &[Id]) -> bool {
-        let mut by_terms: FxHashMap<Vec<Id>, Vec<Id>> = FxHashMap::default();
-        let mut changed = false;
-        for &id in order {
-            let Form::Sum(c, parts) = &self.forms[&id] else {
-                continue;
-            };
-            if parts.len() < 2 {
-                continue;
-            }
-            let (c, parts) = (*c, parts.clone());
-            let mut terms: Vec<Id> = parts.iter().map(|p| p.1).collect();
-            terms.sort_unstable();
-            let earlier = by_terms.get(&terms).map_or(&[][..], Vec::as_slice);
-            let shifted = earlier.iter().find_map(|&t| {
-                let Form::Sum(ct, tparts) = &self.forms[&t] else {
-                    return None;
-                };
-                let lambda =
-                    snap_unit(parts[0].0 * tparts.iter().find(|p| p.1 == parts[0].1)?.0.recip()?);
-                let fits = parts.iter().all(|&(k, u)| {
-                    tparts
-                        .iter()
-                        .find(|p| p.1 == u)
-                        .is_some_and(|&(kt, _)| k.approx_eq(kt * lambda, REUSE_TOLERANCE))
-                });
-                let rest = c - lambda.to_f64() * ct;
-                let rest = if rest.abs() <= REUSE_TOLERANCE * c.abs() {
-                    0.0
-                } else {
-                    rest
-                };
-                let form = vec![(lambda, t)];
-                (fits && sum_ops(rest, &form).cost() < sum_ops(c, &parts).cost())
-                    .then_some(Form::Sum(rest, form))
-            });
-            match shifted {
-                Some(form) => {
-                    self.forms.insert(id, form);
-                    changed = true;
-                }
-                None => by_terms.entry(terms).or_default().push(id),
-            }
-        }
-        changed
-    }
-
     /// Replaces groups of terms that are one factor times the terms of
     /// another needed sum by that product: `c₁c₂c₃ − c₁s₂s₃` reads
     /// `c₁·(c₂c₃ − s₂s₃)` when `c₂c₃ − s₂s₃` (the cosine of `q₂ + q₃`) is
@@ -417,31 +332,8 @@ mod tests {
     }
 
     #[test]
-    fn no_chain_of_reads_comes_back() {
-        // a + 3d + ab/2 + 1 = ½·(2a + 6d + ab) + 1, factored; the new node
-        // 2a + 6d + ab reading it back as a shifted sum was a cycle (a stack
-        // overflow in emission). Found by a random search over small sets.
-        crate::reset();
-        let [a, b, d] = ["a", "b", "d"].map(crate::Expr::sym);
-        let outputs = vec![
-            (a * 2.0 + d * 6.0) * 1.5,
-            a * 2.0 + d * 3.0 + a * b * 0.5,
-            a + d * 3.0 + a * b * 0.5 + 1.0,
-        ];
-        let schedule = crate::Schedule::new(&outputs).unwrap();
-        let env = crate::Env::new()
-            .with("a", 0.3)
-            .with("b", -1.7)
-            .with("d", 0.45);
-        let direct = crate::eval_many(&outputs, &env).unwrap();
-        for (x, y) in direct.iter().zip(schedule.eval(&env).unwrap()) {
-            assert!((x - y).abs() <= 1e-12 * x.abs().max(1.0), "{x} vs {y}");
-        }
-    }
-
-    #[test]
     fn a_node_containing_a_needed_one_reads_it() {
-        let rows: [Row; 8] = [
+        let rows: [Row; 4] = [
             (
                 "a+b+c and a+b+c+d",
                 |[a, b, c, d]| vec![a + b + c, a + b + c + d],
@@ -456,31 +348,6 @@ mod tests {
                 "ab and a²b² = (ab)²",
                 |[a, b, ..]| vec![a * b, a * a * b * b],
                 am(0, 2),
-            ),
-            // The same terms, another constant: (a + b + 1) + 2.
-            (
-                "a+b+1 and a+b+3",
-                |[a, b, ..]| vec![a + b + 1.0, a + b + 3.0],
-                am(3, 0),
-            ),
-            // Inside a bigger sum: (a + b + 1) + c + 2.
-            (
-                "a+b+1 and a+b+c+3",
-                |[a, b, c, _]| vec![a + b + 1.0, a + b + c + 3.0],
-                am(4, 0),
-            ),
-            // And another scale: 2·(2a + 3b + 1) + 3.
-            (
-                "2a+3b+1 and 4a+6b+5",
-                |[a, b, ..]| vec![a * 2.0 + b * 3.0 + 1.0, a * 4.0 + b * 6.0 + 5.0],
-                am(3, 3),
-            ),
-            // Not when it costs more: a + b + 1 and 3a + 3b need no
-            // constant of their own (3·(a + b) is what `factor` writes).
-            (
-                "a+b+1 and 3a+3b",
-                |[a, b, ..]| vec![a + b + 1.0, a * 3.0 + b * 3.0],
-                am(3, 1),
             ),
             // The same factors, another coefficient: 0.5·(a·b).
             (
