@@ -173,45 +173,39 @@ fn numeric(
     qdd: &SVector<f64, 3>,
     tau: &SVector<f64, 3>,
 ) -> Option<DMatrix<f64>> {
-    let d = |x: &dyn Fn() -> DMatrix<f64>| Some(x());
-    match name {
-        "fkine" => d(&|| DMatrix::from_column_slice(4, 4, m.fkine(q).as_slice())),
-        "jacobian" => d(&|| DMatrix::from_column_slice(6, 3, m.jacobian(q).as_slice())),
-        "jacobian_dot" => d(&|| DMatrix::from_column_slice(6, 3, m.jacobian_dot(q, qd).as_slice())),
-        "mass_matrix" => d(&|| DMatrix::from_column_slice(3, 3, m.mass_matrix(q).as_slice())),
-        "coriolis" => d(&|| DMatrix::from_column_slice(3, 3, m.coriolis(q, qd).as_slice())),
-        "coriolis_torque" => {
-            d(&|| DMatrix::from_column_slice(3, 1, m.coriolis_torque(q, qd).as_slice()))
-        }
-        "gravity" => d(&|| DMatrix::from_column_slice(3, 1, m.gravity(q).as_slice())),
-        "inverse_dynamics" => {
-            d(&|| DMatrix::from_column_slice(3, 1, m.inverse_dynamics(q, qd, qdd).as_slice()))
-        }
-        "kinetic_energy" => d(&|| DMatrix::from_element(1, 1, m.kinetic_energy(q, qd))),
-        "potential_energy" => d(&|| DMatrix::from_element(1, 1, m.potential_energy(q))),
-        "forward_dynamics" => d(&|| {
+    let matrix =
+        |rows: usize, values: &[f64]| DMatrix::from_column_slice(rows, values.len() / rows, values);
+    Some(match name {
+        "fkine" => matrix(4, m.fkine(q).as_slice()),
+        "jacobian" => matrix(6, m.jacobian(q).as_slice()),
+        "jacobian_dot" => matrix(6, m.jacobian_dot(q, qd).as_slice()),
+        "mass_matrix" => matrix(3, m.mass_matrix(q).as_slice()),
+        "coriolis" => matrix(3, m.coriolis(q, qd).as_slice()),
+        "coriolis_torque" => matrix(3, m.coriolis_torque(q, qd).as_slice()),
+        "gravity" => matrix(3, m.gravity(q).as_slice()),
+        "inverse_dynamics" => matrix(3, m.inverse_dynamics(q, qd, qdd).as_slice()),
+        "kinetic_energy" => matrix(1, &[m.kinetic_energy(q, qd)]),
+        "potential_energy" => matrix(1, &[m.potential_energy(q)]),
+        "forward_dynamics" => {
             let qdd = m
                 .forward_dynamics(q, qd, tau)
                 .expect("B is positive definite");
-            DMatrix::from_column_slice(3, 1, qdd.as_slice())
-        }),
-        "mass_matrix_inverse" => {
-            d(&|| DMatrix::from_column_slice(3, 3, m.mass_matrix_inverse(q).as_slice()))
+            matrix(3, qdd.as_slice())
         }
-        "inverse_dynamics_derivatives" => d(&|| {
+        "mass_matrix_inverse" => matrix(3, m.mass_matrix_inverse(q).as_slice()),
+        "inverse_dynamics_derivatives" => {
             let (dq, dqd) = m.inverse_dynamics_derivatives(q, qd, qdd);
-            DMatrix::from_iterator(3, 6, dq.iter().chain(dqd.iter()).copied())
-        }),
-        "forward_dynamics_derivatives" => d(&|| {
+            matrix(3, &[dq.as_slice(), dqd.as_slice()].concat())
+        }
+        "forward_dynamics_derivatives" => {
             let (dq, dqd, inverse) = m.forward_dynamics_derivatives(q, qd, tau);
-            DMatrix::from_iterator(
+            matrix(
                 3,
-                9,
-                dq.iter().chain(dqd.iter()).chain(inverse.iter()).copied(),
+                &[dq.as_slice(), dqd.as_slice(), inverse.as_slice()].concat(),
             )
-        }),
-        _ => None,
-    }
+        }
+        _ => return None,
+    })
 }
 
 fn check(spec: &Spec, d: &mut Draw) -> Vec<String> {

@@ -408,6 +408,8 @@ mod tests {
     #[test]
     fn inlined_sums_cancel_their_opposite_terms_and_fold_constants() {
         let rows: [Row; 4] = [
+            // a/2 + b: 1 mul, 1 add; the second is −(a + d + 1.5·(a + ½) + ½)
+            // once b − b is gone: 1 mul, 4 adds (7 with b − b left in).
             (
                 "b − 2((a + d + ½)/2 + (b + 3(a + ½)/2)/2): b cancels",
                 |[a, b, _, d]| {

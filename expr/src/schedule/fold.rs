@@ -6,6 +6,7 @@ use std::rc::Rc;
 
 use crate::node::{Id, Node};
 use crate::num::Num;
+use crate::simplify::trig;
 
 use super::lower::Lowering;
 
@@ -114,20 +115,14 @@ impl Lowering<'_> {
     /// such pairs in the composite-inertia recursion of every robot.
     fn pythagoras(&mut self, constant: &mut f64, parts: &[(Num, Id)]) -> Option<Vec<(Num, Id)>> {
         for (i, &(k, t)) in parts.iter().enumerate() {
-            let factors: Vec<(Id, i32)> = match self.g.node(t) {
-                Node::Mul(c, fs) if c.is_one() => fs.to_vec(),
-                _ => vec![(t, 1)],
-            };
+            let factors = trig::factors(self.g, t);
             for (f, &(sin, e)) in factors.iter().enumerate() {
                 let Node::Sin(x) = *self.g.node(sin) else {
                     continue;
                 };
-                let Some(cos) = self.g.find_node(&Node::Cos(x)) else {
+                let Some(cos) = self.g.find_node(&Node::Cos(x)).filter(|_| e >= 2) else {
                     continue;
                 };
-                if e < 2 {
-                    continue;
-                }
                 let mut rest = factors.clone();
                 rest[f].1 -= 2;
                 let mut partner = rest.clone();

@@ -13,7 +13,7 @@ use crate::num::Num;
 const COEF_TOL: f64 = 1e-12;
 
 /// The factors of a sum term (`x` alone is `x¹`).
-fn factors(g: &Graph, t: Id) -> Vec<(Id, i32)> {
+pub(crate) fn factors(g: &Graph, t: Id) -> Vec<(Id, i32)> {
     match g.node(t) {
         Node::Mul(c, fs) if c.is_one() => fs.to_vec(),
         _ => vec![(t, 1)],
