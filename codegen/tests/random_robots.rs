@@ -1,5 +1,6 @@
-//! Seeded random robots that no shipped file resembles — three joints,
-//! revolute and prismatic, standard and modified DH and URDF-style axes,
+//! Seeded random robots that no shipped file resembles — three joints
+//! and six (the size at which the derivatives take their staged form and
+//! the scheduler meets graphs as large as a real arm's), revolute and prismatic, standard and modified DH and URDF-style axes,
 //! rotated base and tool, full inertia tensors and ones symmetric about the
 //! joint axis (the `sin² + cos²` pairs of the scheduler's `fold`), drive
 //! armature: every function the code generator emits, run as scheduled
@@ -19,6 +20,7 @@ use symdyn_model::{
 /// `|generated − numeric| ≤ TOLERANCE · (1 + |numeric|)`, entry by entry.
 const TOLERANCE: f64 = 1e-9;
 const ROBOTS: usize = 24;
+const ROBOTS_6: usize = 6;
 const STATES: usize = 4;
 
 /// xorshift64: the robots and states are the same on every run.
@@ -128,7 +130,7 @@ fn joint(d: &mut Draw, urdf_style: bool) -> Joint {
     }
 }
 
-fn robot(d: &mut Draw, index: usize) -> Spec {
+fn robot(d: &mut Draw, index: usize, joints: usize) -> Spec {
     let mut spec = Spec::new(format!("random{index}"));
     spec.convention = if d.below(2) == 0 {
         Convention::Standard
@@ -138,7 +140,7 @@ fn robot(d: &mut Draw, index: usize) -> Spec {
     let urdf_style = d.below(4) == 0;
     spec.base = Transform::from_rpy(d.triple(-3.0, 3.0), d.triple(-0.5, 0.5));
     spec.tool = Transform::from_rpy(d.triple(-3.0, 3.0), d.triple(-0.3, 0.3));
-    spec.joints = (0..3).map(|_| joint(d, urdf_style)).collect();
+    spec.joints = (0..joints).map(|_| joint(d, urdf_style)).collect();
     spec
 }
 
@@ -165,13 +167,13 @@ fn dense(c: &Compiled, v: &[f64], n: usize) -> DMatrix<f64> {
 /// The numeric model's value of the generated function `name`, laid out as
 /// [`dense`] lays out the generated one; `None` for the functions the
 /// trait has no counterpart of.
-fn numeric(
-    m: &NumericModel<3>,
+fn numeric<const N: usize>(
+    m: &NumericModel<N>,
     name: &str,
-    q: &SVector<f64, 3>,
-    qd: &SVector<f64, 3>,
-    qdd: &SVector<f64, 3>,
-    tau: &SVector<f64, 3>,
+    q: &SVector<f64, N>,
+    qd: &SVector<f64, N>,
+    qdd: &SVector<f64, N>,
+    tau: &SVector<f64, N>,
 ) -> Option<DMatrix<f64>> {
     let matrix =
         |rows: usize, values: &[f64]| DMatrix::from_column_slice(rows, values.len() / rows, values);
@@ -179,28 +181,28 @@ fn numeric(
         "fkine" => matrix(4, m.fkine(q).as_slice()),
         "jacobian" => matrix(6, m.jacobian(q).as_slice()),
         "jacobian_dot" => matrix(6, m.jacobian_dot(q, qd).as_slice()),
-        "mass_matrix" => matrix(3, m.mass_matrix(q).as_slice()),
-        "coriolis" => matrix(3, m.coriolis(q, qd).as_slice()),
-        "coriolis_torque" => matrix(3, m.coriolis_torque(q, qd).as_slice()),
-        "gravity" => matrix(3, m.gravity(q).as_slice()),
-        "inverse_dynamics" => matrix(3, m.inverse_dynamics(q, qd, qdd).as_slice()),
+        "mass_matrix" => matrix(N, m.mass_matrix(q).as_slice()),
+        "coriolis" => matrix(N, m.coriolis(q, qd).as_slice()),
+        "coriolis_torque" => matrix(N, m.coriolis_torque(q, qd).as_slice()),
+        "gravity" => matrix(N, m.gravity(q).as_slice()),
+        "inverse_dynamics" => matrix(N, m.inverse_dynamics(q, qd, qdd).as_slice()),
         "kinetic_energy" => matrix(1, &[m.kinetic_energy(q, qd)]),
         "potential_energy" => matrix(1, &[m.potential_energy(q)]),
         "forward_dynamics" => {
             let qdd = m
                 .forward_dynamics(q, qd, tau)
                 .expect("B is positive definite");
-            matrix(3, qdd.as_slice())
+            matrix(N, qdd.as_slice())
         }
-        "mass_matrix_inverse" => matrix(3, m.mass_matrix_inverse(q).as_slice()),
+        "mass_matrix_inverse" => matrix(N, m.mass_matrix_inverse(q).as_slice()),
         "inverse_dynamics_derivatives" => {
             let (dq, dqd) = m.inverse_dynamics_derivatives(q, qd, qdd);
-            matrix(3, &[dq.as_slice(), dqd.as_slice()].concat())
+            matrix(N, &[dq.as_slice(), dqd.as_slice()].concat())
         }
         "forward_dynamics_derivatives" => {
             let (dq, dqd, inverse) = m.forward_dynamics_derivatives(q, qd, tau);
             matrix(
-                3,
+                N,
                 &[dq.as_slice(), dqd.as_slice(), inverse.as_slice()].concat(),
             )
         }
@@ -208,8 +210,8 @@ fn numeric(
     })
 }
 
-fn check(spec: &Spec, d: &mut Draw) -> Vec<String> {
-    let model = NumericModel::<3>::new(spec).expect("a valid random robot");
+fn check<const N: usize>(spec: &Spec, d: &mut Draw) -> Vec<String> {
+    let model = NumericModel::<N>::new(spec).expect("a valid random robot");
     let functions = compiled(spec).expect("the random robot derives");
     let schedules: Vec<(&Compiled, Schedule)> = functions
         .iter()
@@ -217,12 +219,12 @@ fn check(spec: &Spec, d: &mut Draw) -> Vec<String> {
         .collect();
     let mut compared = Vec::new();
     for _ in 0..STATES {
-        let q = SVector::<f64, 3>::from_fn(|_, _| d.uniform(-3.0, 3.0));
-        let qd = SVector::<f64, 3>::from_fn(|_, _| d.uniform(-2.0, 2.0));
-        let qdd = SVector::<f64, 3>::from_fn(|_, _| d.uniform(-2.0, 2.0));
-        let tau = SVector::<f64, 3>::from_fn(|_, _| d.uniform(-5.0, 5.0));
+        let q = SVector::<f64, N>::from_fn(|_, _| d.uniform(-3.0, 3.0));
+        let qd = SVector::<f64, N>::from_fn(|_, _| d.uniform(-2.0, 2.0));
+        let qdd = SVector::<f64, N>::from_fn(|_, _| d.uniform(-2.0, 2.0));
+        let tau = SVector::<f64, N>::from_fn(|_, _| d.uniform(-5.0, 5.0));
         let mut env = Env::new();
-        for i in 0..3 {
+        for i in 0..N {
             env.set(&format!("q{}", i + 1), q[i]);
             env.set(&format!("qd{}", i + 1), qd[i]);
             env.set(&format!("qdd{}", i + 1), qdd[i]);
@@ -233,7 +235,7 @@ fn check(spec: &Spec, d: &mut Draw) -> Vec<String> {
                 continue;
             };
             let values = schedule.eval(&env).expect("evaluates");
-            let got = dense(c, &values, 3);
+            let got = dense(c, &values, N);
             assert_eq!(got.shape(), expected.shape(), "{}: {}", spec.name, c.name);
             for (g, e) in got.iter().zip(expected.iter()) {
                 assert!(
@@ -249,39 +251,53 @@ fn check(spec: &Spec, d: &mut Draw) -> Vec<String> {
     compared
 }
 
-#[test]
-fn random_robots_agree_with_the_numeric_model_function_by_function() {
+/// Every function the trait can check, each of which must have been checked.
+const CHECKED: [&str; 14] = [
+    "fkine",
+    "jacobian",
+    "jacobian_dot",
+    "mass_matrix",
+    "coriolis",
+    "coriolis_torque",
+    "gravity",
+    "inverse_dynamics",
+    "kinetic_energy",
+    "potential_energy",
+    "forward_dynamics",
+    "mass_matrix_inverse",
+    "inverse_dynamics_derivatives",
+    "forward_dynamics_derivatives",
+];
+
+/// `robots` seeded random robots of `N` joints, each checked by [`check`].
+fn run<const N: usize>(seed: u64, robots: usize) {
     // The derivation needs more stack than a test thread's default.
     let worker = std::thread::Builder::new()
         .stack_size(64 << 20)
-        .spawn(|| {
-            let mut d = Draw(0x5EED_2026_1223_0001);
+        .spawn(move || {
+            let mut d = Draw(seed);
             let mut compared = std::collections::BTreeSet::new();
-            for index in 0..ROBOTS {
-                let spec = robot(&mut d, index);
-                compared.extend(check(&spec, &mut d));
+            for index in 0..robots {
+                let spec = robot(&mut d, index, N);
+                compared.extend(check::<N>(&spec, &mut d));
             }
             compared
         })
         .expect("spawn");
     let compared = worker.join().expect("no disagreement");
-    // Every function the trait can check was checked.
-    for name in [
-        "fkine",
-        "jacobian",
-        "jacobian_dot",
-        "mass_matrix",
-        "coriolis",
-        "coriolis_torque",
-        "gravity",
-        "inverse_dynamics",
-        "kinetic_energy",
-        "potential_energy",
-        "forward_dynamics",
-        "mass_matrix_inverse",
-        "inverse_dynamics_derivatives",
-        "forward_dynamics_derivatives",
-    ] {
+    for name in CHECKED {
         assert!(compared.contains(name), "{name} was never compared");
     }
+}
+
+#[test]
+fn random_robots_agree_with_the_numeric_model_function_by_function() {
+    run::<3>(0x5EED_2026_1223_0001, ROBOTS);
+}
+
+/// Six joints: large enough that the derivatives take the staged form and
+/// the scheduler's rules meet graphs of the size of a real arm's.
+#[test]
+fn random_six_joint_robots_agree_with_the_numeric_model_function_by_function() {
+    run::<6>(0x5EED_2026_1224_0006, ROBOTS_6);
 }
