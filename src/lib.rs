@@ -36,6 +36,10 @@ pub mod __private {
 }
 
 pub use symdyn_core::JointKind;
+/// Two `f64` lanes of one SIMD register (SSE2 on x86-64, NEON on AArch64,
+/// two scalars elsewhere): generated code computes pairs of statements of
+/// one shape on it.
+pub use symdyn_core::pair::f64x2;
 pub use symdyn_core::rnea_derivatives;
 #[cfg(feature = "std")]
 pub use symdyn_expr as expr;

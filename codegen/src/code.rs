@@ -8,6 +8,8 @@
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::quote;
 
+use crate::pairs::Lanes;
+
 /// A scalar expression of emitted code.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Code {
@@ -55,6 +57,74 @@ pub enum Let {
     /// `let ([sin…], [cos…]) = sin_cos_array([arg…]);`: the joint angles'
     /// sines and cosines in one vectorised call (`_` for an unused one).
     SinCosArray(Vec<(String, String, Code)>),
+    /// `let vector = value; let [a, b] = vector.to_array();`: two values of
+    /// one shape computed in the lanes of one `f64x2` (see `pairs.rs`).
+    Pair {
+        /// The vector's local, when a later pair reads it whole.
+        vector: Option<String>,
+        /// The lanes' scalar locals (`_` for one nothing reads as a scalar).
+        names: [String; 2],
+        /// The two-lane expression.
+        value: Lanes,
+        /// The scalar expression of each lane, as before pairing.
+        lanes: [Code; 2],
+    },
+}
+
+impl Let {
+    /// The locals this statement defines.
+    pub fn names(&self) -> Vec<&str> {
+        match self {
+            Let::Value(n, _) => vec![n.as_str()],
+            Let::SinCos(s, c, _) => vec![s.as_str(), c.as_str()],
+            Let::SinCosArray(lanes) => lanes
+                .iter()
+                .flat_map(|(s, c, _)| [s.as_str(), c.as_str()])
+                .collect(),
+            Let::Pair { vector, names, .. } => names
+                .iter()
+                .map(String::as_str)
+                .chain(vector.as_deref())
+                .collect(),
+        }
+    }
+
+    /// The locals this statement reads.
+    pub fn reads(&self) -> Vec<&str> {
+        let mut out = Vec::new();
+        for v in self.values() {
+            v.for_each_var(&mut |name| out.push(name));
+        }
+        out
+    }
+
+    /// The scalar expressions this statement computes.
+    pub fn values(&self) -> Vec<&Code> {
+        match self {
+            Let::Value(_, c) | Let::SinCos(_, _, c) => vec![c],
+            Let::SinCosArray(lanes) => lanes.iter().map(|l| &l.2).collect(),
+            Let::Pair { lanes, .. } => lanes.iter().collect(),
+        }
+    }
+}
+
+impl Code {
+    /// Calls `f` with every local this expression reads.
+    pub fn for_each_var<'a>(&'a self, f: &mut impl FnMut(&'a str)) {
+        match self {
+            Code::Num(_) => {}
+            Code::Var(v) | Code::Coulomb { speed: v, .. } => f(v),
+            Code::Sum(ts) => ts.iter().for_each(|t| t.1.for_each_var(f)),
+            Code::Product(fs) => fs.iter().for_each(|c| c.for_each_var(f)),
+            Code::Div(a, b) | Code::Atan2(a, b) => {
+                a.for_each_var(f);
+                b.for_each_var(f);
+            }
+            Code::Neg(a) | Code::Sqrt(a) | Code::Sin(a) | Code::Cos(a) | Code::Abs(a) => {
+                a.for_each_var(f)
+            }
+        }
+    }
 }
 
 /// A function body: statements, then the values the function returns.
@@ -109,6 +179,8 @@ impl Body {
                             ..Ops::default()
                         }
                 }),
+                // Each lane's operations, as the scalar statements had them.
+                Let::Pair { lanes, .. } => lanes[0].op_count() + lanes[1].op_count(),
             };
         }
         for o in &self.outputs {
@@ -125,6 +197,7 @@ impl Body {
             let values: Vec<(&String, &Code)> = match l {
                 Let::Value(name, value) | Let::SinCos(name, _, value) => vec![(name, value)],
                 Let::SinCosArray(lanes) => lanes.iter().map(|l| (&l.0, &l.2)).collect(),
+                Let::Pair { names, lanes, .. } => names.iter().zip(lanes).collect(),
             };
             if let Some((name, _)) = values.iter().find(|(_, v)| !v.is_finite()) {
                 return Some((*name).clone());
@@ -158,6 +231,9 @@ impl Body {
     /// The statements of [`Body::let_tokens`] as source text.
     pub fn let_source(&self) -> String {
         let mut out = String::new();
+        if self.lets.iter().any(|l| matches!(l, Let::Pair { .. })) {
+            out.push_str("use ::symdyn::f64x2;\n");
+        }
         if self.lets.len() <= PLAIN_LETS {
             for l in &self.lets {
                 l.write(&mut out);
@@ -169,7 +245,7 @@ impl Body {
                 .iter()
                 .filter_map(|l| match l {
                     Let::Value(name, _) => Some(name.as_str()),
-                    Let::SinCos(..) | Let::SinCosArray(_) => None,
+                    Let::SinCos(..) | Let::SinCosArray(_) | Let::Pair { .. } => None,
                 })
                 .collect();
             if !names.is_empty() {
@@ -188,7 +264,7 @@ impl Body {
                         value.write(&mut out);
                         out.push_str(";\n");
                     }
-                    Let::SinCos(..) | Let::SinCosArray(_) => l.write(&mut out),
+                    Let::SinCos(..) | Let::SinCosArray(_) | Let::Pair { .. } => l.write(&mut out),
                 }
             }
         }
@@ -245,6 +321,31 @@ impl Let {
                     lane.2.write(out);
                 }
                 out.push_str("])");
+            }
+            Let::Pair {
+                vector,
+                names: [a, b],
+                value,
+                ..
+            } => {
+                let unpack = |out: &mut String| out.push_str(&format!("let [{a}, {b}] = "));
+                match vector {
+                    Some(p) => {
+                        out.push_str(&format!("let {p} = "));
+                        value.write(out);
+                        if a != "_" || b != "_" {
+                            out.push_str(";\n");
+                            unpack(out);
+                            out.push_str(&format!("{p}.to_array()"));
+                        }
+                    }
+                    None => {
+                        unpack(out);
+                        out.push('(');
+                        value.write(out);
+                        out.push_str(").to_array()");
+                    }
+                }
             }
         }
         out.push_str(";\n");

@@ -567,6 +567,7 @@ fn finish(
             unpack.push(quote! { let [#(#pats),*] = #param.data.0[0]; });
         }
     }
+    let body = &crate::pairs::paired(body);
     let lets = match bodies {
         Some(bodies) => {
             let placeholder = bodies.placeholder(body.let_source());
@@ -647,6 +648,7 @@ fn used_locals(body: &Body) -> BTreeSet<&str> {
         match l {
             Let::Value(_, c) | Let::SinCos(_, _, c) => walk(c, &mut used),
             Let::SinCosArray(lanes) => lanes.iter().for_each(|l| walk(&l.2, &mut used)),
+            Let::Pair { lanes, .. } => lanes.iter().for_each(|c| walk(c, &mut used)),
         }
     }
     for o in &body.outputs {

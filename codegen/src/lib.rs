@@ -28,6 +28,7 @@ mod fallback;
 mod lower;
 pub mod names;
 pub mod outputs;
+pub mod pairs;
 pub mod table;
 
 use std::fmt;

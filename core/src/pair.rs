@@ -12,6 +12,9 @@
 
 use core::ops::{Add, Mul, Sub};
 
+/// Two `f64` lanes, lane-wise arithmetic (`wide`'s, safe SIMD).
+pub use wide::f64x2;
+
 use crate::spatial::Field;
 
 /// A scalar with a two-lane type.

@@ -64,6 +64,12 @@ fn run(b: &Body, env: &Env) -> Vec<f64> {
                     vars.insert(c.clone(), cv);
                 }
             }
+            Let::Pair { names, lanes, .. } => {
+                for (n, c) in names.iter().zip(lanes) {
+                    let v = eval(c, &vars);
+                    vars.insert(n.clone(), v);
+                }
+            }
         }
     }
     b.outputs.iter().map(|o| eval(o, &vars)).collect()
