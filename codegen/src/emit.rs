@@ -626,33 +626,11 @@ fn add_friction(body: &mut Body, friction: &[Friction]) {
 }
 
 fn used_locals(body: &Body) -> BTreeSet<&str> {
-    let mut used = BTreeSet::new();
-    fn walk<'a>(c: &'a Code, used: &mut BTreeSet<&'a str>) {
-        match c {
-            Code::Num(_) => {}
-            Code::Coulomb { speed: v, .. } | Code::Var(v) => {
-                used.insert(v.as_str());
-            }
-            Code::Sum(ts) => ts.iter().for_each(|t| walk(&t.1, used)),
-            Code::Product(fs) => fs.iter().for_each(|f| walk(f, used)),
-            Code::Div(a, b) | Code::Atan2(a, b) => {
-                walk(a, used);
-                walk(b, used);
-            }
-            Code::Neg(a) | Code::Sqrt(a) | Code::Sin(a) | Code::Cos(a) | Code::Abs(a) => {
-                walk(a, used)
-            }
-        }
-    }
-    for l in &body.lets {
-        match l {
-            Let::Value(_, c) | Let::SinCos(_, _, c) => walk(c, &mut used),
-            Let::SinCosArray(lanes) => lanes.iter().for_each(|l| walk(&l.2, &mut used)),
-            Let::Pair { lanes, .. } => lanes.iter().for_each(|c| walk(c, &mut used)),
-        }
-    }
+    let mut used: BTreeSet<&str> = body.lets.iter().flat_map(Let::reads).collect();
     for o in &body.outputs {
-        walk(o, &mut used);
+        o.for_each_var(&mut |v| {
+            used.insert(v);
+        });
     }
     used
 }

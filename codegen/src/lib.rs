@@ -23,6 +23,8 @@
 pub mod code;
 pub mod derive;
 mod emit;
+#[cfg(test)]
+mod eval;
 pub use emit::{Compiled, FunctionOps};
 mod fallback;
 mod lower;

@@ -97,7 +97,7 @@ fn pair(body: &Body, min_saved: usize) -> Body {
     let mut lane: BTreeMap<&str, (usize, usize)> = BTreeMap::new();
     let mut partner: Vec<Option<usize>> = vec![None; n];
     let mut taken = vec![false; n];
-    let mut pairs: Vec<(usize, usize)> = Vec::new();
+    let mut pairs = 0;
     // Instructions the pairs save by the count above.
     let mut saved = 0;
     for i in 0..n {
@@ -138,16 +138,16 @@ fn pair(body: &Body, min_saved: usize) -> Body {
                 unreachable!("only values are paired")
             };
             position.insert(name_j.as_str(), i);
-            lane.insert(name_i.as_str(), (pairs.len(), 0));
-            lane.insert(name_j.as_str(), (pairs.len(), 1));
-            pairs.push((i, j));
+            lane.insert(name_i.as_str(), (pairs, 0));
+            lane.insert(name_j.as_str(), (pairs, 1));
+            pairs += 1;
         }
     }
-    if pairs.is_empty() || saved < min_saved {
+    if pairs == 0 || saved < min_saved {
         return body.clone();
     }
     let taken_names: BTreeSet<&str> = defined_at.keys().copied().collect();
-    let vectors = vector_names(pairs.len(), &taken_names);
+    let vectors = vector_names(pairs, &taken_names);
     let mut lets: Vec<Let> = Vec::with_capacity(n);
     for k in 0..n {
         let Some(j) = partner[k] else {
@@ -175,28 +175,8 @@ fn pair(body: &Body, min_saved: usize) -> Body {
         lets,
         outputs: body.outputs.clone(),
     };
-    unbind_unread_lanes(&mut out);
-    drop_unread_vectors(&mut out);
+    unbind_unread(&mut out);
     out
-}
-
-/// A pair's vector that no later pair reads whole is not bound.
-fn drop_unread_vectors(body: &mut Body) {
-    let mut read: BTreeSet<String> = BTreeSet::new();
-    for l in &body.lets {
-        if let Let::Pair { value, .. } = l {
-            value.for_each_vector(&mut |p| {
-                read.insert(p.to_owned());
-            });
-        }
-    }
-    for l in &mut body.lets {
-        if let Let::Pair { vector, .. } = l
-            && vector.as_ref().is_some_and(|p| !read.contains(p))
-        {
-            *vector = None;
-        }
-    }
 }
 
 /// `p1, p2, …`, skipping names the body already has.
@@ -209,32 +189,32 @@ fn vector_names(count: usize, taken: &BTreeSet<&str>) -> Vec<String> {
 }
 
 /// Scalar names of a pair's lanes that nothing reads as a scalar become
-/// `_` (a later pair reads them through the vector).
-fn unbind_unread_lanes(body: &mut Body) {
+/// `_` (a later pair reads them through the vector), and a pair's vector
+/// that no later pair reads whole is not bound.
+fn unbind_unread(body: &mut Body) {
     let mut read: BTreeSet<String> = BTreeSet::new();
+    let mut note = |name: &str| {
+        read.insert(name.to_owned());
+    };
     for l in &body.lets {
         match l {
-            Let::Pair { value, .. } => value.for_each_scalar(&mut |v| {
-                read.insert(v.to_owned());
+            Let::Pair { value, .. } => value.for_each_leaf(&mut |leaf| match leaf {
+                Lanes::Splat(x) | Lanes::Vector(x) => note(x),
+                _ => {}
             }),
-            other => {
-                for r in other.reads() {
-                    read.insert(r.to_owned());
-                }
-            }
+            other => other.reads().into_iter().for_each(&mut note),
         }
     }
     for o in &body.outputs {
-        o.for_each_var(&mut |v| {
-            read.insert(v.to_owned());
-        });
+        o.for_each_var(&mut note);
     }
     for l in &mut body.lets {
-        if let Let::Pair { names, .. } = l {
-            for name in names.iter_mut() {
-                if !read.contains(name.as_str()) {
-                    *name = "_".to_owned();
-                }
+        if let Let::Pair { vector, names, .. } = l {
+            for name in names.iter_mut().filter(|n| !read.contains(n.as_str())) {
+                *name = "_".to_owned();
+            }
+            if vector.as_ref().is_some_and(|p| !read.contains(p)) {
+                *vector = None;
             }
         }
     }
@@ -399,33 +379,17 @@ fn lanes(a: &Code, b: &Code, lane: &BTreeMap<&str, (usize, usize)>, vectors: &[S
 }
 
 impl Lanes {
-    /// Calls `f` with every earlier pair's vector read whole.
-    pub fn for_each_vector(&self, f: &mut impl FnMut(&str)) {
+    /// Calls `f` with every leaf (vector, splat, constants).
+    pub fn for_each_leaf(&self, f: &mut impl FnMut(&Lanes)) {
         match self {
-            Lanes::Vector(p) => f(p),
-            Lanes::Splat(_) | Lanes::Constants(..) => {}
-            Lanes::Sum(ts) => ts.iter().for_each(|t| t.1.for_each_vector(f)),
-            Lanes::Product(fs) => fs.iter().for_each(|x| x.for_each_vector(f)),
+            Lanes::Vector(_) | Lanes::Splat(_) | Lanes::Constants(..) => f(self),
+            Lanes::Sum(ts) => ts.iter().for_each(|t| t.1.for_each_leaf(f)),
+            Lanes::Product(fs) => fs.iter().for_each(|x| x.for_each_leaf(f)),
             Lanes::Div(a, b) => {
-                a.for_each_vector(f);
-                b.for_each_vector(f);
+                a.for_each_leaf(f);
+                b.for_each_leaf(f);
             }
-            Lanes::Neg(a) => a.for_each_vector(f),
-        }
-    }
-
-    /// Calls `f` with every local read as a scalar (splat).
-    pub fn for_each_scalar(&self, f: &mut impl FnMut(&str)) {
-        match self {
-            Lanes::Vector(_) | Lanes::Constants(..) => {}
-            Lanes::Splat(x) => f(x),
-            Lanes::Sum(ts) => ts.iter().for_each(|t| t.1.for_each_scalar(f)),
-            Lanes::Product(fs) => fs.iter().for_each(|x| x.for_each_scalar(f)),
-            Lanes::Div(a, b) => {
-                a.for_each_scalar(f);
-                b.for_each_scalar(f);
-            }
-            Lanes::Neg(a) => a.for_each_scalar(f),
+            Lanes::Neg(a) => a.for_each_leaf(f),
         }
     }
 

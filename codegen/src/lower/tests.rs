@@ -17,62 +17,8 @@ fn show(b: &Body) -> String {
 
 /// Evaluates a body the way the emitted Rust would.
 fn run(b: &Body, env: &Env) -> Vec<f64> {
-    fn eval(c: &Code, vars: &BTreeMap<String, f64>) -> f64 {
-        match c {
-            Code::Num(x) => *x,
-            Code::Var(v) => vars[v],
-            Code::Sum(ts) => ts
-                .iter()
-                .map(|(neg, t)| if *neg { -eval(t, vars) } else { eval(t, vars) })
-                .sum(),
-            Code::Product(fs) => fs.iter().map(|f| eval(f, vars)).product(),
-            Code::Div(a, b) => eval(a, vars) / eval(b, vars),
-            Code::Neg(a) => -eval(a, vars),
-            Code::Sqrt(a) => eval(a, vars).sqrt(),
-            Code::Sin(a) => eval(a, vars).sin(),
-            Code::Cos(a) => eval(a, vars).cos(),
-            Code::Atan2(y, x) => eval(y, vars).atan2(eval(x, vars)),
-            Code::Abs(a) => eval(a, vars).abs(),
-            Code::Coulomb { speed, pos, neg } => {
-                let v = vars[speed];
-                if v > 0.0 {
-                    *pos
-                } else if v < 0.0 {
-                    *neg
-                } else {
-                    0.0
-                }
-            }
-        }
-    }
-    let mut vars: BTreeMap<String, f64> = env.iter().map(|(k, v)| (k.to_owned(), v)).collect();
-    for l in &b.lets {
-        match l {
-            Let::Value(n, c) => {
-                let v = eval(c, &vars);
-                vars.insert(n.clone(), v);
-            }
-            Let::SinCos(s, c, a) => {
-                let (sv, cv) = eval(a, &vars).sin_cos();
-                vars.insert(s.clone(), sv);
-                vars.insert(c.clone(), cv);
-            }
-            Let::SinCosArray(lanes) => {
-                for (s, c, a) in lanes {
-                    let (sv, cv) = eval(a, &vars).sin_cos();
-                    vars.insert(s.clone(), sv);
-                    vars.insert(c.clone(), cv);
-                }
-            }
-            Let::Pair { names, lanes, .. } => {
-                for (n, c) in names.iter().zip(lanes) {
-                    let v = eval(c, &vars);
-                    vars.insert(n.clone(), v);
-                }
-            }
-        }
-    }
-    b.outputs.iter().map(|o| eval(o, &vars)).collect()
+    let inputs: BTreeMap<String, f64> = env.iter().map(|(k, v)| (k.to_owned(), v)).collect();
+    crate::eval::run(b, &inputs)
 }
 
 #[test]
