@@ -311,7 +311,8 @@ fn write_shape(code: &Code, s: &mut String) {
 
 /// The shuffles two same-shaped expressions need as one: a splat per local
 /// both read; `None` when they read two other locals that are not an
-/// earlier pair's lanes in order (see [`MIN_SAVED`] on packing).
+/// earlier pair's lanes in order (the module doc says why they are not
+/// packed).
 fn leaf_cost(a: &Code, b: &Code, lane: &BTreeMap<&str, (usize, usize)>) -> Option<usize> {
     let mut cost = Some(0);
     zip_leaves(a, b, &mut |x, y| {
