@@ -19,6 +19,7 @@
 pub mod analytic;
 pub mod math;
 mod op_count;
+pub mod simd;
 mod traits;
 
 pub use analytic::{Euler, Singularity};

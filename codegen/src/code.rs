@@ -23,6 +23,9 @@ pub enum Code {
     Product(Vec<Code>),
     /// `a / b`.
     Div(Box<Code>, Box<Code>),
+    /// `a·b + c` as the body's `A: ::symdyn::simd::MulAdd` computes it,
+    /// `A::mul_add(a, b, c)` (see `fuse.rs`).
+    MulAdd(Box<Code>, Box<Code>, Box<Code>),
     /// `-a`.
     Neg(Box<Code>),
     /// `sqrt(a)`.
@@ -119,6 +122,11 @@ impl Code {
             Code::Div(a, b) | Code::Atan2(a, b) => {
                 a.for_each_var(f);
                 b.for_each_var(f);
+            }
+            Code::MulAdd(a, b, c) => {
+                a.for_each_var(f);
+                b.for_each_var(f);
+                c.for_each_var(f);
             }
             Code::Neg(a) | Code::Sqrt(a) | Code::Sin(a) | Code::Cos(a) | Code::Abs(a) => {
                 a.for_each_var(f)
@@ -414,6 +422,7 @@ impl Code {
             Code::Sum(ts) => ts.iter().all(|t| t.1.is_finite()),
             Code::Product(fs) => fs.iter().all(Code::is_finite),
             Code::Div(a, b) | Code::Atan2(a, b) => a.is_finite() && b.is_finite(),
+            Code::MulAdd(a, b, c) => a.is_finite() && b.is_finite() && c.is_finite(),
             Code::Neg(a) | Code::Sqrt(a) | Code::Sin(a) | Code::Cos(a) | Code::Abs(a) => {
                 a.is_finite()
             }
@@ -448,6 +457,18 @@ impl Code {
                     }
             }
             Code::Div(a, b) => a.op_count() + b.op_count() + one(|o| o.div = 1),
+            // Counted as the multiplication and the addition it fuses, so
+            // that fusing leaves a body's count as it was.
+            Code::MulAdd(a, b, c) => {
+                a.op_count()
+                    + b.op_count()
+                    + c.op_count()
+                    + Ops {
+                        mul: 1,
+                        add: 1,
+                        ..Ops::default()
+                    }
+            }
             Code::Neg(a) | Code::Abs(a) => a.op_count(),
             Code::Sqrt(a) => a.op_count() + one(|o| o.sqrt = 1),
             Code::Sin(a) | Code::Cos(a) => a.op_count() + one(|o| o.trig = 1),
@@ -523,6 +544,16 @@ impl Code {
             Code::Sin(a) => call("sin", &[a], out),
             Code::Cos(a) => call("cos", &[a], out),
             Code::Atan2(y, x) => call("atan2", &[y, x], out),
+            Code::MulAdd(a, b, c) => {
+                out.push_str("A::mul_add(");
+                for (i, x) in [a, b, c].into_iter().enumerate() {
+                    if i > 0 {
+                        out.push_str(", ");
+                    }
+                    x.write(out);
+                }
+                out.push(')');
+            }
             Code::Abs(a) => call("abs", &[a], out),
             Code::Coulomb { speed, pos, neg } => {
                 out.push_str(&format!("(if {speed} > 0.0 {{ "));

@@ -74,7 +74,7 @@ pub fn robot(
     let mut op_consts = Vec::new();
     let mut counts = Vec::new();
     for d in FUNCTIONS.iter().filter(|d| emitted(d, out)) {
-        let (tokens, ops) = function(d, out, bodies.as_deref_mut())?;
+        let (tokens, ops) = function(d, out, &ty, bodies.as_deref_mut())?;
         items.push(tokens);
         counts.push((d.name, ops));
         let name = format_ident!("{}_OPS", d.name.to_uppercase());
@@ -207,6 +207,7 @@ const STAGED_ESTIMATE: u32 = 2 * STRAIGHT_LINE_LIMIT;
 fn function(
     d: &Descriptor,
     out: &Outputs,
+    ty: &proc_macro2::Ident,
     bodies: Option<&mut Bodies>,
 ) -> Result<(TokenStream, Ops), Error> {
     let n = out.dof;
@@ -277,7 +278,7 @@ fn function(
         Some(note) => format!(" {} {note}", d.doc),
         None => format!(" {}", d.doc),
     };
-    Ok(finish(d, &doc, &body, out, tail, bodies))
+    Ok(finish(d, &doc, &body, out, ty, tail, bodies))
 }
 
 /// The end of a staged function: its return value, the operations it
@@ -525,12 +526,23 @@ fn cheapest(
     Ok((body, Some(note), exprs))
 }
 
-/// The function item of a body (ending in `tail` when it is staged).
+/// Fewest operations (mul + add) of a function emitted on both paths of
+/// the facade's `simd` (the separate one and the fused x86-64-v3 one):
+/// below it the choice and the call cost more than fusing saves (the Puma
+/// 560's `g`, 113 operations, ran 4 % slower dispatched; its τ, 417, 12–17 %
+/// faster).
+pub const DISPATCH_OPS: u32 = 150;
+
+/// The function item of a body (ending in `tail` when it is staged): a
+/// large one as a private body generic over the facade's `MulAdd`, its sums
+/// of products fused ([`crate::fuse`]), and the public function choosing
+/// the path at run time (`::symdyn::__dispatch!`).
 fn finish(
     d: &Descriptor,
     doc: &str,
     body: &Body,
     out: &Outputs,
+    ty: &proc_macro2::Ident,
     tail: Option<Tail>,
     bodies: Option<&mut Bodies>,
 ) -> (TokenStream, Ops) {
@@ -568,6 +580,12 @@ fn finish(
         }
     }
     let body = &crate::pairs::paired(body);
+    let dispatched = ops.mul + ops.add >= DISPATCH_OPS && crate::fuse::has_products_in_sums(body);
+    let body = &if dispatched {
+        crate::fuse::fused(body)
+    } else {
+        body.clone()
+    };
     let lets = match bodies {
         Some(bodies) => {
             let placeholder = bodies.placeholder(body.let_source());
@@ -581,11 +599,37 @@ fn finish(
         None => assemble(d.shape, &body.outputs, n),
     };
     let name = format_ident!("{}", d.name);
+    if !dispatched {
+        let tokens = quote! {
+            #[doc = #doc]
+            #[inline]
+            #[must_use]
+            pub fn #name(#params) -> #ret {
+                #prelude
+                #(#unpack)*
+                #lets
+                #value
+            }
+        };
+        return (tokens, ops);
+    }
+    let with = format_ident!("{}_with", d.name);
+    let all_params = parameters(d, n, |_| true);
+    let inputs = d
+        .inputs
+        .iter()
+        .map(|input| format_ident!("{}", input.name()));
+    let euler = matches!(d.shape, Shape::Analytic { .. }).then(|| quote! { ; euler });
+    let nn = Literal::usize_unsuffixed(n);
     let tokens = quote! {
         #[doc = #doc]
         #[inline]
         #[must_use]
-        pub fn #name(#params) -> #ret {
+        pub fn #name(#all_params) -> #ret {
+            ::symdyn::__dispatch!(#nn, #ty::#with(#(#inputs),* #euler) -> #ret)
+        }
+        #[inline(always)]
+        fn #with<A: ::symdyn::simd::MulAdd>(#params) -> #ret {
             #prelude
             #(#unpack)*
             #lets

@@ -24,6 +24,8 @@ fn scalar(c: &Code, vars: &BTreeMap<String, f64>) -> f64 {
             .iter()
             .fold(scalar(&fs[0], vars), |acc, f| acc * scalar(f, vars)),
         Code::Div(a, b) => scalar(a, vars) / scalar(b, vars),
+        // The separate path's `a * b + c`.
+        Code::MulAdd(a, b, c) => scalar(a, vars) * scalar(b, vars) + scalar(c, vars),
         Code::Neg(a) => -scalar(a, vars),
         Code::Sqrt(a) => scalar(a, vars).sqrt(),
         Code::Sin(a) => scalar(a, vars).sin(),

@@ -27,6 +27,7 @@ mod emit;
 mod eval;
 pub use emit::{Compiled, FunctionOps};
 mod fallback;
+mod fuse;
 mod lower;
 pub mod names;
 pub mod outputs;

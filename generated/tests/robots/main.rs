@@ -11,3 +11,4 @@ mod errata;
 mod fixtures;
 mod identities;
 mod numeric;
+mod simd;
