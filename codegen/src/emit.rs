@@ -529,9 +529,18 @@ fn cheapest(
 /// Fewest operations (mul + add) of a function emitted on both paths of
 /// the facade's `simd` (the separate one and the fused x86-64-v3 one):
 /// below it the choice and the call cost more than fusing saves (the Puma
-/// 560's `g`, 113 operations, ran 4 % slower dispatched; its τ, 417, 12–17 %
-/// faster).
+/// 560's `g`, 113 operations, ran 0–5 % slower dispatched; its τ, 417, 12–37 %
+/// faster) — unless the function's trigonometry is several angles in one
+/// `sin_cos_array` ([`DISPATCH_ANGLES`]).
 pub const DISPATCH_OPS: u32 = 150;
+
+/// Fewest angles of one `sin_cos_array` that have a function emitted on
+/// both paths whatever its size: on x86-64-v3 the array's lanes run four to
+/// a register (side by side on this project's Zen 3: the Puma's FK 0.83×
+/// the separate path's time, its J 0.87×, the Panda's FK 0.84×, the study
+/// arm's two-angle FK 0.92×; single-angle bodies such as the study arm's C
+/// ran 5–7 % slower dispatched).
+pub const DISPATCH_ANGLES: usize = 2;
 
 /// The function item of a body (ending in `tail` when it is staged): a
 /// large one as a private body generic over the facade's `MulAdd`, its sums
@@ -580,7 +589,17 @@ fn finish(
         }
     }
     let body = &crate::pairs::paired(body);
-    let dispatched = ops.mul + ops.add >= DISPATCH_OPS && crate::fuse::has_products_in_sums(body);
+    let angles = body
+        .lets
+        .iter()
+        .map(|l| match l {
+            Let::SinCosArray(lanes) => lanes.len(),
+            _ => 0,
+        })
+        .max()
+        .unwrap_or(0);
+    let dispatched = (ops.mul + ops.add >= DISPATCH_OPS || angles >= DISPATCH_ANGLES)
+        && crate::fuse::has_products_in_sums(body);
     let body = &if dispatched {
         crate::fuse::fused(body)
     } else {

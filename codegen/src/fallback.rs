@@ -108,7 +108,11 @@ mod tests {
             for item in file.items {
                 if let syn::Item::Impl(imp) = item {
                     for it in imp.items {
-                        if let syn::ImplItem::Fn(mut f) = it {
+                        // The public API: a dispatched function's private
+                        // body (`…_with`) is no part of it.
+                        if let syn::ImplItem::Fn(mut f) = it
+                            && matches!(f.vis, syn::Visibility::Public(_))
+                        {
                             // `_qd` (unused) and `qd` are the same signature.
                             for arg in &mut f.sig.inputs {
                                 if let syn::FnArg::Typed(t) = arg
@@ -147,7 +151,9 @@ mod tests {
                 })
                 .flatten()
                 .filter_map(|it| match it {
-                    syn::ImplItem::Fn(f) => Some(f.sig.ident.to_string()),
+                    syn::ImplItem::Fn(f) if matches!(f.vis, syn::Visibility::Public(_)) => {
+                        Some(f.sig.ident.to_string())
+                    }
                     _ => None,
                 })
                 .collect();

@@ -347,8 +347,15 @@ mod tests {
             !functions.iter().any(|f| f.starts_with("evil")),
             "{functions:?}"
         );
+        // Each function of the table, its private body after it when dispatched.
+        let public: Vec<&String> = functions.iter().filter(|f| !f.ends_with("_with")).collect();
         let expected: Vec<&str> = table::FUNCTIONS.iter().map(|d| d.name).collect();
-        assert_eq!(functions, expected);
+        assert_eq!(public, expected);
+        for (k, f) in functions.iter().enumerate() {
+            if let Some(name) = f.strip_suffix("_with") {
+                assert_eq!(functions[k - 1], name, "{functions:?}");
+            }
+        }
         // The names survive as data: the joint names are string constants.
         assert!(
             source.contains(&format!("{:?}", format!("{evil}0"))),
