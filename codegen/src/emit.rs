@@ -528,19 +528,25 @@ fn cheapest(
 
 /// Fewest operations (mul + add) of a function emitted on both paths of
 /// the facade's `simd` (the separate one and the fused x86-64-v3 one):
-/// below it the choice and the call cost more than fusing saves (the Puma
-/// 560's `g`, 113 operations, ran 0–5 % slower dispatched; its τ, 417, 12–37 %
-/// faster) — unless the function's trigonometry is several angles in one
-/// `sin_cos_array` ([`DISPATCH_ANGLES`]).
+/// below it the choice and the call cost more than fusing saves (the study
+/// arm's C, 10 operations, ran 7 % slower dispatched; the Puma 560's τ,
+/// 417, 12–37 % faster) — unless the function's trigonometry is several angles in one
+/// `sin_cos_array` ([`DISPATCH_ANGLES`], [`DISPATCH_TRIG_OPS`]).
 pub const DISPATCH_OPS: u32 = 150;
 
-/// Fewest angles of one `sin_cos_array` that have a function emitted on
-/// both paths whatever its size: on x86-64-v3 the array's lanes run four to
-/// a register (side by side on this project's Zen 3: the Puma's FK 0.83×
-/// the separate path's time, its J 0.87×, the Panda's FK 0.84×, the study
-/// arm's two-angle FK 0.92×; single-angle bodies such as the study arm's C
-/// ran 5–7 % slower dispatched).
-pub const DISPATCH_ANGLES: usize = 2;
+/// Fewest angles of one `sin_cos_array`, in a function of at least
+/// [`DISPATCH_TRIG_OPS`] operations, that have it emitted on both paths:
+/// on x86-64-v3 the array's lanes run four to a register (side by side on
+/// this project's Zen 3, inlined in the benchmark loop: the Puma's FK
+/// 59.6 → 44.2 ns, its J 57.2 → 49.6, the Panda's FK 69.5 → 55.0).
+pub const DISPATCH_ANGLES: usize = 4;
+
+/// Fewest operations of a function dispatched for its trigonometry: a
+/// dispatched call is a call (the fused body cannot be inlined into a
+/// caller compiled for baseline x86-64), which the study arm's 13-operation
+/// FK paid with twice its time (19 → 38 ns), the Stanford arm's
+/// 39-operation J with 15 %.
+pub const DISPATCH_TRIG_OPS: u32 = 60;
 
 /// The function item of a body (ending in `tail` when it is staged): a
 /// large one as a private body generic over the facade's `MulAdd`, its sums
@@ -598,7 +604,9 @@ fn finish(
         })
         .max()
         .unwrap_or(0);
-    let dispatched = (ops.mul + ops.add >= DISPATCH_OPS || angles >= DISPATCH_ANGLES)
+    let size = ops.mul + ops.add;
+    let dispatched = (size >= DISPATCH_OPS
+        || (size >= DISPATCH_TRIG_OPS && angles >= DISPATCH_ANGLES))
         && crate::fuse::has_products_in_sums(body);
     let body = &if dispatched {
         crate::fuse::fused(body)

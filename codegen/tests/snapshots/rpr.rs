@@ -230,14 +230,6 @@ impl Rpr {
     pub fn fkine(
         q: &::symdyn::nalgebra::SVector<f64, 3>,
     ) -> ::symdyn::nalgebra::Matrix4<f64> {
-        ::symdyn::__dispatch!(
-            3, Rpr::fkine_with(q) -> ::symdyn::nalgebra::Matrix4 < f64 >
-        )
-    }
-    #[inline(always)]
-    fn fkine_with<A: ::symdyn::simd::MulAdd>(
-        q: &::symdyn::nalgebra::SVector<f64, 3>,
-    ) -> ::symdyn::nalgebra::Matrix4<f64> {
         let [q1, q2, q3] = q.data.0[0];
         let ([s1, s3], [c1, c3]) = ::symdyn::math::sin_cos_array([q1, q3]);
         let t1 = c1 * s3;
@@ -248,9 +240,9 @@ impl Rpr {
         let t22 = -(s1 * c3);
         let t32 = -s3;
         let t23 = -c1;
-        let t14 = A::mul_add(-0.24, t1, 0.4 * c1);
-        let t24 = A::mul_add(-0.24, t2, 0.4 * s1);
-        let t34 = A::mul_add(0.24, c3, q2 + 0.45);
+        let t14 = 0.4 * c1 - 0.24 * t1;
+        let t24 = 0.4 * s1 - 0.24 * t2;
+        let t34 = q2 + 0.24 * c3 + 0.45;
         ::symdyn::from_columns([
             [t11, t21, c3, 0.0],
             [t12, t22, t32, 0.0],
@@ -262,14 +254,6 @@ impl Rpr {
     #[inline]
     #[must_use]
     pub fn frames(
-        q: &::symdyn::nalgebra::SVector<f64, 3>,
-    ) -> [::symdyn::nalgebra::Matrix4<f64>; 3] {
-        ::symdyn::__dispatch!(
-            3, Rpr::frames_with(q) -> [::symdyn::nalgebra::Matrix4 < f64 >; 3]
-        )
-    }
-    #[inline(always)]
-    fn frames_with<A: ::symdyn::simd::MulAdd>(
         q: &::symdyn::nalgebra::SVector<f64, 3>,
     ) -> [::symdyn::nalgebra::Matrix4<f64>; 3] {
         let [q1, q2, q3] = q.data.0[0];
@@ -287,9 +271,9 @@ impl Rpr {
         let f3_22 = -(s1 * c3);
         let f3_32 = -s3;
         let f3_23 = -c1;
-        let f3_14 = A::mul_add(-0.24, t1, 0.4 * c1);
-        let f3_24 = A::mul_add(-0.24, t2, 0.4 * s1);
-        let f3_34 = A::mul_add(0.24, c3, q2 + 0.45);
+        let f3_14 = 0.4 * c1 - 0.24 * t1;
+        let f3_24 = 0.4 * s1 - 0.24 * t2;
+        let f3_34 = q2 + 0.24 * c3 + 0.45;
         [
             ::symdyn::from_columns([
                 [c1, s1, 0.0, 0.0],
@@ -317,18 +301,10 @@ impl Rpr {
     pub fn jacobian(
         q: &::symdyn::nalgebra::SVector<f64, 3>,
     ) -> ::symdyn::nalgebra::SMatrix<f64, 6, 3> {
-        ::symdyn::__dispatch!(
-            3, Rpr::jacobian_with(q) -> ::symdyn::nalgebra::SMatrix < f64, 6, 3 >
-        )
-    }
-    #[inline(always)]
-    fn jacobian_with<A: ::symdyn::simd::MulAdd>(
-        q: &::symdyn::nalgebra::SVector<f64, 3>,
-    ) -> ::symdyn::nalgebra::SMatrix<f64, 6, 3> {
         let [q1, _, q3] = q.data.0[0];
         let ([s1, s3], [c1, c3]) = ::symdyn::math::sin_cos_array([q1, q3]);
-        let j11 = A::mul_add(-0.4, s1, 0.24 * s1 * s3);
-        let j21 = A::mul_add((-0.24) * c1, s3, 0.4 * c1);
+        let j11 = 0.24 * s1 * s3 - 0.4 * s1;
+        let j21 = 0.4 * c1 - 0.24 * c1 * s3;
         let j13 = -(0.24 * c1 * c3);
         let j23 = -(0.24 * s1 * c3);
         let j33 = -(0.24 * s3);
@@ -346,15 +322,6 @@ impl Rpr {
         q: &::symdyn::nalgebra::SVector<f64, 3>,
         qd: &::symdyn::nalgebra::SVector<f64, 3>,
     ) -> ::symdyn::nalgebra::SMatrix<f64, 6, 3> {
-        ::symdyn::__dispatch!(
-            3, Rpr::jacobian_dot_with(q, qd) -> ::symdyn::nalgebra::SMatrix < f64, 6, 3 >
-        )
-    }
-    #[inline(always)]
-    fn jacobian_dot_with<A: ::symdyn::simd::MulAdd>(
-        q: &::symdyn::nalgebra::SVector<f64, 3>,
-        qd: &::symdyn::nalgebra::SVector<f64, 3>,
-    ) -> ::symdyn::nalgebra::SMatrix<f64, 6, 3> {
         let [q1, _, q3] = q.data.0[0];
         let [qd1, _, qd3] = qd.data.0[0];
         let ([s1, s3], [c1, c3]) = ::symdyn::math::sin_cos_array([q1, q3]);
@@ -362,10 +329,10 @@ impl Rpr {
         let jd43 = qd1 * c1;
         let t2 = qd3 * c1;
         let jd53 = qd1 * s1;
-        let jd11 = A::mul_add(-0.4, jd43, 0.24 * A::mul_add(jd43, s3, t1 * c3));
-        let jd21 = -A::mul_add(0.4, jd53, 0.24 * A::mul_add(-jd53, s3, t2 * c3));
-        let jd13 = 0.24 * A::mul_add(jd53, c3, t2 * s3);
-        let jd23 = 0.24 * A::mul_add(-jd43, c3, t1 * s3);
+        let jd11 = 0.24 * (t1 * c3 + jd43 * s3) - 0.4 * jd43;
+        let jd21 = -(0.24 * (t2 * c3 - jd53 * s3) + 0.4 * jd53);
+        let jd13 = 0.24 * (t2 * s3 + jd53 * c3);
+        let jd23 = 0.24 * (t1 * s3 - jd43 * c3);
         let jd33 = -(0.24 * qd3 * c3);
         ::symdyn::from_columns([
             [jd11, jd21, 0.0, 0.0, 0.0, 0.0],
@@ -377,19 +344,6 @@ impl Rpr {
     #[inline]
     #[must_use]
     pub fn analytic_jacobian(
-        q: &::symdyn::nalgebra::SVector<f64, 3>,
-        euler: ::symdyn::Euler,
-    ) -> ::core::result::Result<
-        ::symdyn::nalgebra::SMatrix<f64, 6, 3>,
-        ::symdyn::Singularity,
-    > {
-        ::symdyn::__dispatch!(
-            3, Rpr::analytic_jacobian_with(q; euler) -> ::core::result::Result <
-            ::symdyn::nalgebra::SMatrix < f64, 6, 3 >, ::symdyn::Singularity >
-        )
-    }
-    #[inline(always)]
-    fn analytic_jacobian_with<A: ::symdyn::simd::MulAdd>(
         q: &::symdyn::nalgebra::SVector<f64, 3>,
         euler: ::symdyn::Euler,
     ) -> ::core::result::Result<
@@ -408,8 +362,8 @@ impl Rpr {
         let r22 = -t4;
         let r32 = -s3;
         let r23 = -c1;
-        let j11 = A::mul_add(-0.4, s1, 0.24 * t2);
-        let j21 = A::mul_add(-0.24, t1, 0.4 * c1);
+        let j11 = 0.24 * t2 - 0.4 * s1;
+        let j21 = 0.4 * c1 - 0.24 * t1;
         let j13 = -(0.24 * t3);
         let j23 = -(0.24 * t4);
         let j33 = -(0.24 * s3);
@@ -440,20 +394,6 @@ impl Rpr {
         ::symdyn::nalgebra::SMatrix<f64, 6, 3>,
         ::symdyn::Singularity,
     > {
-        ::symdyn::__dispatch!(
-            3, Rpr::analytic_jacobian_dot_with(q, qd; euler) -> ::core::result::Result <
-            ::symdyn::nalgebra::SMatrix < f64, 6, 3 >, ::symdyn::Singularity >
-        )
-    }
-    #[inline(always)]
-    fn analytic_jacobian_dot_with<A: ::symdyn::simd::MulAdd>(
-        q: &::symdyn::nalgebra::SVector<f64, 3>,
-        qd: &::symdyn::nalgebra::SVector<f64, 3>,
-        euler: ::symdyn::Euler,
-    ) -> ::core::result::Result<
-        ::symdyn::nalgebra::SMatrix<f64, 6, 3>,
-        ::symdyn::Singularity,
-    > {
         let [q1, _, q3] = q.data.0[0];
         let [qd1, _, qd3] = qd.data.0[0];
         let ([s1, s3], [c1, c3]) = ::symdyn::math::sin_cos_array([q1, q3]);
@@ -461,8 +401,8 @@ impl Rpr {
         let t2 = s1 * s3;
         let t3 = c1 * c3;
         let t4 = s1 * c3;
-        let t5 = A::mul_add(-0.24, t2, 0.4 * s1);
-        let j21 = A::mul_add(-0.24, t1, 0.4 * c1);
+        let t5 = 0.4 * s1 - 0.24 * t2;
+        let j21 = 0.4 * c1 - 0.24 * t1;
         let t6 = 0.24 * qd3 * c3;
         let jd53 = qd1 * s1;
         let jd43 = qd1 * c1;
@@ -477,10 +417,10 @@ impl Rpr {
         let j23 = -(0.24 * t4);
         let j33 = -(0.24 * s3);
         let j53 = -c1;
-        let jd11 = A::mul_add(-qd1, j21, t6 * s1);
-        let jd21 = -A::mul_add(qd1, t5, t6 * c1);
-        let jd13 = 0.24 * A::mul_add(jd53, c3, qd3 * t1);
-        let jd23 = 0.24 * A::mul_add(-jd43, c3, qd3 * t2);
+        let jd11 = t6 * s1 - qd1 * j21;
+        let jd21 = -(t6 * c1 + qd1 * t5);
+        let jd13 = 0.24 * (qd3 * t1 + jd53 * c3);
+        let jd23 = 0.24 * (qd3 * t2 - jd43 * c3);
         let jd33 = -t6;
         let r = ::symdyn::from_columns([
             [r11, r21, c3],
