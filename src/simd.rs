@@ -8,7 +8,7 @@
 //! build's code, bit for bit what the body computes as written), once as
 //! fused multiply–adds ([`Fused`], one rounding each), compiled for x86-64-v3
 //! (AVX2, FMA, three-operand VEX forms). [`run`] takes the second on a CPU that
-//! has those features (checked once, then one relaxed load per call; on a
+//! has those features (checked once, then two relaxed loads per call; on a
 //! build for such a CPU, `-C target-cpu=native`, without a check), the first
 //! otherwise, and always without `std` or off x86-64.
 //!
