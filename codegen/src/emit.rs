@@ -626,16 +626,19 @@ fn finish(
         None => assemble(d.shape, &body.outputs, n),
     };
     let name = format_ident!("{}", d.name);
+    let statements = quote! {
+        #prelude
+        #(#unpack)*
+        #lets
+        #value
+    };
     if !dispatched {
         let tokens = quote! {
             #[doc = #doc]
             #[inline]
             #[must_use]
             pub fn #name(#params) -> #ret {
-                #prelude
-                #(#unpack)*
-                #lets
-                #value
+                #statements
             }
         };
         return (tokens, ops);
@@ -657,10 +660,7 @@ fn finish(
         }
         #[inline(always)]
         fn #with<A: ::symdyn::simd::MulAdd>(#params) -> #ret {
-            #prelude
-            #(#unpack)*
-            #lets
-            #value
+            #statements
         }
     };
     (tokens, ops)
