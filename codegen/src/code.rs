@@ -519,8 +519,15 @@ impl Code {
                         (_, false) => out.push_str(" + "),
                         (_, true) => out.push_str(" - "),
                     }
-                    // A term after `-` binds tighter than a sum: `a - (b + c)`.
-                    inner(term, if *negative { 2 } else { 1 }, out);
+                    // A term after `-` binds tighter than a sum: `a - (b + c)`;
+                    // a sum after `+` is kept whole, `a + (b + c)`, as the
+                    // fused bodies' trees of partial sums are built.
+                    let level = if *negative || (i > 0 && matches!(term, Code::Sum(_))) {
+                        2
+                    } else {
+                        1
+                    };
+                    inner(term, level, out);
                 }
             }
             Code::Product(fs) => {
