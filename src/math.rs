@@ -2,7 +2,7 @@
 //! `std` is on, `libm`'s otherwise (so the same code builds in `#![no_std]`),
 //! and all joint angles' sines and cosines in one vectorised call.
 
-pub use symdyn_core::math::sin_cos_array;
+pub use symdyn_core::math::{sin_cos_array, sin_cos_array_with};
 
 /// `(sin x, cos x)`.
 #[inline(always)]

@@ -23,23 +23,7 @@
 
 use core::sync::atomic::{AtomicBool, Ordering};
 
-/// How a generated body computes `a·b + c`.
-pub trait MulAdd {
-    /// `a·b + c`.
-    fn mul_add(a: f64, b: f64, c: f64) -> f64;
-}
-
-/// `a·b + c` as a multiplication then an addition (two roundings): the
-/// baseline path.
-#[derive(Clone, Copy, Debug)]
-pub enum Separate {}
-
-impl MulAdd for Separate {
-    #[inline(always)]
-    fn mul_add(a: f64, b: f64, c: f64) -> f64 {
-        a * b + c
-    }
-}
+pub use symdyn_core::mul_add::{MulAdd, Separate};
 
 /// `a·b + c` with one rounding: one instruction where the function is
 /// compiled with FMA (inside [`run`]), a slow library call anywhere else.

@@ -59,7 +59,13 @@ pub enum Let {
     SinCos(String, String, Code),
     /// `let ([sin…], [cos…]) = sin_cos_array([arg…]);`: the joint angles'
     /// sines and cosines in one vectorised call (`_` for an unused one).
-    SinCosArray(Vec<(String, String, Code)>),
+    SinCosArray {
+        /// Each lane's sine, cosine and angle.
+        lanes: Vec<(String, String, Code)>,
+        /// In a body generic over `A: ::symdyn::simd::MulAdd`: the call is
+        /// `sin_cos_array_with::<A, _>`, its polynomials formed by `A`.
+        fused: bool,
+    },
     /// `let vector = value; let [a, b] = vector.to_array();`: two values of
     /// one shape computed in the lanes of one `f64x2` (see `pairs.rs`).
     Pair {
@@ -80,7 +86,7 @@ impl Let {
         match self {
             Let::Value(n, _) => vec![n.as_str()],
             Let::SinCos(s, c, _) => vec![s.as_str(), c.as_str()],
-            Let::SinCosArray(lanes) => lanes
+            Let::SinCosArray { lanes, .. } => lanes
                 .iter()
                 .flat_map(|(s, c, _)| [s.as_str(), c.as_str()])
                 .collect(),
@@ -105,7 +111,7 @@ impl Let {
     pub fn values(&self) -> Vec<&Code> {
         match self {
             Let::Value(_, c) | Let::SinCos(_, _, c) => vec![c],
-            Let::SinCosArray(lanes) => lanes.iter().map(|l| &l.2).collect(),
+            Let::SinCosArray { lanes, .. } => lanes.iter().map(|l| &l.2).collect(),
             Let::Pair { lanes, .. } => lanes.iter().collect(),
         }
     }
@@ -180,7 +186,7 @@ impl Body {
                         }
                 }
                 // One lane per angle: counted as that many `sin_cos`.
-                Let::SinCosArray(lanes) => lanes.iter().fold(Ops::default(), |acc, l| {
+                Let::SinCosArray { lanes, .. } => lanes.iter().fold(Ops::default(), |acc, l| {
                     acc + l.2.op_count()
                         + Ops {
                             trig: 1,
@@ -204,7 +210,7 @@ impl Body {
         for l in &self.lets {
             let values: Vec<(&String, &Code)> = match l {
                 Let::Value(name, value) | Let::SinCos(name, _, value) => vec![(name, value)],
-                Let::SinCosArray(lanes) => lanes.iter().map(|l| (&l.0, &l.2)).collect(),
+                Let::SinCosArray { lanes, .. } => lanes.iter().map(|l| (&l.0, &l.2)).collect(),
                 Let::Pair { names, lanes, .. } => names.iter().zip(lanes).collect(),
             };
             if let Some((name, _)) = values.iter().find(|(_, v)| !v.is_finite()) {
@@ -253,7 +259,7 @@ impl Body {
                 .iter()
                 .filter_map(|l| match l {
                     Let::Value(name, _) => Some(name.as_str()),
-                    Let::SinCos(..) | Let::SinCosArray(_) | Let::Pair { .. } => None,
+                    Let::SinCos(..) | Let::SinCosArray { .. } | Let::Pair { .. } => None,
                 })
                 .collect();
             if !names.is_empty() {
@@ -272,7 +278,9 @@ impl Body {
                         value.write(&mut out);
                         out.push_str(";\n");
                     }
-                    Let::SinCos(..) | Let::SinCosArray(_) | Let::Pair { .. } => l.write(&mut out),
+                    Let::SinCos(..) | Let::SinCosArray { .. } | Let::Pair { .. } => {
+                        l.write(&mut out)
+                    }
                 }
             }
         }
@@ -308,7 +316,7 @@ impl Let {
                 arg.write(out);
                 out.push(')');
             }
-            Let::SinCosArray(lanes) => {
+            Let::SinCosArray { lanes, fused } => {
                 let names = |pick: fn(&(String, String, Code)) -> &String| {
                     lanes
                         .iter()
@@ -318,9 +326,14 @@ impl Let {
                         .join(", ")
                 };
                 out.push_str(&format!(
-                    "let ([{}], [{}]) = ::symdyn::math::sin_cos_array([",
+                    "let ([{}], [{}]) = ::symdyn::math::{}([",
                     names(|l| &l.0),
-                    names(|l| &l.1)
+                    names(|l| &l.1),
+                    if *fused {
+                        "sin_cos_array_with::<A, _>"
+                    } else {
+                        "sin_cos_array"
+                    }
                 ));
                 for (i, lane) in lanes.iter().enumerate() {
                     if i > 0 {

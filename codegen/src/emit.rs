@@ -599,7 +599,7 @@ fn finish(
         .lets
         .iter()
         .map(|l| match l {
-            Let::SinCosArray(lanes) => lanes.len(),
+            Let::SinCosArray { lanes, .. } => lanes.len(),
             _ => 0,
         })
         .max()

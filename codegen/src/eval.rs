@@ -93,7 +93,7 @@ pub(crate) fn run(body: &Body, inputs: &BTreeMap<String, f64>) -> Vec<f64> {
                 vars.insert(s.clone(), sv);
                 vars.insert(c.clone(), cv);
             }
-            Let::SinCosArray(lanes) => {
+            Let::SinCosArray { lanes, .. } => {
                 for (s, c, a) in lanes {
                     let (sv, cv) = scalar(a, &vars).sin_cos();
                     vars.insert(s.clone(), sv);

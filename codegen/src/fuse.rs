@@ -64,17 +64,19 @@ pub fn fused(body: &Body) -> Body {
                     return Let::Value(name.clone(), code);
                 }
                 Let::SinCos(s, c, arg) => Let::SinCos(s.clone(), c.clone(), ready.fuse(arg).0),
-                Let::SinCosArray(lanes) => Let::SinCosArray(
-                    lanes
+                // The polynomials' multiply–adds are the body's too.
+                Let::SinCosArray { lanes, .. } => Let::SinCosArray {
+                    lanes: lanes
                         .iter()
                         .map(|(s, c, arg)| (s.clone(), c.clone(), ready.fuse(arg).0))
                         .collect(),
-                ),
+                    fused: true,
+                },
                 Let::Pair { .. } => l.clone(),
             };
             let at = l.values().iter().map(|v| ready.of(v)).max().unwrap_or(0)
                 + match l {
-                    Let::SinCos(..) | Let::SinCosArray(_) => TRIG,
+                    Let::SinCos(..) | Let::SinCosArray { .. } => TRIG,
                     _ => 0,
                 };
             for name in l.names() {

@@ -189,7 +189,10 @@ fn joint_trigonometry(top: Vec<Let>) -> Vec<Let> {
             lanes[k].1 = c;
         }
     }
-    vec![Let::SinCosArray(lanes)]
+    vec![Let::SinCosArray {
+        lanes,
+        fused: false,
+    }]
 }
 
 /// The sort key of an angle made of joint variables and constants only

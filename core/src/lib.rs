@@ -3,7 +3,8 @@
 //! engine or the model (nalgebra, its `num-traits` and libm, default
 //! features off).
 //!
-//! - [`math`]: all joint angles' sines and cosines in one vectorised call.
+//! - [`math`]: all joint angles' sines and cosines in one vectorised call;
+//!   [`mul_add`]: how a body forms `a·b + c` (the separate path).
 //! - [`cholesky`]: `B⁻¹` of a symmetric positive-definite matrix.
 //! - [`euler`]: ZYZ and roll–pitch–yaw angles, `T(φ)`, `Ṫ`, `T(φ)⁻¹` and its
 //!   rate, the one singularity tolerance; [`analytic`]: `J_A` and `J̇_A`.
@@ -24,6 +25,7 @@ mod dof;
 pub mod euler;
 mod joint;
 pub mod math;
+pub mod mul_add;
 mod op_count;
 pub mod pair;
 pub mod rnea_derivatives;

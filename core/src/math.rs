@@ -24,6 +24,8 @@
 //! A lane beyond [`FAST_LIMIT`] (or not finite) takes `libm::sincos`
 //! (Payne–Hanek reduction, correct for every double; NaN for NaN and ±∞).
 
+use crate::mul_add::{MulAdd, Separate};
+
 /// Lanes evaluated side by side, one SIMD register of doubles: 2 with the
 /// baseline x86-64 SSE2 (and on other targets), 4 with AVX (also with
 /// AVX-512, where LLVM prefers 256-bit vectors). A call's lanes are padded
@@ -99,6 +101,20 @@ const C: [f64; 6] = [
 #[inline]
 #[must_use]
 pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+    sin_cos_array_with::<Separate, N>(x)
+}
+
+/// [`sin_cos_array`] with the polynomials' multiply–adds formed by `A`:
+/// the fused bodies of the generated code call it with theirs, so that on
+/// a CPU with FMA the polynomials are one fused instruction per step
+/// (shorter chains: the call is latency-bound) and one rounding fewer per
+/// step. Still within 2 ulp (the accuracy tests run both); with
+/// [`Separate`], bit for bit [`sin_cos_array`]. The reduction and the rare
+/// precise path are the same in both. Always inlined: called outside a
+/// function compiled with FMA, a fused `mul_add` is a library call.
+#[inline(always)]
+#[must_use]
+pub fn sin_cos_array_with<A: MulAdd, const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let mut sin = [0.0; N];
     let mut cos = [0.0; N];
     for start in (0..N).step_by(MAX_UNROLLED) {
@@ -114,7 +130,7 @@ pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
         };
         let len = MAX_UNROLLED.min(N - start);
         let chunk = core::array::from_fn(|i| pad(&x, start + i));
-        let (s, c) = sin_cos_lanes(&chunk, len.next_multiple_of(LANES));
+        let (s, c) = sin_cos_lanes::<A>(&chunk, len.next_multiple_of(LANES));
         for i in 0..MAX_UNROLLED {
             if i < len {
                 (sin[start + i], cos[start + i]) = (s[i], c[i]);
@@ -159,7 +175,7 @@ const MAX_UNROLLED: usize = if cfg!(target_feature = "avx") {
 /// lanes pack into SIMD registers and the stages of different registers
 /// interleave.
 #[inline(always)]
-fn sin_cos_lanes(
+fn sin_cos_lanes<A: MulAdd>(
     x: &[f64; MAX_UNROLLED],
     len: usize,
 ) -> ([f64; MAX_UNROLLED], [f64; MAX_UNROLLED]) {
@@ -189,8 +205,8 @@ fn sin_cos_lanes(
     let mut sin = [0.0; MAX_UNROLLED];
     let mut cos = [0.0; MAX_UNROLLED];
     for i in 0..len {
-        let s = kernel_sin(y0[i], minus_y1[i]);
-        let c = kernel_cos(y0[i], minus_y1[i]);
+        let s = kernel_sin::<A>(y0[i], minus_y1[i]);
+        let c = kernel_cos::<A>(y0[i], minus_y1[i]);
         (sin[i], cos[i]) = rotate(s, c, quadrant[i]);
     }
     (sin, cos)
@@ -220,8 +236,8 @@ fn sin_cos_precise(x: f64) -> (f64, f64) {
     let n = shifted - TO_INT;
     let (y0, minus_y1) = reduce(x, n);
     rotate(
-        kernel_sin(y0, minus_y1),
-        kernel_cos(y0, minus_y1),
+        kernel_sin::<Separate>(y0, minus_y1),
+        kernel_cos::<Separate>(y0, minus_y1),
         shifted.to_bits(),
     )
 }
@@ -293,12 +309,15 @@ fn two_diff(a: f64, b: f64) -> (f64, f64) {
 /// below 0.16 ulp of the result). Summed as `x − (x³·(−S1 − x²·P) + (−y))`
 /// so that the small terms are `+0` for `x = −0`, whose sine keeps its sign.
 #[inline(always)]
-fn kernel_sin(x: f64, minus_y: f64) -> f64 {
+fn kernel_sin<A: MulAdd>(x: f64, minus_y: f64) -> f64 {
     let z = x * x;
     let w = z * z;
     let s = &MINUS_S;
-    let minus_p = s[0] + z * (s[1] + z * (s[2] + z * s[3]) + z * w * (s[4] + z * s[5]));
-    x - (z * x * minus_p + minus_y)
+    // s₀ + z·(s₁ + z·(s₂ + z·s₃) + z·w·(s₄ + z·s₅)), each step one multiply–add.
+    let high = A::mul_add(z, s[5], s[4]);
+    let low = A::mul_add(z, A::mul_add(z, s[3], s[2]), s[1]);
+    let minus_p = A::mul_add(z, A::mul_add(z * w, high, low), s[0]);
+    x - A::mul_add(z * x, minus_p, minus_y)
 }
 
 /// cos(x + y) for |x| ≤ π/4, |y| ≤ ulp(x)/2, from `x` and `minus_y = −y`:
@@ -306,11 +325,14 @@ fn kernel_sin(x: f64, minus_y: f64) -> f64 {
 /// the last addition the one rounding of size (fdlibm also recovers
 /// `1 − x²/2`'s, a quarter ulp, at three more operations).
 #[inline(always)]
-fn kernel_cos(x: f64, minus_y: f64) -> f64 {
+fn kernel_cos<A: MulAdd>(x: f64, minus_y: f64) -> f64 {
     let z = x * x;
     let w = z * z;
-    let r = z * (C[0] + z * (C[1] + z * C[2])) + w * w * (C[3] + z * (C[4] + z * C[5]));
-    1.0 + ((z * r + x * minus_y) - 0.5 * z)
+    // z·(C₀ + z·(C₁ + z·C₂)) + w²·(C₃ + z·(C₄ + z·C₅)), each step one multiply–add.
+    let low = A::mul_add(z, A::mul_add(z, C[2], C[1]), C[0]);
+    let high = A::mul_add(z, A::mul_add(z, C[5], C[4]), C[3]);
+    let r = A::mul_add(w * w, high, z * low);
+    1.0 + A::mul_add(-0.5, z, A::mul_add(z, r, x * minus_y))
 }
 
 /// `|x|` by clearing the sign bit (`f64::abs` is not in `core` on every

@@ -1,8 +1,28 @@
 //! `sin_cos_array` against the platform's libm (`f64::sin_cos`, glibc on
 //! Linux): at most 2 ulp on more than 10⁶ points of |x| ≤ 1e5, the same on
-//! the slow path beyond, exact special values.
+//! the slow path beyond, exact special values; both forms of its
+//! polynomials, separate (`sin_cos_array`) and fused
+//! (`sin_cos_array_with::<Fma>`, as the generated code's fused bodies call it).
 
-use symdyn_core::math::{FAST_LIMIT, sin_cos_array};
+use symdyn_core::math::{FAST_LIMIT, sin_cos_array, sin_cos_array_with};
+use symdyn_core::mul_add::MulAdd;
+
+/// One rounding per multiply–add (`f64::mul_add`: the instruction where the
+/// CPU has it, a correctly rounded library call elsewhere).
+enum Fma {}
+
+impl MulAdd for Fma {
+    fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+        a.mul_add(b, c)
+    }
+}
+
+/// Both forms, side by side.
+type Form<const N: usize> = fn([f64; N]) -> ([f64; N], [f64; N]);
+const FORMS: [(&str, Form<7>); 2] = [
+    ("separate", sin_cos_array::<7>),
+    ("fused", sin_cos_array_with::<Fma, 7>),
+];
 
 /// The claim under test.
 const MAX_ULP: u64 = 2;
@@ -39,19 +59,22 @@ impl SplitMix {
     }
 }
 
-/// The largest ulp distance of `sin_cos_array` from `f64::sin_cos` over
-/// `points`, evaluated seven at a time (a padded block and a full one).
-fn worst_ulps(points: &[f64]) -> (u64, f64) {
-    let mut worst = (0, 0.0);
-    for chunk in points.chunks(7) {
-        let mut x = [0.0; 7];
-        x[..chunk.len()].copy_from_slice(chunk);
-        let (s, c) = sin_cos_array(x);
-        for i in 0..chunk.len() {
-            let (rs, rc) = x[i].sin_cos();
-            let d = ulps(s[i], rs).max(ulps(c[i], rc));
-            if d > worst.0 {
-                worst = (d, x[i]);
+/// The largest ulp distance of either form from `f64::sin_cos` over
+/// `points`, evaluated seven at a time (a padded block and a full one),
+/// with the form and the point where it is.
+fn worst_ulps(points: &[f64]) -> (u64, &'static str, f64) {
+    let mut worst = (0, "", 0.0);
+    for (form, f) in FORMS {
+        for chunk in points.chunks(7) {
+            let mut x = [0.0; 7];
+            x[..chunk.len()].copy_from_slice(chunk);
+            let (s, c) = f(x);
+            for i in 0..chunk.len() {
+                let (rs, rc) = x[i].sin_cos();
+                let d = ulps(s[i], rs).max(ulps(c[i], rc));
+                if d > worst.0 {
+                    worst = (d, form, x[i]);
+                }
             }
         }
     }
@@ -85,8 +108,8 @@ fn within_two_ulp_of_libm_up_to_1e5() {
         }
     }
     assert!(points.len() >= 1_000_000);
-    let (worst, at) = worst_ulps(&points);
-    assert!(worst <= MAX_ULP, "{worst} ulp at x = {at:e}");
+    let (worst, form, at) = worst_ulps(&points);
+    assert!(worst <= MAX_ULP, "{worst} ulp ({form}) at x = {at:e}");
 }
 
 #[test]
@@ -105,8 +128,8 @@ fn within_two_ulp_either_side_of_the_short_reductions_limit() {
             points.push(-centre - factor * limit);
         }
     }
-    let (worst, at) = worst_ulps(&points);
-    assert!(worst <= MAX_ULP, "{worst} ulp at x = {at:e}");
+    let (worst, form, at) = worst_ulps(&points);
+    assert!(worst <= MAX_ULP, "{worst} ulp ({form}) at x = {at:e}");
 }
 
 #[test]
@@ -131,13 +154,21 @@ fn slow_path_beyond_the_fast_range_is_within_two_ulp() {
         // 2^20·π/2, where a fast reduction's n·π/2 stops being exact.
         1_647_099.324_344_387_7,
     ]);
-    let (worst, at) = worst_ulps(&points);
-    assert!(worst <= MAX_ULP, "{worst} ulp at x = {at:e}");
+    let (worst, form, at) = worst_ulps(&points);
+    assert!(worst <= MAX_ULP, "{worst} ulp ({form}) at x = {at:e}");
 }
 
 #[test]
 fn special_values() {
-    let (s, c) = sin_cos_array([0.0, -0.0, 5e-324, -5e-324, 2.2e-308, 1e5, 1e-200, 1.0]);
+    special_values_of(sin_cos_array);
+    special_values_of(sin_cos_array_with::<Fma, 8>);
+    let (s, c) =
+        sin_cos_array_with::<Fma, 4>([f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -f64::NAN]);
+    assert!(s.iter().chain(&c).all(|v| v.is_nan()));
+}
+
+fn special_values_of(f: Form<8>) {
+    let (s, c) = f([0.0, -0.0, 5e-324, -5e-324, 2.2e-308, 1e5, 1e-200, 1.0]);
     // sin(±0) = ±0 with its sign; cos 0 = 1.
     assert_eq!(s[0].to_bits(), 0.0f64.to_bits());
     assert_eq!(s[1].to_bits(), (-0.0f64).to_bits());
@@ -179,13 +210,17 @@ fn quadrants_of_exact_multiples_of_a_right_angle() {
 fn every_array_length_agrees_with_the_scalar_call() {
     fn check<const N: usize>() {
         let x: [f64; N] = core::array::from_fn(|i| 0.7 * i as f64 - 2.0);
-        let (s, c) = sin_cos_array(x);
-        for i in 0..N {
-            let (rs, rc) = x[i].sin_cos();
-            assert!(
-                ulps(s[i], rs) <= MAX_ULP && ulps(c[i], rc) <= MAX_ULP,
-                "N = {N}, lane {i}"
-            );
+        for (form, (s, c)) in [
+            ("separate", sin_cos_array(x)),
+            ("fused", sin_cos_array_with::<Fma, N>(x)),
+        ] {
+            for i in 0..N {
+                let (rs, rc) = x[i].sin_cos();
+                assert!(
+                    ulps(s[i], rs) <= MAX_ULP && ulps(c[i], rc) <= MAX_ULP,
+                    "N = {N}, lane {i} ({form})"
+                );
+            }
         }
     }
     check::<0>();

@@ -1,0 +1,23 @@
+//! How a computation forms `a·b + c`: the choice the generated bodies and
+//! the vectorised trigonometry ([`crate::math::sin_cos_array_with`]) are
+//! generic over. [`Separate`] is here; the fused path (one rounding, one
+//! instruction where FMA is compiled in) is the facade's `symdyn::simd::Fused`,
+//! which needs `std`'s `f64::mul_add` to become that instruction.
+
+/// How a body computes `a·b + c`.
+pub trait MulAdd {
+    /// `a·b + c`.
+    fn mul_add(a: f64, b: f64, c: f64) -> f64;
+}
+
+/// `a·b + c` as a multiplication then an addition (two roundings): the
+/// baseline path.
+#[derive(Clone, Copy, Debug)]
+pub enum Separate {}
+
+impl MulAdd for Separate {
+    #[inline(always)]
+    fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+        a * b + c
+    }
+}
