@@ -223,13 +223,15 @@ impl Ready {
                 negated: false,
             });
         }
-        // A product's operands: its leading factors' product and its last factor.
+        // A product's operands: its leading factors' product (multiplied left
+        // to right, as `of` times a product) and its last factor.
         let operands_ready = |factors: &[Code]| {
             let (last, head) = factors.split_last().expect("a product of two or more");
-            let head = match head {
-                [one] => self.of(one),
-                _ => self.of(&Code::Product(head.to_vec())),
-            };
+            let head = head
+                .iter()
+                .map(|f| self.of(f))
+                .reduce(|acc, r| acc.max(r) + MUL)
+                .unwrap_or(0);
             head.max(self.of(last))
         };
         let mut products: Vec<_> = products
