@@ -10,12 +10,9 @@
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use num_traits::Zero;
 use symdyn_expr::Expr;
-use symdyn_model::chain::{Chain, ChainLink, Pose};
+use symdyn_model::chain::{Chain, ChainLink, Pose, dh_placements};
 use symdyn_model::euler::{self, EulerKind};
-use symdyn_model::scalar::angle_sin_cos;
-use symdyn_model::{
-    Convention, Geometry, JointKind, Spec, coriolis, energy, jacobian, kinematics, rne, symbolic,
-};
+use symdyn_model::{Geometry, Spec, coriolis, energy, jacobian, kinematics, rne, symbolic};
 
 use crate::error::CliError;
 
@@ -355,26 +352,10 @@ fn symbolize_lengths<const N: usize>(
             (true, true) => symbol(format!("a{n}"), a),
             (true, false) => symbol(format!("d{n}"), a),
         };
-        let (sa, ca) = angle_sin_cos::<Expr>(alpha);
-        let (st, ct) = angle_sin_cos::<Expr>(theta);
-        let zero = Expr::zero();
+        let (pre, offset, post) =
+            dh_placements(spec.convention, joint.kind, theta, d_sym, a_sym, alpha);
         let cj = &mut chain.joints[i];
-        match (spec.convention, joint.kind) {
-            (Convention::Standard, JointKind::Revolute) => {
-                cj.post.offset = Vector3::new(a_sym, d_sym * sa, d_sym * ca);
-            }
-            (Convention::Standard, JointKind::Prismatic) => {
-                cj.offset = d_sym;
-                cj.post.offset = Vector3::new(a_sym, zero, zero);
-            }
-            (Convention::Modified, JointKind::Revolute) => {
-                cj.pre.offset = Vector3::new(a_sym, zero, d_sym);
-            }
-            (Convention::Modified, JointKind::Prismatic) => {
-                cj.pre.offset = Vector3::new(a_sym * ct, -(a_sym * st), zero);
-                cj.offset = d_sym;
-            }
-        }
+        (cj.pre, cj.offset, cj.post) = (pre, offset, post);
     }
     lengths
 }

@@ -12,7 +12,7 @@ use nalgebra::{Matrix3, Matrix4, SVector, Vector3};
 
 use crate::error::ModelError;
 use crate::scalar::{Scalar, angle_sin_cos, angle_value};
-use crate::spec::{Convention, Drive, Geometry, JointKind, Link, Spec, Transform};
+use crate::spec::{Angle, Convention, Drive, Geometry, JointKind, Link, Spec, Transform};
 
 /// A principal axis of a frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -129,7 +129,9 @@ fn rotate_columns<S: Scalar, const I: usize, const J: usize>(
 /// the rotations in order, then `offset`, the destination origin relative to
 /// the source origin **expressed in the destination frame** (so the RNE can
 /// use it in the link's own frame, e.g. `(a, d sin α, d cos α)` for a
-/// standard DH row).
+/// standard DH row), and the same vector in source axes, `source_offset`
+/// (`(a, 0, d)` for that row), taken from the description rather than
+/// rotated back, so that its zeros are exact.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Placement<S: Scalar> {
     /// Rotations, applied in order (`R = R₀ R₁ R₂`); `count` are used.
@@ -138,6 +140,8 @@ pub struct Placement<S: Scalar> {
     pub count: usize,
     /// Destination origin relative to the source origin, in destination axes.
     pub offset: Vector3<S>,
+    /// The same vector in source axes, `R · offset`.
+    pub source_offset: Vector3<S>,
 }
 
 impl<S: Scalar> Placement<S> {
@@ -148,14 +152,17 @@ impl<S: Scalar> Placement<S> {
             rotations: [Rotation::identity(); 3],
             count: 0,
             offset: Vector3::zeros(),
+            source_offset: Vector3::zeros(),
         }
     }
 
-    fn with(rotations: &[Rotation<S>], offset: Vector3<S>) -> Self {
+    /// `source_offset` must be `R · offset`.
+    fn with(rotations: &[Rotation<S>], offset: Vector3<S>, source_offset: Vector3<S>) -> Self {
         let mut p = Placement::identity();
         p.rotations[..rotations.len()].copy_from_slice(rotations);
         p.count = rotations.len();
         p.offset = offset;
+        p.source_offset = source_offset;
         p
     }
 
@@ -176,14 +183,48 @@ impl<S: Scalar> Placement<S> {
             .fold(*v, |v, r| r.apply(&v))
     }
 
-    /// The world pose of the destination frame given the source's.
+    /// `R (n + offset × f)` from `f_source = R f`: a moment about the
+    /// destination origin in destination axes, taken to the source origin
+    /// and axes; as `R n + source_offset × f_source` when that vector has
+    /// at least as many zeros.
+    #[inline]
+    pub fn moment_to_source(
+        &self,
+        n: &Vector3<S>,
+        f: &Vector3<S>,
+        f_source: &Vector3<S>,
+    ) -> Vector3<S> {
+        if self.source_is_sparser() {
+            self.to_source(n) + self.source_offset.cross(f_source)
+        } else {
+            self.to_source(&(n + self.offset.cross(f)))
+        }
+    }
+
+    /// Whether `source_offset` has at least as many zero entries as `offset`.
+    #[inline]
+    fn source_is_sparser(&self) -> bool {
+        let zeros = |v: &Vector3<S>| v.iter().filter(|x| **x == S::zero()).count();
+        zeros(&self.source_offset) >= zeros(&self.offset)
+    }
+
+    /// The world pose of the destination frame given the source's. The
+    /// translation is `R_source · source_offset` or `R_destination · offset`,
+    /// whichever vector has more zeros (a standard DH row's `(a, 0, d)`
+    /// saves a third of the products); on a tie the source form, which
+    /// does not wait for the rotation.
     #[inline]
     pub fn advance(&self, pose: &Pose<S>) -> Pose<S> {
         let rotation = self.rotations[..self.count]
             .iter()
             .fold(pose.rotation, |m, r| r.right_multiply(&m));
+        let moved = if self.source_is_sparser() {
+            pose.rotation * self.source_offset
+        } else {
+            rotation * self.offset
+        };
         Pose {
-            translation: pose.translation + rotation * self.offset,
+            translation: pose.translation + moved,
             rotation,
         }
     }
@@ -306,6 +347,74 @@ impl<S: Scalar> JointAxis<S> {
     }
 }
 
+/// A DH row's placements before and after its joint motion and the
+/// constant added to `q`: `(pre, offset, post)`, with `d` and `a` of any
+/// scalar (symbols for the study's closed forms).
+pub fn dh_placements<S: Scalar>(
+    convention: Convention,
+    kind: JointKind,
+    theta: Angle,
+    d: S,
+    a: S,
+    alpha: Angle,
+) -> (Placement<S>, S, Placement<S>) {
+    let (sa, ca) = angle_sin_cos::<S>(alpha);
+    let (st, ct) = angle_sin_cos::<S>(theta);
+    let rx = Rotation::Axial {
+        axis: Axis::X,
+        sin: sa,
+        cos: ca,
+    };
+    let rz = Rotation::Axial {
+        axis: Axis::Z,
+        sin: st,
+        cos: ct,
+    };
+    let zero = S::zero();
+    match (convention, kind) {
+        // T = Rz(θ+q) · [Tz(d) Tx(a) Rx(α)]
+        (Convention::Standard, JointKind::Revolute) => (
+            Placement::identity(),
+            angle_value::<S>(theta),
+            Placement::with(
+                &[rx],
+                Vector3::new(a, d * sa, d * ca),
+                Vector3::new(a, zero, d),
+            ),
+        ),
+        // T = [Rz(θ)] · Tz(d+q) · [Tx(a) Rx(α)]
+        (Convention::Standard, JointKind::Prismatic) => (
+            Placement::with(&[rz], Vector3::zeros(), Vector3::zeros()),
+            d,
+            Placement::with(
+                &[rx],
+                Vector3::new(a, zero, zero),
+                Vector3::new(a, zero, zero),
+            ),
+        ),
+        // T = [Rx(α) Tx(a) Tz(d)] · Rz(θ+q)
+        (Convention::Modified, JointKind::Revolute) => (
+            Placement::with(
+                &[rx],
+                Vector3::new(a, zero, d),
+                Vector3::new(a, -(d * sa), d * ca),
+            ),
+            angle_value::<S>(theta),
+            Placement::identity(),
+        ),
+        // T = [Rx(α) Tx(a) Rz(θ)] · Tz(d+q)
+        (Convention::Modified, JointKind::Prismatic) => (
+            Placement::with(
+                &[rx, rz],
+                Vector3::new(a * ct, -(a * st), zero),
+                Vector3::new(a, zero, zero),
+            ),
+            d,
+            Placement::identity(),
+        ),
+    }
+}
+
 /// One joint of the chain: `parent frame → pre → motion(q) → post → link frame`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ChainJoint<S: Scalar> {
@@ -420,46 +529,8 @@ impl<S: Scalar, const N: usize> Chain<S, N> {
             let armature = S::from_f64(j.drive.armature);
             match (&j.geometry, spec.convention, j.kind) {
                 (Geometry::Dh { theta, d, a, alpha }, convention, kind) => {
-                    let (sa, ca) = angle_sin_cos::<S>(*alpha);
-                    let (st, ct) = angle_sin_cos::<S>(*theta);
                     let (d, a) = (S::from_f64(*d), S::from_f64(*a));
-                    let rx = Rotation::Axial {
-                        axis: Axis::X,
-                        sin: sa,
-                        cos: ca,
-                    };
-                    let rz = Rotation::Axial {
-                        axis: Axis::Z,
-                        sin: st,
-                        cos: ct,
-                    };
-                    let zero = S::zero();
-                    let (pre, offset, post) = match (convention, kind) {
-                        // T = Rz(θ+q) · [Tz(d) Tx(a) Rx(α)]
-                        (Convention::Standard, JointKind::Revolute) => (
-                            Placement::identity(),
-                            angle_value::<S>(*theta),
-                            Placement::with(&[rx], Vector3::new(a, d * sa, d * ca)),
-                        ),
-                        // T = [Rz(θ)] · Tz(d+q) · [Tx(a) Rx(α)]
-                        (Convention::Standard, JointKind::Prismatic) => (
-                            Placement::with(&[rz], Vector3::zeros()),
-                            d,
-                            Placement::with(&[rx], Vector3::new(a, zero, zero)),
-                        ),
-                        // T = [Rx(α) Tx(a) Tz(d)] · Rz(θ+q)
-                        (Convention::Modified, JointKind::Revolute) => (
-                            Placement::with(&[rx], Vector3::new(a, zero, d)),
-                            angle_value::<S>(*theta),
-                            Placement::identity(),
-                        ),
-                        // T = [Rx(α) Tx(a) Rz(θ)] · Tz(d+q)
-                        (Convention::Modified, JointKind::Prismatic) => (
-                            Placement::with(&[rx, rz], Vector3::new(a * ct, -(a * st), zero)),
-                            d,
-                            Placement::identity(),
-                        ),
-                    };
+                    let (pre, offset, post) = dh_placements(convention, kind, *theta, d, a, *alpha);
                     ChainJoint {
                         kind,
                         pre,
@@ -482,7 +553,11 @@ impl<S: Scalar, const N: usize> Chain<S, N> {
                     };
                     ChainJoint {
                         kind,
-                        pre: Placement::with(&rotation, r.tr_mul(&t).map(S::from_f64)),
+                        pre: Placement::with(
+                            &rotation,
+                            r.tr_mul(&t).map(S::from_f64),
+                            t.map(S::from_f64),
+                        ),
                         axis: JointAxis::from_unit(*axis),
                         offset: S::zero(),
                         post: Placement::identity(),

@@ -30,6 +30,7 @@ pub fn forward_kinematics<S: Scalar, const N: usize>(
     let mut links = [Pose::identity(); N];
     let mut joint_origins = [Vector3::zeros(); N];
     let mut joint_axes = [Vector3::zeros(); N];
+    let mut end_effector = chain.base.compose(&chain.tool);
     for (i, joint) in chain.joints.iter().enumerate() {
         let at_joint = joint.pre.advance(&pose);
         let z = at_joint.rotation * joint.axis.unit();
@@ -50,12 +51,18 @@ pub fn forward_kinematics<S: Scalar, const N: usize>(
         joint_axes[i] = z;
         pose = joint.post.advance(&moved);
         links[i] = pose;
+        if i + 1 == N {
+            // The last placement and the tool are one constant transform:
+            // one product instead of two on the end effector's path.
+            let tip = joint.post.advance(&Pose::identity()).compose(&chain.tool);
+            end_effector = moved.compose(&tip);
+        }
     }
     Kinematics {
         links,
         joint_origins,
         joint_axes,
-        end_effector: pose.compose(&chain.tool),
+        end_effector,
     }
 }
 

@@ -36,7 +36,8 @@ fn offset_acceleration<S: Scalar>(omega: &Vector3<S>, omega_dot: &Vector3<S>) ->
 ///
 /// Forward, base to tip, through `pre`, the joint motion and `post`:
 /// `ω_i = Rᵀ ω_{i−1} + q̇_i u`, `ω̇_i = Rᵀ ω̇_{i−1} + q̈_i u + (Rᵀ ω_{i−1}) × q̇_i u`,
-/// and for a rigid offset `r`: `v̇' = Rᵀ v̇ + ω̇' × r + ω' × (ω' × r) = Rᵀ v̇ + W r`, with
+/// and for a rigid offset `r`: `v̇' = Rᵀ v̇ + ω̇' × r + ω' × (ω' × r) = Rᵀ v̇ + W r`
+/// (`= Rᵀ (v̇ + W_source r_source)` before the joint), with
 /// `v̇_0 = −g`. Link wrench about its frame origin, from the first moment
 /// `h = m r_c` and the origin inertia `I_o` (linear in the parameters):
 /// `F_i = m v̇_i + W_i h`, `N_i = I_o ω̇_i + ω_i × I_o ω_i + h × v̇_i`,
@@ -62,13 +63,17 @@ pub fn rne<S: Scalar, const N: usize>(
     };
     let mut motion = [Rotation::<S>::identity(); N];
     let mut wrench = [(zero, zero); N];
+    // W of the previous link (the base does not move).
+    let mut w = Matrix3::<S>::zeros();
     for (i, joint) in chain.joints.iter().enumerate() {
+        // The pre-joint offset in source axes, with the previous link's W:
+        // `Rᵀ (v̇ + W r_source) = Rᵀ v̇ + W' r`, without building W'.
+        if joint.pre.source_offset != zero {
+            v_dot += w * joint.pre.source_offset;
+        }
         omega = joint.pre.to_destination(&omega);
         omega_dot = joint.pre.to_destination(&omega_dot);
         v_dot = joint.pre.to_destination(&v_dot);
-        if joint.pre.offset != zero {
-            v_dot += offset_acceleration(&omega, &omega_dot) * joint.pre.offset;
-        }
         let u = joint.axis.unit();
         match joint.kind {
             JointKind::Revolute => {
@@ -92,7 +97,7 @@ pub fn rne<S: Scalar, const N: usize>(
         }
         omega = joint.post.to_destination(&omega);
         omega_dot = joint.post.to_destination(&omega_dot);
-        let w = offset_acceleration(&omega, &omega_dot);
+        w = offset_acceleration(&omega, &omega_dot);
         v_dot = joint.post.to_destination(&v_dot) + w * joint.post.offset;
         let link = &chain.links[i];
         wrench[i] = match &link.centroidal {
@@ -122,7 +127,7 @@ pub fn rne<S: Scalar, const N: usize>(
         let f = wrench[i].0 + f_child;
         let n = wrench[i].1 + n_child;
         let f_m = joint.post.to_source(&f);
-        let n_m = joint.post.to_source(&(n + joint.post.offset.cross(&f)));
+        let n_m = joint.post.moment_to_source(&n, &f, &f_m);
         let u = joint.axis.unit();
         let (f_j, n_j) = match joint.kind {
             JointKind::Revolute => {
@@ -138,7 +143,7 @@ pub fn rne<S: Scalar, const N: usize>(
         tau[i] += joint.armature * qdd[i];
         if i > 0 {
             f_child = joint.pre.to_source(&f_j);
-            n_child = joint.pre.to_source(&(n_j + joint.pre.offset.cross(&f_j)));
+            n_child = joint.pre.moment_to_source(&n_j, &f_j, &f_child);
         }
     }
     tau
