@@ -203,7 +203,7 @@ impl<S: Scalar> Placement<S> {
 
     /// Whether `source_offset` has at least as many zero entries as `offset`.
     #[inline]
-    fn source_is_sparser(&self) -> bool {
+    pub(crate) fn source_is_sparser(&self) -> bool {
         let zeros = |v: &Vector3<S>| v.iter().filter(|x| **x == S::zero()).count();
         zeros(&self.source_offset) >= zeros(&self.offset)
     }

@@ -79,17 +79,27 @@ impl<S: Scalar> Inertia<S> {
 
     /// This body (given about the destination origin, in destination axes)
     /// about the source origin in source axes: shift by the placement's
-    /// offset, then undo its rotations, last first.
+    /// offset and undo its rotations, last first; the shift before the
+    /// rotations or after them, whichever offset has more zeros.
     fn to_source(self, placement: &Placement<S>) -> Self {
-        let shifted = if placement.offset == Vector3::zeros() {
-            self
-        } else {
-            self.shifted(&placement.offset)
+        let rotate = |inertia: Self| {
+            placement.rotations[..placement.count]
+                .iter()
+                .rev()
+                .fold(inertia, |inertia, r| inertia.rotated(r))
         };
-        placement.rotations[..placement.count]
-            .iter()
-            .rev()
-            .fold(shifted, |inertia, r| inertia.rotated(r))
+        let shift = |inertia: Self, p: &Vector3<S>| {
+            if *p == Vector3::zeros() {
+                inertia
+            } else {
+                inertia.shifted(p)
+            }
+        };
+        if placement.source_is_sparser() {
+            shift(rotate(self), &placement.source_offset)
+        } else {
+            rotate(shift(self, &placement.offset))
+        }
     }
 
     /// The momentum `(L, H)` of this body moving with the spatial velocity
@@ -130,12 +140,8 @@ fn wrench_to_source<S: Scalar>(
     placement: &Placement<S>,
     (f, n): (Vector3<S>, Vector3<S>),
 ) -> (Vector3<S>, Vector3<S>) {
-    let n = if placement.offset == Vector3::zeros() {
-        n
-    } else {
-        n + placement.offset.cross(&f)
-    };
-    (placement.to_source(&f), placement.to_source(&n))
+    let f_source = placement.to_source(&f);
+    (f_source, placement.moment_to_source(&n, &f, &f_source))
 }
 
 /// `B(q)`: `B_kk = S_kᵀ I^c_k S_k` and `B_jk = S_jᵀ X_{j←k}ᵀ (I^c_k S_k)` for
