@@ -271,7 +271,7 @@ pub const FUNCTIONS: &[Descriptor] = &[
     },
     Descriptor {
         name: "gravity",
-        doc: "Gravity torques `g(q) = ∂U/∂q` (the robot's gravity vector in the world frame).",
+        doc: "Gravity torques `g(q) = ∂U/∂q` (the robot's gravity vector in the world frame), from the mass and first moment of each joint's subtree: `g_i = uᵢᵀ (h^C_i × a_i)`, `a_i = −g` in joint `i`'s axes.",
         inputs: &[Q],
         shape: Shape::Vector,
         group: Group::Always,

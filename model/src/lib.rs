@@ -21,6 +21,7 @@ pub mod dual;
 pub mod energy;
 pub mod error;
 pub mod euler;
+pub mod gravity;
 pub mod ik;
 pub mod jacobian;
 pub mod kinematic_model;

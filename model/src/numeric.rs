@@ -9,7 +9,7 @@ use crate::kinematics::{Kinematics, forward_kinematics};
 use crate::local_crba::CompositeModel;
 use crate::robot_model::{RegressorModel, RobotModel};
 use crate::spec::Spec;
-use crate::{aba, cholesky, coriolis, energy, jacobian, rne, rnea_derivatives};
+use crate::{aba, cholesky, coriolis, energy, gravity, jacobian, rne, rnea_derivatives};
 
 /// An `N`-joint robot evaluated numerically. Built once from a [`Spec`]
 /// (validated); every method is fixed-size and allocation-free.
@@ -170,9 +170,9 @@ impl<const N: usize> RobotModel<N> for NumericModel<N> {
         rne::rne(&self.chain, q, qd, &SVector::zeros(), false)
     }
 
+    /// Composite first moments ([`gravity::gravity_torques`]).
     fn gravity(&self, q: &SVector<f64, N>) -> SVector<f64, N> {
-        let zero = SVector::zeros();
-        rne::rne(&self.chain, q, &zero, &zero, true)
+        gravity::gravity_torques(&self.chain, q)
     }
 
     fn friction(&self, qd: &SVector<f64, N>) -> SVector<f64, N> {

@@ -5,7 +5,8 @@
 //! joints and general (URDF) axes, and the Jacobian against central finite
 //! differences of the pose it returns; the local-frame CRBA behind
 //! `RobotModel::mass_matrix` (`CompositeModel`) against the generic
-//! link-frame CRBA the same way: standard and modified DH (general7,
+//! link-frame CRBA the same way, and the composite-moment gravity behind
+//! `RobotModel::gravity` and the generated `g` against `RNE(q, 0, 0)`: standard and modified DH (general7,
 //! modified_seven), prismatic joints (stanford, rpr, modified_seven,
 //! urdf_style), armature (puma560, puma_like, urdf_turns), full inertias and
 //! twists off `{0, ±π/2}` (general6, general7), and URDF axes along `±x`,
@@ -17,7 +18,7 @@ mod common;
 use nalgebra::{Matrix3, SVector, Vector3};
 use symdyn_model::{
     Drive, Geometry, Joint, JointKind, Link, NumericModel, RobotModel, Spec, Transform, crba,
-    jacobian, kinematics, toml_spec,
+    gravity, jacobian, kinematics, rne, toml_spec,
 };
 
 fn robot(stem: &str) -> Spec {
@@ -46,6 +47,21 @@ fn check<const N: usize>(name: &str, spec: &Spec, seed: u64) {
         let jac = model.jacobian(&q);
         let err = common::max_abs(&(jac - jacobian::jacobian(model.chain(), &q)));
         assert!(err < 1e-12, "{name} #{k} jacobian: {err:.3e}");
+        let zero = SVector::<f64, N>::zeros();
+        let g = rne::rne(model.chain(), &q, &zero, &zero, true);
+        for (what, value) in [
+            (
+                "composite-moment gravity",
+                gravity::gravity_torques(model.chain(), &q),
+            ),
+            ("numeric gravity", model.gravity(&q)),
+        ] {
+            let err = common::max_abs(&(value - g)) / common::max_abs(&g).max(1.0);
+            assert!(
+                err < 1e-12,
+                "{name} #{k} {what} against RNE(q, 0, 0): {err:.3e}"
+            );
+        }
         let b = crba::mass_matrix(model.chain(), &q);
         let err = common::max_abs(&(model.mass_matrix(&q) - b)) / common::max_abs(&b);
         assert!(err < 1e-12, "{name} #{k} mass matrix: {err:.3e}");

@@ -22,7 +22,7 @@ use crate::chain::{Chain, ChainLink, PARAMS_PER_LINK};
 use crate::error::ModelError;
 use crate::kinematics::forward_kinematics;
 use crate::spec::{Drive, MAX_DOF, Spec};
-use crate::{crba, energy, jacobian, rne, rnea_derivatives};
+use crate::{crba, energy, gravity, jacobian, rne, rnea_derivatives};
 
 pub use algorithm::{Algorithm, Forms, PairForms, primary};
 pub use dynamics::{ldl, ldl_inverse, ldl_solve};
@@ -62,7 +62,7 @@ pub struct Derivation {
     pub coriolis: Forms,
     /// `C(q, q̇) q̇ = RNE(q, q̇, 0)` without gravity.
     pub coriolis_torque: DVector<Expr>,
-    /// `g(q) = RNE(q, 0, 0)`.
+    /// `g(q)` from composite first moments ([`gravity::gravity_torques`], equal to `RNE(q, 0, 0)`).
     pub gravity: DVector<Expr>,
     /// `τ(q, q̇, q̈)` by the symbolic RNE: rigid body plus armature, without
     /// friction (see [`Derivation::drives`]).
@@ -216,7 +216,7 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
         Expr::sum_of(&(0..N).map(|i| qd[i] * momentum[i]).collect::<Vec<_>>()) * half;
 
     let tau = rne::rne(&chain, &q, &qd, &qdd, true);
-    let gravity = rne::rne(&chain, &q, &zero, &zero, true);
+    let gravity = gravity::gravity_torques(&chain, &q);
     let drives: Vec<Drive> = spec.joints.iter().map(|j| j.drive).collect();
     let with_viscous = |m: SMatrix<Expr, N, N>| {
         SMatrix::<Expr, N, N>::from_fn(|i, k| {
