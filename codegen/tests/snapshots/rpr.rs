@@ -508,7 +508,7 @@ impl Rpr {
         let h3 = 0.11568 * t2 - 0.04576991666666667 * t2 * s3;
         ::symdyn::vector([h1, h2, h3])
     }
-    /// Gravity torques `g(q) = ∂U/∂q` (the robot's gravity vector in the world frame).
+    /// Gravity torques `g(q) = ∂U/∂q` (the robot's gravity vector in the world frame), from the mass and first moment of each joint's subtree: `g_i = uᵢᵀ (h^C_i × a_i)`, `a_i = −g` in joint `i`'s axes.
     #[inline]
     #[must_use]
     pub fn gravity(
