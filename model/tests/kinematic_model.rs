@@ -6,7 +6,8 @@
 //! differences of the pose it returns; the local-frame CRBA behind
 //! `RobotModel::mass_matrix` (`CompositeModel`) against the generic
 //! link-frame CRBA the same way, and the composite-moment gravity behind
-//! `RobotModel::gravity` and the generated `g` against `RNE(q, 0, 0)`: standard and modified DH (general7,
+//! `RobotModel::gravity` (and the generated `g`) against `RNE(q, 0, 0)`:
+//! standard and modified DH (general7,
 //! modified_seven), prismatic joints (stanford, rpr, modified_seven,
 //! urdf_style), armature (puma560, puma_like, urdf_turns), full inertias and
 //! twists off `{0, ±π/2}` (general6, general7), and URDF axes along `±x`,
