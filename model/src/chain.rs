@@ -249,10 +249,10 @@ impl<S: Scalar> Pose<S> {
         }
     }
 
-    /// From a spec transform.
+    /// From a spec transform (its rotation as [`nearest_rotation`] takes it).
     pub fn from_transform(t: &Transform) -> Self {
         Pose {
-            rotation: Matrix3::from_fn(|r, c| S::from_f64(t.rotation[r][c])),
+            rotation: nearest_rotation(&t.rotation).map(S::from_f64),
             translation: Vector3::from_fn(|r, _| S::from_f64(t.translation[r])),
         }
     }
@@ -344,6 +344,29 @@ impl<S: Scalar> JointAxis<S> {
                 )
             }
         }
+    }
+}
+
+/// A spec's rotation matrix as the chain uses it: as given when it is
+/// orthonormal to rounding (`|RᵀR − I| ≤ 1e-12`: every `rpy`, every exact
+/// quarter turn, bit for bit), else the nearest rotation (`U Vᵀ` of its
+/// singular value decomposition). Validation accepts `|RᵀR − I| ≤ 1e-6`
+/// (a matrix typed with six to eight digits); the algorithms read `Rᵀ` as
+/// the inverse and an offset in either frame's axes, which agree only for
+/// a true rotation.
+pub fn nearest_rotation(rows: &[[f64; 3]; 3]) -> Matrix3<f64> {
+    let r = Matrix3::from_fn(|i, j| rows[i][j]);
+    let error = (r.transpose() * r - Matrix3::identity()).abs().max();
+    if error <= 1e-12 || !error.is_finite() {
+        return r;
+    }
+    match r.try_svd(true, true, f64::EPSILON, 200) {
+        Some(nalgebra::SVD {
+            u: Some(u),
+            v_t: Some(v_t),
+            ..
+        }) => u * v_t,
+        _ => r,
     }
 }
 
@@ -544,7 +567,7 @@ impl<S: Scalar, const N: usize> Chain<S, N> {
                     }
                 }
                 (Geometry::Axis { origin, axis }, _, kind) => {
-                    let r = nalgebra::Matrix3::from_fn(|r, c| origin.rotation[r][c]);
+                    let r = nearest_rotation(&origin.rotation);
                     let t = nalgebra::Vector3::from(origin.translation);
                     let rotation = if r == nalgebra::Matrix3::identity() {
                         Vec::new()

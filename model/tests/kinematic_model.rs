@@ -177,3 +177,34 @@ fn test_robots() {
     check::<4>("urdf_style", &common::urdf_style(), 53);
     check::<5>("urdf_turns", &urdf_turns(), 54);
 }
+
+/// A rotation typed with eight digits passes validation (|RᵀR − I| ≤ 1e-6)
+/// without being orthonormal to rounding: the chain takes the nearest
+/// rotation, so that every algorithm (the RNE's source-axes offsets, the
+/// ABA's destination-axes ones, `Rᵀ` as the inverse) describes the same
+/// rigid transform, and inverse and forward dynamics stay each other's
+/// inverse to rounding.
+#[test]
+fn a_nearly_orthonormal_rotation_is_taken_as_the_nearest_rotation() {
+    let mut spec = urdf_turns();
+    let Geometry::Axis { origin, .. } = &mut spec.joints[3].geometry else {
+        panic!("urdf_turns has axis joints");
+    };
+    for row in origin.rotation.iter_mut() {
+        for x in row.iter_mut() {
+            *x = (*x * 1e8).round() / 1e8;
+        }
+    }
+    let model = NumericModel::<5>::new(&spec).expect("within the validation tolerance");
+    check::<5>("urdf_turns, eight digits", &spec, 55);
+    let mut rng = common::rng(56);
+    for k in 0..5 {
+        let q = common::random_vector::<5>(&mut rng, 3.0);
+        let qd = common::random_vector::<5>(&mut rng, 2.0);
+        let qdd = common::random_vector::<5>(&mut rng, 2.0);
+        let tau = rne::rne(model.chain(), &q, &qd, &qdd, true);
+        let back = model.aba(&q, &qd, &tau);
+        let err = common::max_abs(&(back - qdd));
+        assert!(err < 1e-10, "#{k}: ABA(RNE(q̈)) − q̈ = {err:.3e}");
+    }
+}
