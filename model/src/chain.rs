@@ -438,6 +438,30 @@ pub fn dh_placements<S: Scalar>(
     }
 }
 
+/// A joint's motion at one value of its variable, from its joint frame
+/// to its moved frame.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Motion<S: Scalar> {
+    /// A rotation (vectors of the moved frame are `R v` in the joint frame).
+    Rotate(Rotation<S>),
+    /// A translation: the moved origin at `δ` in the joint frame.
+    Slide(Vector3<S>),
+}
+
+impl<S: Scalar> Motion<S> {
+    /// Joint `k`'s motion at `q_k` (the joint's constant offset added).
+    pub(crate) fn of<const N: usize>(chain: &Chain<S, N>, k: usize, q: S) -> Self {
+        let joint = &chain.joints[k];
+        match joint.kind {
+            JointKind::Revolute => {
+                let (s, c) = chain.joint_angle(k, q);
+                Motion::Rotate(joint.axis.rotation(s, c))
+            }
+            JointKind::Prismatic => Motion::Slide(joint.axis.unit() * (q + joint.offset)),
+        }
+    }
+}
+
 /// One joint of the chain: `parent frame → pre → motion(q) → post → link frame`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ChainJoint<S: Scalar> {

@@ -8,7 +8,7 @@
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use symdyn_core::spatial::parallel_axis_shift;
 
-use crate::chain::{Axis, Chain, ChainLink, Placement, Rotation};
+use crate::chain::{Axis, Chain, ChainLink, Motion, Placement, Rotation};
 use crate::scalar::Scalar;
 use crate::spec::JointKind;
 
@@ -160,16 +160,7 @@ pub fn mass_matrix<S: Scalar, const N: usize>(
 ) -> SMatrix<S, N, N> {
     let zero = Vector3::<S>::zeros();
     // The joint motion of each joint, moved frame → joint frame.
-    let motion: [Motion<S>; N] = std::array::from_fn(|k| {
-        let joint = &chain.joints[k];
-        match joint.kind {
-            JointKind::Revolute => {
-                let (s, c) = chain.joint_angle(k, q[k]);
-                Motion::Rotate(joint.axis.rotation(s, c))
-            }
-            JointKind::Prismatic => Motion::Slide(joint.axis.unit() * (q[k] + joint.offset)),
-        }
-    });
+    let motion: [Motion<S>; N] = std::array::from_fn(|k| Motion::of(chain, k, q[k]));
     let mut b = SMatrix::<S, N, N>::zeros();
     let mut child: Option<Inertia<S>> = None;
     for k in (0..N).rev() {
@@ -206,15 +197,6 @@ fn project<S: Scalar>(kind: JointKind, u: &Vector3<S>, (f, n): &(Vector3<S>, Vec
         JointKind::Revolute => u.dot(n),
         JointKind::Prismatic => u.dot(f),
     }
-}
-
-/// A joint's motion from its joint frame to its moved frame.
-#[derive(Clone, Copy, Debug)]
-enum Motion<S: Scalar> {
-    /// A rotation (vectors of the moved frame are `R v` in the joint frame).
-    Rotate(Rotation<S>),
-    /// A translation: the moved origin at `δ` in the joint frame.
-    Slide(Vector3<S>),
 }
 
 impl<S: Scalar> Motion<S> {

@@ -11,9 +11,8 @@
 
 use nalgebra::{SVector, Vector3};
 
-use crate::chain::{Chain, Rotation};
+use crate::chain::{Chain, Motion};
 use crate::scalar::Scalar;
-use crate::spec::JointKind;
 
 /// `g(q)`, the joint torques that hold the arm still against gravity.
 pub fn gravity_torques<S: Scalar, const N: usize>(
@@ -21,21 +20,15 @@ pub fn gravity_torques<S: Scalar, const N: usize>(
     q: &SVector<S, N>,
 ) -> SVector<S, N> {
     // Each joint's motion, moved frame → joint frame.
-    let motion: [Option<Rotation<S>>; N] = std::array::from_fn(|i| match chain.joints[i].kind {
-        JointKind::Revolute => {
-            let (s, c) = chain.joint_angle(i, q[i]);
-            Some(chain.joints[i].axis.rotation(s, c))
-        }
-        JointKind::Prismatic => None,
-    });
+    let motion: [Motion<S>; N] = std::array::from_fn(|i| Motion::of(chain, i, q[i]));
     // Forward: the apparent acceleration `a = −g` in each moved frame.
     let mut a_moved = [Vector3::<S>::zeros(); N];
     let mut a = -chain.gravity_in_base();
     for (i, joint) in chain.joints.iter().enumerate() {
         let at_joint = joint.pre.to_destination(&a);
         a_moved[i] = match &motion[i] {
-            Some(r) => r.apply_transpose(&at_joint),
-            None => at_joint,
+            Motion::Rotate(r) => r.apply_transpose(&at_joint),
+            Motion::Slide(_) => at_joint,
         };
         a = joint.post.to_destination(&a_moved[i]);
     }
@@ -53,14 +46,14 @@ pub fn gravity_torques<S: Scalar, const N: usize>(
         moment = joint.post.to_source(&moment) + joint.post.source_offset * mass;
         let u = joint.axis.unit();
         g[i] = match &motion[i] {
-            Some(r) => {
+            Motion::Rotate(r) => {
                 let torque = u.dot(&moment.cross(&a_moved[i]));
                 moment = r.apply(&moment);
                 torque
             }
-            None => {
+            Motion::Slide(delta) => {
                 let force = u.dot(&a_moved[i]) * mass;
-                moment += u * ((q[i] + joint.offset) * mass);
+                moment += delta * mass;
                 force
             }
         };

@@ -30,7 +30,7 @@ pub fn forward_kinematics<S: Scalar, const N: usize>(
     let mut links = [Pose::identity(); N];
     let mut joint_origins = [Vector3::zeros(); N];
     let mut joint_axes = [Vector3::zeros(); N];
-    let mut end_effector = chain.base.compose(&chain.tool);
+    let mut last_moved = chain.base;
     for (i, joint) in chain.joints.iter().enumerate() {
         let at_joint = joint.pre.advance(&pose);
         let z = at_joint.rotation * joint.axis.unit();
@@ -51,13 +51,15 @@ pub fn forward_kinematics<S: Scalar, const N: usize>(
         joint_axes[i] = z;
         pose = joint.post.advance(&moved);
         links[i] = pose;
-        if i + 1 == N {
-            // The last placement and the tool are one constant transform:
-            // one product instead of two on the end effector's path.
-            let tip = joint.post.advance(&Pose::identity()).compose(&chain.tool);
-            end_effector = moved.compose(&tip);
-        }
+        last_moved = moved;
     }
+    // The last placement and the tool are one constant transform: one
+    // product instead of two on the end effector's path.
+    let tip = match chain.joints.last() {
+        Some(last) => last.post.advance(&Pose::identity()).compose(&chain.tool),
+        None => chain.tool,
+    };
+    let end_effector = last_moved.compose(&tip);
     Kinematics {
         links,
         joint_origins,
