@@ -31,6 +31,10 @@ pub use symdyn_core::mul_add::{MulAdd, Separate};
 pub enum Fused {}
 
 impl MulAdd for Fused {
+    /// The fused path runs in x86-64-v3 code (inside [`run`]), whose AVX
+    /// registers hold four doubles even where the build's baseline holds two.
+    const LANES: usize = 4;
+
     #[inline(always)]
     fn mul_add(a: f64, b: f64, c: f64) -> f64 {
         #[cfg(feature = "std")]

@@ -29,7 +29,8 @@ use crate::mul_add::{MulAdd, Separate};
 /// Lanes evaluated side by side, one SIMD register of doubles: 2 with the
 /// baseline x86-64 SSE2 (and on other targets), 4 with AVX (also with
 /// AVX-512, where LLVM prefers 256-bit vectors). A call's lanes are padded
-/// to a multiple of it.
+/// to a multiple of it, or of [`MulAdd::LANES`] where the path's registers
+/// are wider (the fused path of a baseline build).
 pub const LANES: usize = if cfg!(target_feature = "avx") { 4 } else { 2 };
 
 /// Largest `|x|` the Cody–Waite reductions handle: `n = round(2x/π)` stays
@@ -115,6 +116,47 @@ pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
 #[inline(always)]
 #[must_use]
 pub fn sin_cos_array_with<A: MulAdd, const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+    // The fused path runs AVX code inside a baseline build: its registers
+    // hold four doubles, so its angles go through as a multiple of four.
+    // Padded to the build's two instead, 5 or 6 angles cost the Puma's
+    // fkine 532 instructions per call against 319 (callgrind).
+    if A::LANES > LANES && N % A::LANES != 0 && N <= MAX_PADDED {
+        return match N.next_multiple_of(A::LANES) {
+            4 => padded::<A, N, 4>(x),
+            8 => padded::<A, N, 8>(x),
+            12 => padded::<A, N, 12>(x),
+            _ => padded::<A, N, 16>(x),
+        };
+    }
+    sin_cos_chunks::<A, N>(x)
+}
+
+/// Most angles [`sin_cos_array_with`] pads for a wider path.
+const MAX_PADDED: usize = 16;
+
+/// `x` padded to `M` lanes (a multiple of the path's register, `M ≥ N`),
+/// through [`sin_cos_chunks`]. Each padding lane is the last angle plus a
+/// different multiple of ½, as [`pad`] does: zeros, or one value twice, let
+/// LLVM narrow or merge the lanes, which cost 20–30 more instructions.
+#[inline(always)]
+fn padded<A: MulAdd, const N: usize, const M: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+    let wide: [f64; M] = core::array::from_fn(|i| {
+        if i < N {
+            x[i]
+        } else {
+            x[N - 1] + 0.5 * (i + 1 - N) as f64
+        }
+    });
+    let (sin, cos) = sin_cos_chunks::<A, M>(wide);
+    (
+        core::array::from_fn(|i| sin[i]),
+        core::array::from_fn(|i| cos[i]),
+    )
+}
+
+/// [`sin_cos_array_with`] on the build's registers.
+#[inline(always)]
+fn sin_cos_chunks<A: MulAdd, const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let mut sin = [0.0; N];
     let mut cos = [0.0; N];
     for start in (0..N).step_by(MAX_UNROLLED) {

@@ -6,6 +6,11 @@
 
 /// How a body computes `a·b + c`.
 pub trait MulAdd {
+    /// Doubles in one SIMD register of the code this path runs in: the
+    /// vectorised trigonometry pads its lanes to a multiple of it. By
+    /// default the build's own width ([`crate::math::LANES`]).
+    const LANES: usize = crate::math::LANES;
+
     /// `a·b + c`.
     fn mul_add(a: f64, b: f64, c: f64) -> f64;
 }

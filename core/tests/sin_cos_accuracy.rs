@@ -17,11 +17,25 @@ impl MulAdd for Fma {
     }
 }
 
-/// Both forms, side by side.
+/// [`Fma`] on four-double registers, as the facade's fused path declares
+/// itself inside a baseline build: its angles are padded to a multiple of
+/// four (seven go through as eight), where [`Fma`] pads to the build's width.
+enum WideFma {}
+
+impl MulAdd for WideFma {
+    const LANES: usize = 4;
+
+    fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+        a.mul_add(b, c)
+    }
+}
+
+/// Every form, side by side.
 type Form<const N: usize> = fn([f64; N]) -> ([f64; N], [f64; N]);
-const FORMS: [(&str, Form<7>); 2] = [
+const FORMS: [(&str, Form<7>); 3] = [
     ("separate", sin_cos_array::<7>),
     ("fused", sin_cos_array_with::<Fma, 7>),
+    ("fused, four lanes", sin_cos_array_with::<WideFma, 7>),
 ];
 
 /// The claim under test.
@@ -165,6 +179,14 @@ fn special_values() {
     let (s, c) =
         sin_cos_array_with::<Fma, 4>([f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -f64::NAN]);
     assert!(s.iter().chain(&c).all(|v| v.is_nan()));
+    // A padding lane made from a last lane that is NaN, ±∞ or beyond the
+    // fast range takes the precise path without disturbing the others.
+    for last in [f64::NAN, f64::INFINITY, 2.0 * FAST_LIMIT] {
+        let (s, c) = sin_cos_array_with::<WideFma, 3>([0.5, -1.0e-300, last]);
+        assert_eq!((s[0], c[0]), 0.5f64.sin_cos());
+        assert_eq!((s[1], c[1]), (-1.0e-300, 1.0));
+        assert_eq!(s[2].is_nan(), last.is_nan() || last.is_infinite());
+    }
 }
 
 fn special_values_of(f: Form<8>) {
@@ -213,6 +235,7 @@ fn every_array_length_agrees_with_the_scalar_call() {
         for (form, (s, c)) in [
             ("separate", sin_cos_array(x)),
             ("fused", sin_cos_array_with::<Fma, N>(x)),
+            ("fused, four lanes", sin_cos_array_with::<WideFma, N>(x)),
         ] {
             for i in 0..N {
                 let (rs, rc) = x[i].sin_cos();
