@@ -89,8 +89,10 @@ const C: [f64; 6] = [
 /// straight-line and branch-free, so LLVM packs the lanes into SIMD
 /// registers. A chunk's one branch is taken when one of its lanes is beyond
 /// [`FAST_LIMIT`], not finite, or so close to a multiple of π/2 that the
-/// short reduction is not exact enough: then each of its lanes is
-/// recomputed on its own on the precise path.
+/// short reduction is not exact enough: then each lane of the array is
+/// computed on its own on the precise path (the whole array's, so
+/// that the chunk's padding lanes need not be kept for it: 134 instead of
+/// 153 instructions for the study arm's fkine).
 /// Allocation-free, `#![no_std]`.
 ///
 /// ```
@@ -120,7 +122,7 @@ pub fn sin_cos_array_with<A: MulAdd, const N: usize>(x: [f64; N]) -> ([f64; N], 
     // hold four doubles, so its angles go through as a multiple of four.
     // Padded to the build's two instead, 5 or 6 angles cost the Puma's
     // fkine 532 instructions per call against 319 (callgrind).
-    if A::LANES > LANES && N % A::LANES != 0 && N <= MAX_PADDED {
+    if A::LANES > LANES && !N.is_multiple_of(A::LANES) && N <= MAX_PADDED {
         return match N.next_multiple_of(A::LANES) {
             4 => padded::<A, N, 4>(x),
             8 => padded::<A, N, 8>(x),
@@ -172,7 +174,9 @@ fn sin_cos_chunks<A: MulAdd, const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]
         };
         let len = MAX_UNROLLED.min(N - start);
         let chunk = core::array::from_fn(|i| pad(&x, start + i));
-        let (s, c) = sin_cos_lanes::<A>(&chunk, len.next_multiple_of(LANES));
+        let Some((s, c)) = sin_cos_lanes::<A>(&chunk, len.next_multiple_of(LANES)) else {
+            return sin_cos_each(&x);
+        };
         for i in 0..MAX_UNROLLED {
             if i < len {
                 (sin[start + i], cos[start + i]) = (s[i], c[i]);
@@ -215,12 +219,12 @@ const MAX_UNROLLED: usize = if cfg!(target_feature = "avx") {
 /// The first `len` lanes of `x` (`len` a multiple of [`LANES`], a
 /// constant once inlined): each stage is a loop over them, so that the
 /// lanes pack into SIMD registers and the stages of different registers
-/// interleave.
+/// interleave. `None` when a lane needs the precise path.
 #[inline(always)]
 fn sin_cos_lanes<A: MulAdd>(
     x: &[f64; MAX_UNROLLED],
     len: usize,
-) -> ([f64; MAX_UNROLLED], [f64; MAX_UNROLLED]) {
+) -> Option<([f64; MAX_UNROLLED], [f64; MAX_UNROLLED])> {
     let mut n = [0.0; MAX_UNROLLED];
     let mut quadrant = [0u64; MAX_UNROLLED];
     for i in 0..len {
@@ -242,7 +246,7 @@ fn sin_cos_lanes<A: MulAdd>(
         short_ok &= (abs_n <= FAST_QUADRANTS) & (abs(r.0) >= abs_n * SHORT_MIN_RATIO);
     }
     if !short_ok {
-        return sin_cos_each(x);
+        return None;
     }
     let mut sin = [0.0; MAX_UNROLLED];
     let mut cos = [0.0; MAX_UNROLLED];
@@ -251,10 +255,11 @@ fn sin_cos_lanes<A: MulAdd>(
         let c = kernel_cos::<A>(y0[i], minus_y1[i]);
         (sin[i], cos[i]) = rotate(s, c, quadrant[i]);
     }
-    (sin, cos)
+    Some((sin, cos))
 }
 
-/// The rare path of [`sin_cos_lanes`]: every lane on its own.
+/// The rare path, taken when [`sin_cos_lanes`] declines a chunk: every lane
+/// of the array on its own.
 #[cold]
 #[inline(never)]
 fn sin_cos_each<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
