@@ -84,8 +84,8 @@ const C: [f64; 6] = [
 /// `(sin xᵢ, cos xᵢ)` for every entry, each within 2 ulp of the correctly
 /// rounded value; NaN for NaN and ±∞ (`sin(±0) = ±0`).
 ///
-/// The lanes go through in chunks (up to 16 with SSE2, one register with
-/// AVX), each stage a loop over a chunk's lanes (struct of arrays),
+/// The lanes go through in chunks (up to 16, one register with AVX-512),
+/// each stage a loop over a chunk's lanes (struct of arrays),
 /// straight-line and branch-free, so LLVM packs the lanes into SIMD
 /// registers. A chunk's one branch is taken when one of its lanes is beyond
 /// [`FAST_LIMIT`], not finite, or so close to a multiple of π/2 that the
@@ -118,11 +118,11 @@ pub fn sin_cos_array<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
 #[inline(always)]
 #[must_use]
 pub fn sin_cos_array_with<A: MulAdd, const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
-    // The fused path runs AVX code inside a baseline build: its registers
-    // hold four doubles, so its angles go through as a multiple of four.
-    // Padded to the build's two instead, 5 or 6 angles cost the Puma's
-    // fkine 532 instructions per call against 319 (callgrind).
-    if A::LANES > LANES && !N.is_multiple_of(A::LANES) && N <= MAX_PADDED {
+    // AVX registers hold four doubles (the fused path runs AVX code even
+    // inside a baseline build), so the angles go through as a multiple of
+    // four. Padded to the baseline build's two instead, 5 or 6 angles cost
+    // the Puma's fkine 532 instructions per call against 319 (callgrind).
+    if A::LANES >= 4 && MAX_UNROLLED > LANES && !N.is_multiple_of(A::LANES) && N <= MAX_PADDED {
         return match N.next_multiple_of(A::LANES) {
             4 => padded::<A, N, 4>(x),
             8 => padded::<A, N, 8>(x),
@@ -187,7 +187,7 @@ fn sin_cos_chunks<A: MulAdd, const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]
 }
 
 /// Lane `i` of `x`, or past its end a padding lane: with one-register
-/// chunks (AVX) 0, which needs no reduction; with SSE2's long chunks the
+/// chunks (AVX-512) 0, which needs no reduction; with long chunks the
 /// last lane plus ½ (finite where it is, so it takes that lane's path).
 /// Not the last lane itself: LLVM then merges the two lanes and shuffles
 /// the results apart, which cost an odd N more instructions than N + 1
@@ -205,12 +205,15 @@ fn pad<const N: usize>(x: &[f64; N], i: usize) -> f64 {
 }
 
 /// Most lanes in one straight-line pass of [`sin_cos_lanes`]; longer
-/// arrays are cut into chunks of this many. With SSE2, 16: several
-/// registers' stages interleave, and a loop over one-register chunks would
-/// not be unrolled beyond three. With AVX, one register: LLVM would pack
-/// a longer chunk's tests into 512-bit AVX-512 operations, which slow the
-/// 256-bit arithmetic around them.
-const MAX_UNROLLED: usize = if cfg!(target_feature = "avx") {
+/// arrays are cut into chunks of this many. 16: several registers' stages
+/// interleave, and a loop over one-register chunks would not be unrolled
+/// beyond three. With AVX too (padded to a multiple of four, see
+/// [`sin_cos_array_with`]): one-register chunks there made the native
+/// build's Puma FK 1.8× and general6's 1.45× slower (side by side,
+/// 2026-12-24, Zen 3). With AVX-512, one register: on the Xeon of the
+/// earlier sessions LLVM packed a longer chunk's tests into 512-bit
+/// operations, which slowed the 256-bit arithmetic around them.
+const MAX_UNROLLED: usize = if cfg!(target_feature = "avx512f") {
     LANES
 } else {
     16
