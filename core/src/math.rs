@@ -122,6 +122,8 @@ pub fn sin_cos_array_with<A: MulAdd, const N: usize>(x: [f64; N]) -> ([f64; N], 
     // inside a baseline build), so the angles go through as a multiple of
     // four. Padded to the baseline build's two instead, 5 or 6 angles cost
     // the Puma's fkine 532 instructions per call against 319 (callgrind).
+    // AVX-512 builds (one-register chunks, `MAX_UNROLLED == LANES`) keep
+    // their own layout.
     if A::LANES >= 4 && MAX_UNROLLED > LANES && !N.is_multiple_of(A::LANES) && N <= MAX_PADDED {
         return match N.next_multiple_of(A::LANES) {
             4 => padded::<A, N, 4>(x),
