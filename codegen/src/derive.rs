@@ -50,6 +50,7 @@ fn from_derivation(spec: &Spec, d: &Derivation, regressor: bool, derivatives: bo
             .collect(),
         frames: d.frames.iter().map(pose).collect(),
         fkine: pose(&d.end_effector),
+        fkine_forms: forms(&d.end_effector_forms),
         jacobian: mat(&d.jacobian),
         jacobian_dot: forms(&d.jacobian_dot),
         mass_matrix: forms(&d.mass_matrix),

@@ -414,6 +414,26 @@ pub fn compiled(out: &Outputs) -> Result<Vec<Compiled>, Error> {
     Ok(all)
 }
 
+/// Cycles of the dependent chain [`estimate`] counts as one operation:
+/// a body waiting on its chain runs no faster for fewer operations. Fitted
+/// on the end-effector pose, the one output whose forms trade operations
+/// for the chain's length (`fused_paths` side by side): the balanced runs
+/// read 0.90× general6's recursion and 0.89× general7's for 6 % and −1 %
+/// operations and 17 and 32 cycles less chain, and 1.01–1.11× on the
+/// Stanford arm, the Panda and the Puma 560 for 14–48 % more operations
+/// and 1–6 cycles less; any weight between 1 and 4.5 ranks all five so.
+/// On the shipped robots no other function's choice moves at 2, but the
+/// Stanford arm's `J̇_A` (241 against 235 operations, 69 against 73
+/// cycles: a tie).
+const CHAIN_WEIGHT: u32 = 2;
+
+/// What the choice between schedules minimises: the operations
+/// ([`Ops::cost`]) and [`CHAIN_WEIGHT`] per cycle of the dependent chain
+/// ([`crate::fuse::critical_path`]).
+fn estimate(body: &Body) -> u32 {
+    body.op_count().cost() + CHAIN_WEIGHT * crate::fuse::critical_path(body)
+}
+
 /// The cheapest schedule of equal `forms`: each form whole, and each entry
 /// from the form in which it alone is cheapest; with the note naming the
 /// derivation that won (when there was a choice of derivations).
@@ -437,7 +457,7 @@ fn cheapest(
     let mut best: Option<(u32, Body, Vec<usize>)> = None;
     for (k, (_, outputs)) in forms.iter().enumerate() {
         let body = lower(outputs, names, &mut fresh_names(d, n))?;
-        let c = body.op_count().cost();
+        let c = estimate(&body);
         if best.as_ref().is_none_or(|b| c < b.0) {
             best = Some((c, body, vec![k; outputs.len()]));
         }
@@ -486,7 +506,7 @@ fn cheapest(
         };
         if pick.iter().any(|&k| k != pick[0]) && promising() {
             let body = lower(&mixed, names, &mut fresh_names(d, n))?;
-            let c = body.op_count().cost();
+            let c = estimate(&body);
             if best.as_ref().is_none_or(|b| c < b.0) {
                 best = Some((c, body, pick));
             }

@@ -52,6 +52,11 @@ const LONGEST_WAIT: u32 = 14;
 
 /// `body` with every scalar sum of products fused (statements and outputs).
 pub fn fused(body: &Body) -> Body {
+    fuse_body(body).0
+}
+
+/// [`fused`], and when its last output is ready.
+fn fuse_body(body: &Body) -> (Body, u32) {
     let mut ready = Ready::default();
     let lets = body
         .lets
@@ -85,10 +90,15 @@ pub fn fused(body: &Body) -> Body {
             fused
         })
         .collect();
-    Body {
-        lets,
-        outputs: body.outputs.iter().map(|o| ready.fuse(o).0).collect(),
-    }
+    let (outputs, at): (Vec<Code>, Vec<u32>) = body.outputs.iter().map(|o| ready.fuse(o)).unzip();
+    let last = at.into_iter().max().unwrap_or(0);
+    (Body { lets, outputs }, last)
+}
+
+/// Cycles from the inputs to the last output of `body` fused (the
+/// latencies above, unlimited issue width): its dependent chain.
+pub fn critical_path(body: &Body) -> u32 {
+    fuse_body(body).1
 }
 
 /// Whether a body has a sum of products to fuse.
@@ -396,6 +406,30 @@ mod tests {
                 1 + depth(a)
             }
         }
+    }
+
+    /// Three products of four inputs: as a chain `((x0 x1) x2) x3` three
+    /// multiplications deep, as a tree `(x0 x1)(x2 x3)` two; the same
+    /// operations either way.
+    #[test]
+    fn the_critical_path_is_the_dependent_chain_not_the_operations() {
+        let chained = Body {
+            lets: vec![
+                Let::Value("a".into(), product(vec![var("x0"), var("x1")])),
+                Let::Value("b".into(), product(vec![var("a"), var("x2")])),
+            ],
+            outputs: vec![product(vec![var("b"), var("x3")])],
+        };
+        let tree = Body {
+            lets: vec![
+                Let::Value("a".into(), product(vec![var("x0"), var("x1")])),
+                Let::Value("b".into(), product(vec![var("x2"), var("x3")])),
+            ],
+            outputs: vec![product(vec![var("a"), var("b")])],
+        };
+        assert_eq!(chained.op_count(), tree.op_count());
+        assert_eq!(critical_path(&chained), 3 * MUL);
+        assert_eq!(critical_path(&tree), 2 * MUL);
     }
 
     /// Twelve products of inputs, all ready at once: a chain would be 12

@@ -73,8 +73,11 @@ pub struct Outputs {
     pub prismatic: Vec<bool>,
     /// `T_i^B` for `i = 1..N`, 4×4.
     pub frames: Vec<Mat>,
-    /// World → end effector (tool included), 4×4.
+    /// World → end effector (tool included), 4×4, by the frames' recursion
+    /// (the analytical Jacobian's rotation, which shares the Jacobian's).
     pub fkine: Mat,
+    /// The same pose alone, each derivation.
+    pub fkine_forms: Vec<(Algorithm, Mat)>,
     /// Geometric Jacobian of the end effector, world frame, rows `[v; ω]`, 6×N.
     pub jacobian: Mat,
     /// Its time derivative (in `q`, `q̇`), each derivation.

@@ -143,7 +143,7 @@ pub const FUNCTIONS: &[Descriptor] = &[
         inputs: &[Q],
         shape: Shape::Pose,
         group: Group::Always,
-        content: Content::Exprs(|o| single(pose(&o.fkine), pose_names("t"))),
+        content: Content::Exprs(|o| forms(&o.fkine_forms, pose, pose_names("t"))),
     },
     Descriptor {
         name: "frames",

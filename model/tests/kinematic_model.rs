@@ -45,6 +45,9 @@ fn check<const N: usize>(name: &str, spec: &Spec, seed: u64) {
         let generic = kinematics::end_effector(model.chain(), &q).to_homogeneous();
         let err = common::max_abs(&(model.fkine(&q) - generic));
         assert!(err < 1e-12, "{name} #{k} fkine: {err:.3e}");
+        let runs = kinematics::end_effector_in_runs(model.chain(), &q).to_homogeneous();
+        let err = common::max_abs(&(runs - generic));
+        assert!(err < 1e-12, "{name} #{k} fkine in balanced runs: {err:.3e}");
         let jac = model.jacobian(&q);
         let err = common::max_abs(&(jac - jacobian::jacobian(model.chain(), &q)));
         assert!(err < 1e-12, "{name} #{k} jacobian: {err:.3e}");

@@ -68,6 +68,14 @@ where
             t.as_slice(),
             &env,
         );
+        for (algorithm, pose) in &d.end_effector_forms {
+            assert_matches(
+                &format!("end effector ({algorithm})"),
+                &flat(pose),
+                t.as_slice(),
+                &env,
+            );
+        }
         for (i, frame) in d.frames.iter().enumerate() {
             assert_matches(
                 "frame",

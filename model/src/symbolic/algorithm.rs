@@ -36,6 +36,11 @@ pub enum Algorithm {
     /// The analytical derivatives of the Newton–Euler recursion (Carpentier
     /// & Mansard 2018), run on `Expr`.
     AnalyticRecursion,
+    /// The frames' recursion `T_i = T_{i−1} · pre_i · M_i(q_i) · post_i`.
+    FrameRecursion,
+    /// Runs of two joints, each by the frames' recursion, multiplied as a
+    /// balanced tree (`kinematics::end_effector_in_runs`).
+    BalancedRuns,
 }
 
 impl Algorithm {
@@ -58,6 +63,12 @@ impl Algorithm {
             Algorithm::RneGraphDerivative => "the Newton–Euler graph differentiated",
             Algorithm::AnalyticRecursion => {
                 "the analytical derivatives of the Newton–Euler recursion (Carpentier & Mansard 2018)"
+            }
+            Algorithm::FrameRecursion => {
+                "the frames' recursion T_i = T_{i−1} · pre_i · M_i(q_i) · post_i"
+            }
+            Algorithm::BalancedRuns => {
+                "runs of two joints by the frames' recursion, their poses multiplied as a balanced tree"
             }
             Algorithm::SplitDynamics => {
                 "τ = B q̈ + C q̇ + g differentiated term by term (the CRBA's ∂B/∂q q̈, the recursion's ∂(C q̇ + g)/∂q, ∂τ/∂q̇ = 2C)"

@@ -22,7 +22,7 @@ use crate::chain::{Chain, ChainLink, PARAMS_PER_LINK};
 use crate::error::ModelError;
 use crate::kinematics::forward_kinematics;
 use crate::spec::{Drive, MAX_DOF, Spec};
-use crate::{crba, energy, gravity, jacobian, rne, rnea_derivatives};
+use crate::{crba, energy, gravity, jacobian, kinematics, rne, rnea_derivatives};
 
 pub use algorithm::{Algorithm, Forms, PairForms, primary};
 pub use dynamics::{ldl, ldl_inverse, ldl_solve};
@@ -44,8 +44,12 @@ pub struct Derivation {
     /// Joint torque symbols `tau1..tauN` of [`Derivation::forward_dynamics`]
     /// (the applied torque less the drive friction `τ_f(q̇)`).
     pub tau_in: Vec<Expr>,
-    /// End-effector pose `T_E(q)` (4×4, world frame).
+    /// End-effector pose `T_E(q)` (4×4, world frame), by the frames'
+    /// recursion (whose rotations the Jacobian shares).
     pub end_effector: Matrix4<Expr>,
+    /// `T_E(q)` alone: by the frames' recursion, and in balanced runs
+    /// (from four joints).
+    pub end_effector_forms: Forms,
     /// World pose of each link frame.
     pub frames: Vec<Matrix4<Expr>>,
     /// Geometric Jacobian `J(q)`, 6×N, rows `[v; ω]`.
@@ -261,6 +265,13 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
         neg_inv * with_viscous(analytic_fd_dqd),
     );
 
+    // Below four joints the runs are one, the recursion itself.
+    let mut end_effector_forms = vec![(FrameRecursion, dynamic(&ee.to_homogeneous()))];
+    if N >= 4 {
+        let runs = kinematics::end_effector_in_runs(&chain, &q).to_homogeneous();
+        end_effector_forms.push((BalancedRuns, dynamic(&runs)));
+    }
+
     let mut symbolic = chain.clone();
     let mut parameters = Vec::with_capacity(PARAMS_PER_LINK * N);
     let mut parameter_values = Vec::with_capacity(PARAMS_PER_LINK * N);
@@ -283,6 +294,7 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
         qdd: qdd.iter().copied().collect(),
         tau_in: tau_in.iter().copied().collect(),
         end_effector: ee.to_homogeneous(),
+        end_effector_forms,
         frames: kin.links.iter().map(|p| p.to_homogeneous()).collect(),
         jacobian: dynamic(&jac),
         jacobian_dot,
