@@ -454,10 +454,13 @@ fn cheapest(
             None => "the expanded, trigonometry-collected (s² + c² = 1) derivation".to_owned(),
         },
     };
+    // One form has nothing to be compared with: its estimate (a fusing
+    // pass over the body) is not computed.
+    let score = |body: &Body| if forms.len() > 1 { estimate(body) } else { 0 };
     let mut best: Option<(u32, Body, Vec<usize>)> = None;
     for (k, (_, outputs)) in forms.iter().enumerate() {
         let body = lower(outputs, names, &mut fresh_names(d, n))?;
-        let c = estimate(&body);
+        let c = score(&body);
         if best.as_ref().is_none_or(|b| c < b.0) {
             best = Some((c, body, vec![k; outputs.len()]));
         }
@@ -506,7 +509,7 @@ fn cheapest(
         };
         if pick.iter().any(|&k| k != pick[0]) && promising() {
             let body = lower(&mixed, names, &mut fresh_names(d, n))?;
-            let c = estimate(&body);
+            let c = score(&body);
             if best.as_ref().is_none_or(|b| c < b.0) {
                 best = Some((c, body, pick));
             }
