@@ -27,17 +27,26 @@ pub fn lower_schedule(schedule: &Schedule, output_names: &[String], names: &mut 
     let schedule = &bind_inline_trigonometry(schedule);
     let mut temp_names: BTreeMap<Temp, String> = BTreeMap::new();
     let definitions = definitions(schedule);
-    // Sines and cosines first, so that nothing else takes `s1`/`c1`.
-    for step in &schedule.steps {
-        if let Step::SinCos { sin, cos, arg } = step {
-            let arg = match arg {
-                Operand::Temp(t) => definitions.get(t).map_or(String::new(), |op| sum_label(op)),
-                other => trig_label(other),
-            };
-            let (s, c) = names.sin_cos(&arg);
-            temp_names.insert(*sin, s);
-            temp_names.insert(*cos, c);
-        }
+    // Sines and cosines first, so that nothing else takes `s1`/`c1`; in
+    // the order of their first joint, so that the offset angles' `sa1`,
+    // `sa2`, … follow the joints whatever the order of their first use.
+    let mut sin_cos: Vec<(Temp, Temp, &Operand)> = schedule
+        .steps
+        .iter()
+        .filter_map(|step| match step {
+            Step::SinCos { sin, cos, arg } => Some((*sin, *cos, arg)),
+            Step::Let { .. } => None,
+        })
+        .collect();
+    sin_cos.sort_by_key(|(_, _, arg)| joint_angle(arg, &definitions).map_or(usize::MAX, |k| k.0));
+    for (sin, cos, arg) in sin_cos {
+        let arg = match arg {
+            Operand::Temp(t) => definitions.get(t).map_or(String::new(), |op| sum_label(op)),
+            other => trig_label(other),
+        };
+        let (s, c) = names.sin_cos(&arg);
+        temp_names.insert(sin, s);
+        temp_names.insert(cos, c);
     }
     // A lone sine or cosine of a joint angle is still `s1`, `c23` or `sa1`.
     for step in &schedule.steps {

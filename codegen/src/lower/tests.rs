@@ -117,6 +117,25 @@ fn angles_with_offsets_and_joint_sums_join_the_one_call() {
     }
 }
 
+/// Offset angles are numbered in the order of their joints, not of their
+/// first use: the sine of `q1 + 0.3` is `sa1` though `q2 + 0.5`'s is read
+/// first.
+#[test]
+fn offset_angles_are_numbered_by_joint() {
+    reset();
+    let (q1, q2) = (Expr::sym("q1"), Expr::sym("q2"));
+    let (a1, a2) = (q1 + 0.3, q2 + 0.5);
+    let outputs = [a2.sin() * 3.0, a2.cos() * a1.sin() + a1.cos()];
+    let text = show(&body(&outputs));
+    assert!(
+        text.starts_with(
+            "let ([sa1 , sa2] , [ca1 , ca2]) = :: symdyn :: math :: sin_cos_array ([q1 + 0.3 , q2 + 0.5]) ;"
+        ),
+        "{text}"
+    );
+    assert!(text.contains("3.0 * sa2"), "{text}");
+}
+
 #[test]
 fn constants_and_inputs_are_not_bound() {
     reset();
