@@ -56,8 +56,9 @@ pub struct ReportArgs {
     pub chain: ChainArgs,
 }
 
-/// The chain of a URDF and the locks of the joints off it (every
-/// URDF-reading subcommand takes these).
+/// The chain of a URDF and the locks of the joints off it, and whether
+/// nonphysical inertial data is kept (every file-reading subcommand takes
+/// these).
 #[derive(Args, Debug, Default, Clone)]
 pub struct ChainArgs {
     /// URDF only: the chain's base link (default: the root link).
@@ -71,6 +72,11 @@ pub struct ChainArgs {
     /// repeat for several joints.
     #[arg(long = "lock", value_parser = parse_lock, allow_hyphen_values = true, value_name = "NAME=VALUE")]
     pub locks: Vec<(String, f64)>,
+    /// Keep inertial data that fails the plausibility checks (a zero mass
+    /// with inertia, a massless tip, a broken triangle inequality), as the
+    /// spec key `allow_nonphysical` does.
+    #[arg(long)]
+    pub allow_nonphysical: bool,
 }
 
 /// Parses `NAME=VALUE` (the last `=` splits; see [`parse_number`]).

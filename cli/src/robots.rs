@@ -98,7 +98,7 @@ pub fn load_with(arg: &str, chain: &ChainArgs) -> Result<Robot, CliError> {
         })?;
     no_chain_options(chain, "a known robot is a TOML spec")?;
     let origin = PathBuf::from(format!("robots/{}.toml", known.name));
-    let spec = parse_toml(known.toml, &origin)?;
+    let spec = parse_toml(known.toml, &origin, chain.allow_nonphysical)?;
     let fixture = Fixture::parse(known.fixture, known.name).map_err(CliError::Model)?;
     Ok(Robot {
         spec,
@@ -141,7 +141,7 @@ pub fn load_file(path: &Path, chain: &ChainArgs) -> Result<Robot, CliError> {
         .map_err(|e| spec_error(format!("cannot read the file: {e}")))?;
     let spec = if extension == Some("toml") {
         no_chain_options(chain, "this is a TOML spec")?;
-        parse_toml(&text, path)?
+        parse_toml(&text, path, chain.allow_nonphysical)?
     } else {
         parse_urdf(&text, path, chain)?
     };
@@ -154,8 +154,8 @@ pub fn load_file(path: &Path, chain: &ChainArgs) -> Result<Robot, CliError> {
 
 /// Parses and validates a TOML spec; errors carry the file and the line,
 /// column and field the reader names.
-fn parse_toml(text: &str, path: &Path) -> Result<Spec, CliError> {
-    symdyn_model::toml_spec::from_str(text).map_err(|e| CliError::Spec {
+fn parse_toml(text: &str, path: &Path, allow_nonphysical: bool) -> Result<Spec, CliError> {
+    symdyn_model::toml_spec::read(text, allow_nonphysical).map_err(|e| CliError::Spec {
         path: path.to_path_buf(),
         message: e.to_string(),
     })
@@ -185,6 +185,7 @@ fn parse_urdf(text: &str, path: &Path, chain: &ChainArgs) -> Result<Spec, CliErr
         base_link: base,
         tip_link: tip,
         locks: chain.locks.clone(),
+        allow_nonphysical: chain.allow_nonphysical,
     };
     urdf::read(text, &options).map_err(|e| match e.joint() {
         Some(j) if chain.locks.iter().any(|(n, _)| n == j) => {

@@ -153,3 +153,51 @@ fn an_unknown_extension_is_an_error_naming_the_file() {
         "{err}"
     );
 }
+
+/// A point-mass link (zero inertia tensor) fails the plausibility checks,
+/// naming the option that keeps it, and `--allow-nonphysical` reads it,
+/// for a URDF and a TOML spec alike; a massless first link is a frame and
+/// reads, a massless last link moves nothing and is refused.
+#[test]
+fn allow_nonphysical_keeps_a_point_mass() {
+    let dir = scratch("urdf-nonphysical");
+    let point_mass = ARM.replace(
+        r#"<inertia ixx="0.005" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>"#,
+        r#"<inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>"#,
+    );
+    assert_ne!(point_mass, ARM);
+    std::fs::write(dir.join("arm.urdf"), &point_mass).expect("write");
+    let eval = [&["eval", "arm.urdf", "--q", "0.3,0.2"][..], &CHAIN].concat();
+    let run = symdyn_in(&dir, &eval);
+    let err = run.user_error();
+    assert!(
+        err.contains("link 2 `inertia`: is not positive definite")
+            && err.contains("allow_nonphysical"),
+        "{err}"
+    );
+    symdyn_in(&dir, &[&eval[..], &["--allow-nonphysical"]].concat()).ok();
+
+    let toml = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/rpr.toml"))
+        .expect("robots/rpr.toml");
+    let eval = ["eval", "rpr.toml", "--q", "0.3,0.1,0.2"];
+    // The box inertia scales with the mass: a massless first link is a
+    // frame the other two links still hang from; a massless last one is not.
+    let massless_first = toml.replace("mass = 3.5186", "mass = 0.0");
+    assert_ne!(massless_first, toml);
+    std::fs::write(dir.join("rpr.toml"), massless_first).expect("write");
+    symdyn_in(&dir, &eval).ok();
+    let massless_last = toml.replace("mass = 2.41", "mass = 0.0");
+    assert_ne!(massless_last, toml);
+    std::fs::write(dir.join("rpr.toml"), massless_last).expect("write");
+    let err = symdyn_in(&dir, &eval).user_error().to_string();
+    assert!(
+        err.contains("`mass`: is 0, and so is every link beyond it"),
+        "{err}"
+    );
+    let point_mass = toml.replace("box = [0.24, 0.05, 0.05]", "inertia = [0, 0, 0, 0, 0, 0]");
+    assert_ne!(point_mass, toml);
+    std::fs::write(dir.join("rpr.toml"), point_mass).expect("write");
+    let err = symdyn_in(&dir, &eval).user_error().to_string();
+    assert!(err.contains("is not positive definite"), "{err}");
+    symdyn_in(&dir, &[&eval[..], &["--allow-nonphysical"]].concat()).ok();
+}

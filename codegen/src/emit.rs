@@ -74,7 +74,8 @@ pub fn robot(
     let mut op_consts = Vec::new();
     let mut counts = Vec::new();
     for d in FUNCTIONS.iter().filter(|d| emitted(d, out)) {
-        let (tokens, ops) = function(d, out, &ty, bodies.as_deref_mut())?;
+        let (tokens, ops) =
+            function(d, out, &ty, bodies.as_deref_mut()).map_err(|e| e.in_function(d.name))?;
         items.push(tokens);
         counts.push((d.name, ops));
         let name = format_ident!("{}_OPS", d.name.to_uppercase());
@@ -403,7 +404,8 @@ pub fn compiled(out: &Outputs) -> Result<Vec<Compiled>, Error> {
     let mut all = Vec::new();
     for d in FUNCTIONS.iter().filter(|d| emitted(d, out)) {
         if let Content::Exprs(source) | Content::Derivatives(source, _) = d.content {
-            let (_, _, outputs) = choose(d, &source(out), out.dof)?;
+            let (_, _, outputs) =
+                choose(d, &source(out), out.dof).map_err(|e| e.in_function(d.name))?;
             all.push(Compiled {
                 name: d.name,
                 shape: d.shape,
@@ -515,7 +517,7 @@ fn cheapest(
             }
         }
     }
-    let (_, body, pick) = best.ok_or(Error::Undefined)?;
+    let (_, body, pick) = best.ok_or(Error::Undefined { function: None })?;
     let exprs: Vec<Expr> = pick
         .iter()
         .enumerate()

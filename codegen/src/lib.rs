@@ -85,8 +85,12 @@ pub enum Error {
     Invalid(String),
     /// The type name is not a Rust identifier.
     TypeName(String),
-    /// An output is undefined (a division by an exact zero in the derivation).
-    Undefined,
+    /// An output is undefined (a division by an exact zero in the
+    /// derivation), in the function `function` when it is known.
+    Undefined {
+        /// The generated function.
+        function: Option<&'static str>,
+    },
     /// A constant folded from the spec's numbers is not finite (it
     /// overflowed `f64`), in the function `function` at the local `entry`.
     NonFinite {
@@ -97,15 +101,33 @@ pub enum Error {
     },
 }
 
+impl Error {
+    /// An undefined output's error, naming `function` if it does not yet.
+    pub(crate) fn in_function(self, name: &'static str) -> Error {
+        match self {
+            Error::Undefined { function: None } => Error::Undefined {
+                function: Some(name),
+            },
+            other => other,
+        }
+    }
+}
+
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Error::Invalid(e) => write!(f, "invalid robot spec: {e}"),
             Error::TypeName(n) => write!(f, "`{n}` is not a Rust type name"),
-            Error::Undefined => write!(
-                f,
-                "an output of the derivation is undefined (a division by an exact zero)"
-            ),
+            Error::Undefined { function } => {
+                if let Some(name) = function {
+                    write!(f, "`{name}`: ")?;
+                }
+                write!(
+                    f,
+                    "an output of the derivation is undefined (a division by an exact zero; \
+                     one cause is a B(q) singular at every q, from a joint that moves no mass)"
+                )
+            }
             Error::NonFinite { function, entry } => write!(
                 f,
                 "`{function}`: a constant folded into `{entry}` is not finite (it overflows f64); \

@@ -15,7 +15,7 @@ use crate::names::Names;
 /// Schedules `outputs` and lowers them; an output that needs a `let` of its
 /// own is named `output_names[i]`.
 pub fn lower(outputs: &[Expr], output_names: &[String], names: &mut Names) -> Result<Body, Error> {
-    let schedule = Schedule::new(outputs).map_err(|_| Error::Undefined)?;
+    let schedule = Schedule::new(outputs).map_err(|_| Error::Undefined { function: None })?;
     // A constant that overflowed (a length of 1e200 squared) is reported by
     // emission, which knows the function and the local
     // (`Body::first_non_finite`).

@@ -216,7 +216,7 @@ fn run_pipeline(spec: &Spec, regressor: bool) -> Result<Outcome, String> {
                     Err(e) => Err(format!("the emitted code does not parse: {e}")),
                 },
                 Err(Error::Invalid(message)) => Ok(Outcome::Invalid(message)),
-                Err(Error::Undefined) => Ok(Outcome::Undefined),
+                Err(Error::Undefined { .. }) => Ok(Outcome::Undefined),
                 Err(e @ Error::NonFinite { .. }) => Ok(Outcome::Overflow(e.to_string())),
                 Err(Error::TypeName(n)) => Err(format!("the fixed type name was refused: {n}")),
             };

@@ -1,8 +1,9 @@
 //! Robots derived from real URDFs (example-robot-data copies in
 //! `tests/fixtures/urdf/`) against Pinocchio 4.1's reduced models
 //! (`tests/fixtures/pinocchio_*.json`, written by `pinocchio_urdf.py`): the
-//! Panda with its hand, fingers locked closed and open, and the Unitree Z1
-//! with its gripper joint off the chain. Pinocchio's `rnea` has no joint
+//! Panda with its hand, fingers locked closed and open, the Unitree Z1
+//! with its gripper joint off the chain, and a human leg whose hip has
+//! massless links between its joints. Pinocchio's `rnea` has no joint
 //! friction: the generated τ − τ_f is compared with it.
 
 use nalgebra::{SMatrix, SVector};
@@ -36,6 +37,16 @@ pub struct PandaHandOpen;
     tip_link = "gripperStator"
 )]
 pub struct Z1;
+
+/// A human leg from the pelvis: three hip joints with massless virtual
+/// links between them (the generated code's zero-mass links).
+#[derive(Robot)]
+#[robot(
+    urdf = "../tests/fixtures/urdf/human.urdf",
+    base_link = "middle_pelvis",
+    tip_link = "left_foot"
+)]
+pub struct HumanLeg;
 
 const TOL: f64 = 1e-9;
 
@@ -132,6 +143,7 @@ against_pinocchio!(
     "panda_hand_open"
 );
 against_pinocchio!(z1_matches_pinocchio, Z1, 6, "z1");
+against_pinocchio!(human_leg_matches_pinocchio, HumanLeg, 6, "human_leg");
 
 /// The generated code says what reading the URDF locked and merged: both
 /// fingers (the mimic one at its master's value) and the links they carry.

@@ -470,6 +470,15 @@ pub enum Reduction {
         /// Its mass (kg).
         mass: f64,
     },
+    /// A `<mimic>` on a fixed joint: a fixed joint has no coordinate to
+    /// follow its master with (urdfdom and Pinocchio ignore it too), so it
+    /// stays at its origin.
+    FixedMimic {
+        /// The fixed joint.
+        joint: String,
+        /// The joint its `<mimic>` names.
+        master: String,
+    },
 }
 
 impl std::fmt::Display for Reduction {
@@ -493,6 +502,10 @@ impl std::fmt::Display for Reduction {
             Reduction::OnBase { link, mass } => write!(
                 f,
                 "link `{link}` ({mass} kg) is rigid with the fixed base: no dynamic effect"
+            ),
+            Reduction::FixedMimic { joint, master } => write!(
+                f,
+                "fixed joint `{joint}` has a <mimic> of `{master}`, which cannot move it: it stays at its origin"
             ),
         }
     }

@@ -320,7 +320,14 @@ fn joint(text: &str, index: usize, spanned: &Spanned<JointText>) -> Result<Joint
 /// Parse a TOML spec **and validate it**; every error names its line and
 /// column.
 pub fn from_str(text: &str) -> Result<Spec, ModelError> {
-    let (spec, spans) = parse(text)?;
+    read(text, false)
+}
+
+/// [`from_str`], keeping nonphysical inertial data when `allow_nonphysical`
+/// is set here or in the file ([`Spec::allow_nonphysical`]).
+pub fn read(text: &str, allow_nonphysical: bool) -> Result<Spec, ModelError> {
+    let (mut spec, spans) = parse(text)?;
+    spec.allow_nonphysical |= allow_nonphysical;
     if let Err(e) = spec.validate() {
         let span = match e.location() {
             Location::Joint(i) => spans

@@ -6,7 +6,9 @@
 //! the offending attribute or line. Physical plausibility (positive mass,
 //! positive-definite inertia obeying the triangle inequalities, a centre of
 //! mass within reach) is waived by [`Spec::allow_nonphysical`]; finiteness and
-//! structure never are.
+//! structure never are. A massless link (mass and inertia 0, as a URDF's
+//! virtual link between two joints) is physical while the joints moving it
+//! still move inertia beyond it.
 
 use std::collections::HashMap;
 
@@ -73,7 +75,17 @@ impl Spec {
             check_geometry(joint, at, &mut errors);
             check_limits(joint, at, &mut errors);
             check_drive(joint, at, &mut errors);
-            check_link(joint, at, reach, self.allow_nonphysical, &mut errors);
+            let moved = &self.joints[i..];
+            let moves_inertia = moved.iter().any(|j| j.link.mass > 0.0)
+                || moved.iter().all(|j| j.drive.armature > 0.0);
+            check_link(
+                joint,
+                at,
+                reach,
+                moves_inertia,
+                self.allow_nonphysical,
+                &mut errors,
+            );
         }
         if errors.is_empty() {
             check_scale(self, &mut errors);
@@ -315,25 +327,39 @@ fn check_drive(joint: &Joint, at: Location, errors: &mut Vec<ValidationError>) {
     }
 }
 
+/// A link's mass, centre and inertia. A massless link (mass and inertia
+/// exactly 0: a frame between two joints, as a URDF's virtual links) is
+/// physical while the joints it hangs from still move inertia: a link with
+/// mass beyond it, or armature on every joint from it to the tip
+/// (`moves_inertia`); otherwise `B(q)` is singular at every `q`.
 fn check_link(
     joint: &Joint,
     at: Location,
     reach: f64,
+    moves_inertia: bool,
     allow_nonphysical: bool,
     errors: &mut Vec<ValidationError>,
 ) {
     let link = &joint.link;
     let err = |field, msg: String| ValidationError::new(at, field, msg);
+    let massless = link.mass == 0.0 && link.inertia.iter().flatten().all(|x| *x == 0.0);
     if !link.mass.is_finite() || link.mass < 0.0 {
         errors.push(err(
             Field::Mass,
             format!("must be a finite number > 0, found {}", link.mass),
         ));
     } else if link.mass == 0.0 && !allow_nonphysical {
-        errors.push(err(
-            Field::Mass,
-            "is 0: a link needs a positive mass (set `allow_nonphysical` to reproduce published data as is)".into(),
-        ));
+        if !massless {
+            errors.push(err(
+                Field::Mass,
+                "is 0 with a nonzero inertia: a link with rotational inertia has mass (set `allow_nonphysical` to reproduce published data as is)".into(),
+            ));
+        } else if !moves_inertia {
+            errors.push(err(
+                Field::Mass,
+                "is 0, and so is every link beyond it, so this joint moves no mass: B(q) is singular at every q (end the chain at a link with mass, give the drives armature, or set `allow_nonphysical`)".into(),
+            ));
+        }
     }
     if let Some(msg) = non_finite(&link.com) {
         errors.push(err(Field::Com, msg));
@@ -363,7 +389,7 @@ fn check_link(
         ));
         return;
     }
-    if allow_nonphysical {
+    if allow_nonphysical || massless {
         return;
     }
     let mut moments = i.symmetric_eigenvalues();

@@ -159,3 +159,42 @@ fn ur5_to_its_tool_flange() {
 fn kinova_with_continuous_joints_and_fixed_fingers() {
     compare::<6>("kinova");
 }
+
+/// The hip's three joints with two massless virtual links (no `<inertial>`)
+/// between them, and one between the ankle's two: read as massless frames.
+#[test]
+fn human_leg_with_massless_links_between_the_hip_joints() {
+    let spec = compare::<6>("human_leg");
+    let massless: Vec<usize> = (0..spec.dof())
+        .filter(|&i| spec.joints[i].link.mass == 0.0)
+        .collect();
+    assert_eq!(
+        massless,
+        [0, 1, 4],
+        "the hip's and the ankle's virtual links"
+    );
+}
+
+/// Talos's fixed gripper joints keep `<mimic>` tags: they cannot move, and
+/// are listed.
+#[test]
+fn talos_arm_with_fixed_joints_that_keep_their_mimic_tags() {
+    let spec = compare::<6>("talos_left_arm");
+    let fixed_mimics = spec
+        .reductions
+        .iter()
+        .filter(
+            |r| matches!(r, Reduction::FixedMimic { master, .. } if master == "gripper_left_joint"),
+        )
+        .count();
+    assert_eq!(fixed_mimics, 6, "{:?}", spec.reduction_lines());
+}
+
+/// Romeo's materials have `<texture/>` without a filename, which urdf-rs
+/// refuses; appearance is not read.
+#[test]
+fn romeo_arm_whose_materials_urdf_rs_alone_refuses() {
+    let text = std::fs::read_to_string(fixtures().join("urdf/romeo_laas_small.urdf")).unwrap();
+    assert!(urdf_rs::read_from_string(&text).is_err());
+    compare::<8>("romeo_right_arm");
+}

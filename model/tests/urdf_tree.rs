@@ -2,8 +2,10 @@
 //! and merged (checked against the same body hung on a fixed joint at the
 //! locked pose, which goes through the fixed-joint merge instead), default
 //! locks clamp into the limits, mimic joints follow their master, links on
-//! the fixed base are listed; every structural fault and every lock that
-//! cannot be honoured is an error naming its element.
+//! the fixed base are listed, a fixed joint's `<mimic>` is listed and has
+//! no effect, massless links between joints are read, appearance elements
+//! are not read; every structural fault and every lock that cannot be
+//! honoured is an error naming its element.
 
 mod common;
 
@@ -168,6 +170,118 @@ fn a_mimic_joint_on_the_chain_is_an_error_with_the_fix() {
     assert!(
         err.to_string().contains("mimics `j2` on the chain"),
         "{err}"
+    );
+}
+
+/// Talos's published URDFs keep `<mimic>` tags on the gripper joints they
+/// made fixed: they cannot move, so the chain reads as if they were not
+/// there, and each is listed.
+#[test]
+fn a_fixed_joint_with_a_mimic_stays_at_its_origin_and_is_listed() {
+    let fixed_mimic = format!(
+        r#"<joint name="finger" type="fixed"><parent link="l1"/><child link="f"/><origin xyz="0.2 0 0"/><mimic joint="nobody" multiplier="3"/></joint>{}"#,
+        link("f", 4.0)
+    );
+    let plain = format!(
+        r#"<joint name="finger" type="fixed"><parent link="l1"/><child link="f"/><origin xyz="0.2 0 0"/></joint>{}"#,
+        link("f", 4.0)
+    );
+    let spec = read(&arm(&fixed_mimic), &[]).unwrap();
+    same_dynamics(&spec, &read(&arm(&plain), &[]).unwrap());
+    assert_eq!(
+        spec.reductions[0],
+        Reduction::FixedMimic {
+            joint: "finger".into(),
+            master: "nobody".into()
+        }
+    );
+    // On the chain too: the fixed tool joint carries a mimic of j1.
+    let tool_mimic = arm("").replace(
+        r#"<axis xyz="0 0 1"/></joint><link name="tip"/>"#,
+        r#"<axis xyz="0 0 1"/><mimic joint="j1"/></joint><link name="tip"/>"#,
+    );
+    assert_ne!(tool_mimic, arm(""));
+    same_dynamics(
+        &read(&tool_mimic, &[]).unwrap(),
+        &read(&arm(""), &[]).unwrap(),
+    );
+}
+
+/// A movable joint mimicking a fixed one follows the fixed joint's zero:
+/// it is locked at the offset.
+#[test]
+fn a_mimic_of_a_fixed_joint_is_locked_at_its_offset() {
+    let mimic = format!(
+        r#"<joint name="stop" type="fixed"><parent link="l1"/><child link="s"/></joint><link name="s"/><joint name="copy" type="revolute"><parent link="s"/><child link="twin"/><origin xyz="0 0.1 0"/><axis xyz="1 0 0"/>{LIMIT}<mimic joint="stop" multiplier="2" offset="0.3"/></joint>{}"#,
+        link("twin", 3.0)
+    );
+    let spec = read(&arm(&mimic), &[]).unwrap();
+    assert!(spec.reductions.contains(&Reduction::Locked {
+        joint: "copy".into(),
+        value: 0.3,
+        source: LockSource::Mimic
+    }));
+    let fixed_twin = format!(
+        r#"<joint name="stop" type="fixed"><parent link="l1"/><child link="s"/></joint><link name="s"/><joint name="copy" type="fixed"><parent link="s"/><child link="twin"/><origin xyz="0 0.1 0" rpy="0.3 0 0"/></joint>{}"#,
+        link("twin", 3.0)
+    );
+    same_dynamics(&spec, &read(&arm(&fixed_twin), &[]).unwrap());
+}
+
+/// Links without `<inertial>` between two joints (how URDFs spell a
+/// spherical hip, e.g. example-robot-data's human) are massless frames:
+/// the chain reads, and its dynamics are the same chain with the two
+/// joints' bodies where they are.
+#[test]
+fn massless_links_between_joints_are_read_and_a_massless_tip_is_an_error() {
+    let virtual_link = format!(
+        "<robot name=\"arm\"><link name=\"base\"/>{}<link name=\"v\"/>{}{}{}<link name=\"tip\"/></robot>",
+        joint("j1", "revolute", "base", "v", LIMIT),
+        joint("j2", "revolute", "v", "l2", LIMIT),
+        link("l2", 1.5),
+        joint("tool", "fixed", "l2", "tip", ""),
+    );
+    let spec = read(&virtual_link, &[]).unwrap();
+    assert_eq!(spec.joints[0].link.mass, 0.0);
+    let model = NumericModel::<2>::new(&spec).unwrap();
+    let mut rng = rng(5);
+    for _ in 0..5 {
+        let q = random_vector::<2>(&mut rng, 1.5);
+        let b = model.mass_matrix(&q);
+        assert!(
+            b.symmetric_eigenvalues().min() > 0.0,
+            "B must stay positive definite: {b}"
+        );
+    }
+    // The same two joints ending in a massless link: joint 2 moves nothing.
+    let massless_tip = format!(
+        "<robot name=\"arm\"><link name=\"base\"/>{}{}{}<link name=\"tip\"/></robot>",
+        joint("j1", "revolute", "base", "l1", LIMIT),
+        link("l1", 2.0),
+        joint("j2", "revolute", "l1", "tip", LIMIT),
+    );
+    let err = read(&massless_tip, &[]).unwrap_err().to_string();
+    assert!(
+        err.contains("link 2 `mass`: is 0, and so is every link beyond it")
+            && err.contains("B(q) is singular")
+            && err.contains("`j2`"),
+        "{err}"
+    );
+}
+
+/// Appearance is not read: iCub's and Romeo's URDFs have `<texture/>`
+/// without a `filename`, which urdf-rs alone refuses.
+#[test]
+fn visual_and_collision_elements_cannot_fail_a_file() {
+    let looks = r#"<material name="metal"><texture/></material>"#;
+    let with_looks = arm(looks).replace(
+        r#"<link name="l1"><inertial>"#,
+        r#"<link name="l1"><visual><geometry><mesh/></geometry><material name="m"><texture/></material></visual><collision><geometry><box/></geometry></collision><inertial>"#,
+    );
+    assert!(with_looks.contains("<visual>"));
+    same_dynamics(
+        &read(&with_looks, &[]).unwrap(),
+        &read(&arm(""), &[]).unwrap(),
     );
 }
 

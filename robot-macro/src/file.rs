@@ -79,6 +79,8 @@ pub fn load_urdf(path: &Path, span: Span, keys: &UrdfKeys) -> Result<(Spec, Path
         base_link: base.clone(),
         tip_link: tip.clone(),
         locks: keys.locks.iter().map(|(n, v, _)| (n.clone(), *v)).collect(),
+        // The attribute's own `allow_nonphysical` key is laid over the spec.
+        allow_nonphysical: false,
     };
     let spec = symdyn_model::urdf::read_unvalidated(&text, &options).map_err(|e| {
         let lock = e

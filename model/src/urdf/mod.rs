@@ -1,7 +1,8 @@
 //! URDF (via `urdf-rs`): the serial chain from a base link to a tip link,
 //! the rest of the tree reduced into it.
 //!
-//! Stages: [`tree`] checks the document's structure (unique names, defined
+//! Stages: [`ignored`] blanks the elements without dynamics (visual,
+//! collision, materials), which urdf-rs would otherwise check; [`tree`] checks the document's structure (unique names, defined
 //! links, one parent per link, no cycle, ordered limits, valid mimics);
 //! [`reduce`] reads the path `base → tip` and reduces everything else as
 //! Pinocchio's `buildReducedModel` does:
@@ -25,6 +26,7 @@
 //! Coulomb friction; a URDF has no armature.
 
 mod body;
+mod ignored;
 mod reduce;
 mod tree;
 
@@ -42,6 +44,10 @@ pub struct Options {
     pub tip_link: String,
     /// Lock values for joints off the chain, `(joint name, rad or m)`.
     pub locks: Vec<(String, f64)>,
+    /// Keep inertial data that fails the plausibility checks
+    /// ([`Spec::allow_nonphysical`]): published URDFs with a triangle
+    /// inequality broken by rounding, or massless tips.
+    pub allow_nonphysical: bool,
 }
 
 impl Options {
@@ -51,6 +57,7 @@ impl Options {
             base_link: base_link.into(),
             tip_link: tip_link.into(),
             locks: Vec::new(),
+            allow_nonphysical: false,
         }
     }
 }
@@ -118,7 +125,7 @@ impl From<UrdfError> for ModelError {
 }
 
 fn parse(text: &str) -> Result<urdf_rs::Robot, UrdfError> {
-    urdf_rs::read_from_string(text)
+    urdf_rs::read_from_string(&ignored::blank_ignored(text))
         .map_err(|e| UrdfError::new(format!("cannot parse the URDF: {e}")))
 }
 
@@ -127,7 +134,9 @@ fn parse(text: &str) -> Result<urdf_rs::Robot, UrdfError> {
 pub fn read_unvalidated(text: &str, options: &Options) -> Result<Spec, UrdfError> {
     let robot = parse(text)?;
     let tree = tree::Tree::new(&robot)?;
-    reduce::chain(&tree, &options.base_link, &options.tip_link, &options.locks)
+    let mut spec = reduce::chain(&tree, &options.base_link, &options.tip_link, &options.locks)?;
+    spec.allow_nonphysical = options.allow_nonphysical;
+    Ok(spec)
 }
 
 /// Reads the chain [`Options`] choose, reduces the rest, and validates.

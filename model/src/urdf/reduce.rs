@@ -26,7 +26,7 @@ pub(crate) fn chain(
     let path = tree.path(base, tip)?;
     let on_path: HashSet<&str> = path.iter().map(|j| j.name.as_str()).collect();
     let locked = lock_values(tree, base, &on_path, locks)?;
-    for joint in &path {
+    for joint in path.iter().filter(|j| is_movable(j)) {
         if let Some(mimic) = &joint.mimic {
             return Err(UrdfError::at_joint(
                 &joint.name,
@@ -39,7 +39,18 @@ pub(crate) fn chain(
     }
 
     let mut spec = Spec::new(tree.robot.name.clone());
-    let mut reductions = Vec::new();
+    let mut reductions: Vec<Reduction> = tree
+        .robot
+        .joints
+        .iter()
+        .filter(|j| !is_movable(j))
+        .filter_map(|j| {
+            j.mimic.as_ref().map(|m| Reduction::FixedMimic {
+                joint: j.name.clone(),
+                master: m.joint.clone(),
+            })
+        })
+        .collect();
     let mut bodies: Vec<Body> = Vec::new();
     // The pose of the current path link in the last moving link's frame (or
     // the base frame before the first movable joint).
@@ -348,7 +359,8 @@ fn lock_values<'a>(
     Ok(values)
 }
 
-/// A lockable joint's value: given, mimic of its master, or zero clamped.
+/// A lockable joint's value: given, mimic of its master (a fixed master is
+/// at its zero), or zero clamped.
 fn resolve(
     tree: &Tree,
     joint: &urdf_rs::Joint,
@@ -359,7 +371,7 @@ fn resolve(
     let name = joint.name.as_str();
     if let Some(mimic) = &joint.mimic {
         let master = tree.joints[mimic.joint.as_str()];
-        if on_path.contains(master.name.as_str()) {
+        if is_movable(master) && on_path.contains(master.name.as_str()) {
             return Err(UrdfError::at_joint(
                 name,
                 format!(
@@ -374,7 +386,12 @@ fn resolve(
                 format!("the <mimic> joints from `{name}` form a cycle"),
             ));
         }
-        let (m, _) = resolve(tree, master, on_path, given, depth + 1)?;
+        // A fixed joint is its origin: the coordinate 0.
+        let m = if is_movable(master) {
+            resolve(tree, master, on_path, given, depth + 1)?.0
+        } else {
+            0.0
+        };
         let value = mimic.multiplier.unwrap_or(1.0) * m + mimic.offset.unwrap_or(0.0);
         return Ok((value, LockSource::Mimic));
     }

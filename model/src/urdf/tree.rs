@@ -1,6 +1,8 @@
 //! The URDF as a checked kinematic tree: unique link and joint names, every
 //! referenced link defined, one parent per link, no cycles, ordered limits,
-//! mimic joints naming a joint that exists. Each error names its element.
+//! movable mimic joints naming a joint that exists (a fixed master is at
+//! its zero; a fixed joint's `<mimic>` cannot move it and is only listed).
+//! Each error names its element.
 
 use std::collections::HashMap;
 
@@ -110,22 +112,16 @@ impl<'a> Tree<'a> {
 
     fn check_mimics(&self) -> Result<(), UrdfError> {
         for joint in &self.robot.joints {
-            let Some(mimic) = &joint.mimic else { continue };
+            // A fixed joint's <mimic> cannot move it: listed, not checked.
+            let Some(mimic) = joint.mimic.as_ref().filter(|_| is_movable(joint)) else {
+                continue;
+            };
             let name = &joint.name;
-            let Some(master) = self.joints.get(mimic.joint.as_str()) else {
+            if !self.joints.contains_key(mimic.joint.as_str()) {
                 return Err(UrdfError::at_joint(
                     name,
                     format!(
                         "joint `{name}` mimics `{}`, which the URDF does not define",
-                        mimic.joint
-                    ),
-                ));
-            };
-            if !is_movable(joint) || !is_movable(master) {
-                return Err(UrdfError::at_joint(
-                    name,
-                    format!(
-                        "joint `{name}` mimics `{}`: both must be movable joints",
                         mimic.joint
                     ),
                 ));

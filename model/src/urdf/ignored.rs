@@ -1,0 +1,119 @@
+//! The URDF elements that carry no dynamics, blanked out before urdf-rs
+//! reads the file: a link's `<visual>` and `<collision>`, the robot's
+//! `<material>`s, a joint's `<calibration>` and `<safety_controller>`.
+//! urdf-rs checks them as strictly as the rest (a `<texture/>` without a
+//! `filename`, which iCub's and Romeo's published URDFs have, fails the
+//! whole file), so a file Pinocchio reads would be refused for its
+//! appearance. Blanking keeps every byte offset and line of the rest, so
+//! urdf-rs's own messages still point into the user's file.
+
+use std::borrow::Cow;
+
+/// Elements ignored under the robot, and under each of its links and joints.
+const IGNORED: [(&str, &[&str]); 3] = [
+    ("robot", &["material"]),
+    ("link", &["visual", "collision"]),
+    ("joint", &["calibration", "safety_controller"]),
+];
+
+/// `text` with every ignored element replaced by spaces (newlines kept).
+/// A document this reader cannot parse is returned as it is, so that
+/// urdf-rs reports what is wrong with it.
+pub(crate) fn blank_ignored(text: &str) -> Cow<'_, str> {
+    let options = roxmltree::ParsingOptions {
+        allow_dtd: true,
+        ..roxmltree::ParsingOptions::default()
+    };
+    let Ok(document) = roxmltree::Document::parse_with_options(text, options) else {
+        return Cow::Borrowed(text);
+    };
+    let robot = document.root_element();
+    let ignored_under = |parent: roxmltree::Node, kind: &str| {
+        let names = IGNORED
+            .iter()
+            .find(|(owner, _)| *owner == kind)
+            .map_or(&[][..], |(_, names)| *names);
+        parent
+            .children()
+            .filter(|c| c.is_element() && names.contains(&c.tag_name().name()))
+            .map(|c| c.range())
+            .collect::<Vec<_>>()
+    };
+    let mut ranges = ignored_under(robot, "robot");
+    for child in robot.children().filter(roxmltree::Node::is_element) {
+        let kind = child.tag_name().name();
+        if kind == "link" || kind == "joint" {
+            ranges.extend(ignored_under(child, kind));
+        }
+    }
+    if ranges.is_empty() {
+        return Cow::Borrowed(text);
+    }
+    let mut bytes = text.as_bytes().to_vec();
+    for range in ranges {
+        for b in &mut bytes[range] {
+            if *b != b'\n' && *b != b'\r' {
+                *b = b' ';
+            }
+        }
+    }
+    // A blanked range's bytes are all ASCII now and the rest is untouched,
+    // so this is UTF-8; were it not, the file is read as it is.
+    String::from_utf8(bytes).map_or(Cow::Borrowed(text), Cow::Owned)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::blank_ignored;
+
+    const ARM: &str = r#"<robot name="a">
+  <material name="m"><texture/></material>
+  <link name="base"><visual><geometry><mesh/></geometry><material name="x"><texture/></material></visual></link>
+  <link name="l1">
+    <inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
+    <collision><geometry><box/></geometry></collision>
+  </link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/><safety_controller k_velocity="x"/>
+  </joint>
+</robot>"#;
+
+    #[test]
+    fn blanks_appearance_and_keeps_lines_and_dynamics() {
+        let blanked = blank_ignored(ARM);
+        assert_eq!(blanked.len(), ARM.len());
+        assert_eq!(blanked.lines().count(), ARM.lines().count());
+        for gone in [
+            "texture",
+            "visual",
+            "collision",
+            "safety_controller",
+            "mesh",
+        ] {
+            assert!(!blanked.contains(gone), "{gone} is still there:\n{blanked}");
+        }
+        for kept in [
+            "<inertial>",
+            "<mass value=\"1\"/>",
+            "<limit lower=\"-1\"",
+            "<axis",
+        ] {
+            assert!(blanked.contains(kept), "{kept} is gone:\n{blanked}");
+        }
+        // urdf-rs refuses the original (a texture without a filename) and reads the rest.
+        assert!(urdf_rs::read_from_string(ARM).is_err());
+        let robot = urdf_rs::read_from_string(&blanked).expect("the blanked file parses");
+        assert_eq!(robot.links[1].inertial.mass.value, 1.0);
+    }
+
+    #[test]
+    fn leaves_unparsable_and_plain_documents_alone() {
+        let broken = "<robot name=\"a\"><link name=\"l\"></robot>";
+        assert_eq!(blank_ignored(broken), broken);
+        let plain = "<robot name=\"a\"><link name=\"l\"/></robot>";
+        assert!(matches!(
+            blank_ignored(plain),
+            std::borrow::Cow::Borrowed(_)
+        ));
+    }
+}
