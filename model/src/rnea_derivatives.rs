@@ -196,7 +196,8 @@ pub fn rnea_derivative_stage<S: Scalar, const N: usize>(
         b21: Vector3::zeros(),
     }; N];
     let mut force = [zero; N];
-    // Forward: v_i = v_λ + S_i q̇_i, a_i = a_λ + S_i q̈_i + v_i × S_i q̇_i.
+    // Forward: v_i = v_λ + S_i q̇_i, a_i = a_λ + S_i q̈_i + v_i × S_i q̇_i,
+    // where v_i × S_i q̇_i = (v_λ × S_i) q̇_i = Ψ̇_i q̇_i (S_i × S_i = 0).
     let mut v = zero;
     let mut a = Spatial {
         top: Vector3::zeros(),
@@ -212,11 +213,8 @@ pub fn rnea_derivative_stage<S: Scalar, const N: usize>(
         axis[i] = s;
         psi_dot[i] = v.cross_motion(&s);
         psi_ddot[i] = a.cross_motion(&s).add(&v.cross_motion(&psi_dot[i]));
-        let joint_velocity = s.scale(qd[i]);
-        v = v.add(&joint_velocity);
-        a = a
-            .add(&s.scale(qdd[i]))
-            .add(&v.cross_motion(&joint_velocity));
+        v = v.add(&s.scale(qd[i]));
+        a = a.add(&s.scale(qdd[i])).add(&psi_dot[i].scale(qd[i]));
         let link = &chain.links[i];
         let pose = &kin.links[i];
         let (h, rotational) = parallel_axis_shift(
