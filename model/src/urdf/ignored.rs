@@ -9,12 +9,22 @@
 
 use std::borrow::Cow;
 
-/// Elements ignored under the robot, and under each of its links and joints.
-const IGNORED: [(&str, &[&str]); 3] = [
-    ("robot", &["material"]),
-    ("link", &["visual", "collision"]),
-    ("joint", &["calibration", "safety_controller"]),
-];
+/// Whether a `child` element of a `parent` element carries no dynamics.
+fn is_ignored(parent: &str, child: &str) -> bool {
+    matches!(
+        (parent, child),
+        ("robot", "material")
+            | ("link", "visual" | "collision")
+            | ("joint", "calibration" | "safety_controller")
+    )
+}
+
+/// The child elements of `node`.
+fn elements<'a, 'i>(
+    node: roxmltree::Node<'a, 'i>,
+) -> impl Iterator<Item = roxmltree::Node<'a, 'i>> {
+    node.children().filter(roxmltree::Node::is_element)
+}
 
 /// `text` with every ignored element replaced by spaces (newlines kept).
 /// A document this reader cannot parse is returned as it is, so that
@@ -28,22 +38,16 @@ pub(crate) fn blank_ignored(text: &str) -> Cow<'_, str> {
         return Cow::Borrowed(text);
     };
     let robot = document.root_element();
-    let ignored_under = |parent: roxmltree::Node, kind: &str| {
-        let names = IGNORED
-            .iter()
-            .find(|(owner, _)| *owner == kind)
-            .map_or(&[][..], |(_, names)| *names);
-        parent
-            .children()
-            .filter(|c| c.is_element() && names.contains(&c.tag_name().name()))
-            .map(|c| c.range())
-            .collect::<Vec<_>>()
-    };
-    let mut ranges = ignored_under(robot, "robot");
-    for child in robot.children().filter(roxmltree::Node::is_element) {
+    let mut ranges = Vec::new();
+    for child in elements(robot) {
         let kind = child.tag_name().name();
-        if kind == "link" || kind == "joint" {
-            ranges.extend(ignored_under(child, kind));
+        if is_ignored("robot", kind) {
+            ranges.push(child.range());
+        }
+        for grandchild in elements(child) {
+            if is_ignored(kind, grandchild.tag_name().name()) {
+                ranges.push(grandchild.range());
+            }
         }
     }
     if ranges.is_empty() {
