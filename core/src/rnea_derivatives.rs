@@ -295,6 +295,10 @@ fn backward<T: Lanes, const N: usize>(
             d_q[at(i, j)] = dq;
             d_qd[at(i, j)] = dqd;
         }
+        if i == 0 {
+            // No joint above the first: its subtree terms would be unused.
+            continue;
+        }
         // Eq. 13, k < i: S_k · (S_i ×* F_i + I^C_i Ψ̈_i + B^C_i Ψ̇_i, 2 I^C_i Ψ̇_i + B^C_i S_i).
         let moved = cross_force(&stage.axis[i], &force[i]);
         let inertial = composite.inertia_pairs(&motion[i]);
@@ -416,16 +420,18 @@ pub const fn assemble_ops(n: u32) -> OpCount {
     let lower = n * (n + 1) / 2;
     let upper = n * n.saturating_sub(1) / 2;
     // Per joint: I S (9 + 6 + 3 + 6 mul, 6 + 3 + 3 + 3 add), Bᵀ S (9 + 6,
-    // 6 + 3 + 3), S ×* F (18, 9 + 3 + 3), I on both lanes (48, 30), B on
-    // both lanes (30, 18), the subtree's two lane-wise sums (24 add) and
-    // the doubled Ψ̇ (6 add).
-    let per_joint_mul = 24 + 15 + 18 + 48 + 30;
-    let per_joint_add = 15 + 12 + 15 + 30 + 18 + 24 + 6;
+    // 6 + 3 + 3) and the doubled Ψ̇ (6 add); per joint below the first (the
+    // first has no joint above it): S ×* F (18, 9 + 3 + 3), I on both lanes
+    // (48, 30), B on both lanes (30, 18) and the subtree's two lane-wise
+    // sums (24 add).
+    let (per_joint_mul, per_joint_add) = (24 + 15, 15 + 12 + 6);
+    let (subtree_mul, subtree_add) = (18 + 48 + 30, 15 + 30 + 18 + 24);
+    let below_first = n.saturating_sub(1);
     OpCount {
         // Per lower entry: a 6- and a 3-term dot on both lanes and their
         // sum; per upper entry one 6-term dot on both lanes.
-        mul: n * per_joint_mul + lower * 18 + upper * 12,
-        add: n * per_joint_add + lower * 16 + upper * 10,
+        mul: n * per_joint_mul + below_first * subtree_mul + lower * 18 + upper * 12,
+        add: n * per_joint_add + below_first * subtree_add + lower * 16 + upper * 10,
         ..OpCount::ZERO
     }
 }

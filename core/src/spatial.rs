@@ -70,6 +70,26 @@ pub fn parallel_axis_shift<T: Field>(
     (h_shifted, i_shifted)
 }
 
+/// First moment and rotational inertia about the origin of a body of mass
+/// `m` with its centre of mass at `c` and inertia `I_c` about it (same
+/// axes): `h = m c`, `I = I_c + m [c]×ᵀ[c]× = I_c + (hᵀc) 1 − h cᵀ`. From
+/// the centre of mass the shift is one outer product (`h cᵀ = m c cᵀ` is
+/// symmetric), against [`parallel_axis_shift`]'s two from another point.
+#[must_use]
+pub fn centroidal_to_origin<T: Field>(
+    m: T,
+    c: &Vector3<T>,
+    i_c: &Matrix3<T>,
+) -> (Vector3<T>, Matrix3<T>) {
+    let h = c * m;
+    let hc = h.dot(c);
+    let i = symmetric_from_upper(|r, k| {
+        let corrected = i_c[(r, k)] - h[r] * c[k];
+        if r == k { corrected + hc } else { corrected }
+    });
+    (h, i)
+}
+
 /// `R I Rᵀ` of a symmetric `I`: `M = R I`, then the upper triangle of
 /// `M Rᵀ` mirrored (45 multiplications instead of 54, and the result is
 /// exactly symmetric, which the callers' symmetric shortcuts rely on).

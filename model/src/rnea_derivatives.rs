@@ -24,7 +24,9 @@
 
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use symdyn_core::rnea_derivatives::{Stage, assemble, coriolis_entries, inertia_entries};
-use symdyn_core::spatial::{motion_axis, parallel_axis_shift, rotate_symmetric, skew_commutator};
+use symdyn_core::spatial::{
+    centroidal_to_origin, motion_axis, parallel_axis_shift, rotate_symmetric, skew_commutator,
+};
 
 use crate::chain::Chain;
 use crate::kinematics::forward_kinematics;
@@ -217,12 +219,21 @@ pub fn rnea_derivative_stage<S: Scalar, const N: usize>(
         a = a.add(&s.scale(qdd[i])).add(&psi_dot[i].scale(qd[i]));
         let link = &chain.links[i];
         let pose = &kin.links[i];
-        let (h, rotational) = parallel_axis_shift(
-            link.mass,
-            &(pose.rotation * link.first_moment),
-            &rotate_symmetric(&pose.rotation, &link.inertia),
-            &pose.translation,
-        );
+        let (h, rotational) = match &link.centroidal {
+            // From the centre of mass one outer product shifts the inertia,
+            // and published inertias about it are mostly diagonal (fold).
+            Some((com, inertia_c)) => centroidal_to_origin(
+                link.mass,
+                &(pose.rotation * com + pose.translation),
+                &rotate_symmetric(&pose.rotation, inertia_c),
+            ),
+            None => parallel_axis_shift(
+                link.mass,
+                &(pose.rotation * link.first_moment),
+                &rotate_symmetric(&pose.rotation, &link.inertia),
+                &pose.translation,
+            ),
+        };
         inertia[i] = Inertia {
             mass: link.mass,
             h,

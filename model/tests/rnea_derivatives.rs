@@ -9,6 +9,7 @@
 mod common;
 
 use nalgebra::{SMatrix, SVector};
+use symdyn_model::chain::ChainLink;
 use symdyn_model::{Chain, Dual, NumericModel, Spec, rne, rnea_derivatives, toml_spec};
 
 fn robot(stem: &str) -> Spec {
@@ -33,6 +34,16 @@ fn dual_derivatives<const N: usize>(
         SMatrix::from_fn(|i, j| by_q[i].eps[j]),
         SMatrix::from_fn(|i, j| by_qd[i].eps[j]),
     )
+}
+
+/// The chain with every link as its 10 parameters only (what the regressor
+/// builds), without the centre of mass and centroidal inertia.
+fn first_moment_form<const N: usize>(chain: &Chain<f64, N>) -> Chain<f64, N> {
+    let mut parameters_only = chain.clone();
+    for link in &mut parameters_only.links {
+        *link = ChainLink::from_parameters(&link.parameters());
+    }
+    parameters_only
 }
 
 fn assert_close<const R: usize, const C: usize>(
@@ -60,6 +71,21 @@ fn check<const N: usize>(name: &str, spec: &Spec, seed: u64) {
         assert_close(&format!("{name} #{k} τ"), &tau, &model.rne(&q, &qd, &qdd));
         assert_close(&format!("{name} #{k} ∂τ/∂q"), &d_q, &dual_q);
         assert_close(&format!("{name} #{k} ∂τ/∂q̇ (rigid)"), &d_qd, &dual_qd);
+        // The first-moment form (links given as parameters, no centre of
+        // mass), which the world inertia takes when `centroidal` is absent.
+        let (tau_p, d_q_p, d_qd_p) =
+            rnea_derivatives::rnea_derivatives(&first_moment_form(model.chain()), &q, &qd, &qdd);
+        assert_close(&format!("{name} #{k} τ (first moments)"), &tau_p, &tau);
+        assert_close(
+            &format!("{name} #{k} ∂τ/∂q (first moments)"),
+            &d_q_p,
+            &dual_q,
+        );
+        assert_close(
+            &format!("{name} #{k} ∂τ/∂q̇ (first moments)"),
+            &d_qd_p,
+            &dual_qd,
+        );
         // The model's derivative adds exactly the viscous friction on the diagonal.
         let (model_q, model_qd) = model.inverse_dynamics_derivatives(&q, &qd, &qdd);
         let viscous = SMatrix::<f64, N, N>::from_diagonal(&SVector::from_fn(|i, _| {
