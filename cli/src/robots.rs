@@ -7,7 +7,7 @@
 
 use std::path::{Path, PathBuf};
 
-use symdyn_model::{Spec, urdf};
+use symdyn_model::{KEEP_NONPHYSICAL, Spec, urdf};
 
 use crate::cli::ChainArgs;
 use crate::error::CliError;
@@ -157,7 +157,10 @@ pub fn load_file(path: &Path, chain: &ChainArgs) -> Result<Robot, CliError> {
 fn parse_toml(text: &str, path: &Path, allow_nonphysical: bool) -> Result<Spec, CliError> {
     symdyn_model::toml_spec::read(text, allow_nonphysical).map_err(|e| CliError::Spec {
         path: path.to_path_buf(),
-        message: e.to_string(),
+        message: e.to_string().replace(
+            KEEP_NONPHYSICAL,
+            "set `allow_nonphysical = true` in the spec or pass `--allow-nonphysical`",
+        ),
     })
 }
 
@@ -191,7 +194,11 @@ fn parse_urdf(text: &str, path: &Path, chain: &ChainArgs) -> Result<Spec, CliErr
         Some(j) if chain.locks.iter().any(|(n, _)| n == j) => {
             CliError::invalid("--lock", format!("{}: {e}", path.display()))
         }
-        _ => spec_error(e.to_string()),
+        // A URDF has no key to set: the flag is the only way.
+        _ => spec_error(
+            e.to_string()
+                .replace(KEEP_NONPHYSICAL, "pass `--allow-nonphysical`"),
+        ),
     })
 }
 

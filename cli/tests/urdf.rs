@@ -172,7 +172,7 @@ fn allow_nonphysical_keeps_a_point_mass() {
     let err = run.user_error();
     assert!(
         err.contains("link 2 `inertia`: is not positive definite")
-            && err.contains("allow_nonphysical"),
+            && err.contains("pass `--allow-nonphysical` to keep it"),
         "{err}"
     );
     symdyn_in(&dir, &[&eval[..], &["--allow-nonphysical"]].concat()).ok();
@@ -198,6 +198,12 @@ fn allow_nonphysical_keeps_a_point_mass() {
     assert_ne!(point_mass, toml);
     std::fs::write(dir.join("rpr.toml"), point_mass).expect("write");
     let err = symdyn_in(&dir, &eval).user_error().to_string();
-    assert!(err.contains("is not positive definite"), "{err}");
+    assert!(
+        err.contains("is not positive definite")
+            && err.contains(
+                "set `allow_nonphysical = true` in the spec or pass `--allow-nonphysical`"
+            ),
+        "{err}"
+    );
     symdyn_in(&dir, &[&eval[..], &["--allow-nonphysical"]].concat()).ok();
 }

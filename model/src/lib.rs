@@ -50,4 +50,4 @@ pub use spec::{
     Angle, BodyAxis, Convention, Drive, Geometry, Joint, JointKind, Limits, Link, LockSource,
     MAX_DOF, Reduction, Shape, Spec, Transform,
 };
-pub use validate::{Field, Location, ValidationError};
+pub use validate::{Field, KEEP_NONPHYSICAL, Location, ValidationError};

@@ -461,6 +461,9 @@ pub enum Reduction {
         into: String,
         /// Its mass (kg).
         mass: f64,
+        /// How far its frame is from `into`'s (m): the chain is that much
+        /// longer where the centre-of-mass plausibility check looks.
+        distance: f64,
     },
     /// A link rigid with the fixed base (before the first movable joint, or
     /// outside the base link's subtree): no dynamic effect, listed only.
@@ -496,7 +499,9 @@ impl std::fmt::Display for Reduction {
                 };
                 write!(f, "locked joint `{joint}` at {value} ({why})")
             }
-            Reduction::Merged { link, into, mass } => {
+            Reduction::Merged {
+                link, into, mass, ..
+            } => {
                 write!(f, "merged link `{link}` ({mass} kg) into `{into}`")
             }
             Reduction::OnBase { link, mass } => write!(

@@ -14,7 +14,7 @@ use std::collections::HashMap;
 
 use nalgebra::Matrix3;
 
-use crate::spec::{Geometry, Joint, MAX_DOF, Spec, Transform};
+use crate::spec::{Geometry, Joint, MAX_DOF, Reduction, Spec, Transform};
 
 mod error;
 
@@ -94,11 +94,24 @@ impl Spec {
     }
 }
 
+/// How a plausibility message says to keep the data (the spec key, the
+/// derive's attribute and [`crate::urdf::Options`]'s field); a front end
+/// with another spelling (the CLI's `--allow-nonphysical`) replaces it.
+pub const KEEP_NONPHYSICAL: &str = "set `allow_nonphysical`";
+
 /// A bound on a plausible centre-of-mass distance: twice the chain's length
-/// (Σ |a| + |d| + translations + prismatic travel), at least 1 m.
+/// (Σ |a| + |d| + translations + prismatic travel, and for each chain link
+/// the farthest frame merged into it: a URDF's locked branches), at least 1 m.
 fn reach(spec: &Spec) -> f64 {
     let norm = |v: &[f64; 3]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
-    let mut length = norm(&spec.tool.translation);
+    let mut merged: HashMap<&str, f64> = HashMap::new();
+    for reduction in &spec.reductions {
+        if let Reduction::Merged { into, distance, .. } = reduction {
+            let farthest = merged.entry(into.as_str()).or_insert(0.0);
+            *farthest = farthest.max(*distance);
+        }
+    }
+    let mut length = norm(&spec.tool.translation) + merged.values().sum::<f64>();
     for joint in &spec.joints {
         length += match &joint.geometry {
             Geometry::Dh { d, a, .. } => d.abs() + a.abs(),
@@ -352,12 +365,12 @@ fn check_link(
         if !massless {
             errors.push(err(
                 Field::Mass,
-                "is 0 with a nonzero inertia: a link with rotational inertia has mass (set `allow_nonphysical` to reproduce published data as is)".into(),
+                format!("is 0 with a nonzero inertia: a link with rotational inertia has mass ({KEEP_NONPHYSICAL} to reproduce published data as is)"),
             ));
         } else if !moves_inertia {
             errors.push(err(
                 Field::Mass,
-                "is 0, and so is every link beyond it, so this joint moves no mass: B(q) is singular at every q (end the chain at a link with mass, give the drives armature, or set `allow_nonphysical`)".into(),
+                format!("is 0, and so is every link beyond it, so this joint moves no mass: B(q) is singular at every q (end the chain at a link with mass, give the drives armature, or {KEEP_NONPHYSICAL})"),
             ));
         }
     }
@@ -369,7 +382,7 @@ fn check_link(
             errors.push(err(
                 Field::Com,
                 format!(
-                    "the centre of mass is {distance:.3} m from the link frame, more than twice the robot's length ({reach:.3} m); set `allow_nonphysical` to keep it"
+                    "the centre of mass is {distance:.3} m from the link frame, more than twice the robot's length ({reach:.3} m); {KEEP_NONPHYSICAL} to keep it"
                 ),
             ));
         }
@@ -399,14 +412,14 @@ fn check_link(
         errors.push(err(
             Field::Inertia,
             format!(
-                "is not positive definite (principal moments {i1:.6e}, {i2:.6e}, {i3:.6e}); set `allow_nonphysical` to keep it"
+                "is not positive definite (principal moments {i1:.6e}, {i2:.6e}, {i3:.6e}); {KEEP_NONPHYSICAL} to keep it"
             ),
         ));
     } else if i1 + i2 < i3 * (1.0 - 1e-9) {
         errors.push(err(
             Field::Inertia,
             format!(
-                "violates the triangle inequality: principal moments {i1:.6e} + {i2:.6e} < {i3:.6e}; set `allow_nonphysical` to keep it"
+                "violates the triangle inequality: principal moments {i1:.6e} + {i2:.6e} < {i3:.6e}; {KEEP_NONPHYSICAL} to keep it"
             ),
         ));
     }

@@ -394,3 +394,38 @@ fn locks_that_cannot_be_honoured_are_errors() {
         "{err}"
     );
 }
+
+/// A side branch welded to the chain makes the robot longer where the
+/// centre-of-mass plausibility check looks: a boom of five 0.6 m fixed
+/// segments on the first link, its 50 kg at the end, puts that link's
+/// merged centre of mass beyond twice the chain's own length and is read;
+/// the same link's `<inertial>` 1000 times too far out (millimetres read
+/// as metres) is still refused, naming the link.
+#[test]
+fn a_welded_branch_lengthens_the_chain_for_the_centre_of_mass_check() {
+    let segment = |k: usize, parent: &str| {
+        format!(
+            r#"<joint name="boom{k}" type="fixed"><parent link="{parent}"/><child link="boom{k}"/><origin xyz="0.6 0 0"/></joint><link name="boom{k}"/>"#
+        )
+    };
+    let mut boom = segment(1, "l1");
+    for k in 2..=5 {
+        boom += &segment(k, &format!("boom{}", k - 1));
+    }
+    let end = r#"<joint name="boom_end" type="fixed"><parent link="boom5"/><child link="boom_end"/><origin xyz="0 0 0"/></joint>"#;
+    let read_boom = |end_link: &str| read(&arm(&format!("{boom}{end}{end_link}")), &[]);
+    let spec = read_boom(&link("boom_end", 50.0)).unwrap();
+    let com = spec.joints[0].link.com;
+    let distance = com.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let chain_length: f64 = 2.0 * 0.1f64.hypot(0.2).hypot(0.3);
+    assert!(
+        distance > 2.0 * chain_length.max(0.5),
+        "the boom must take the centre of mass past the chain's own reach: {distance}"
+    );
+    let typo = link("boom_end", 50.0).replace("xyz=\"0.05 0.01 0.02\"", "xyz=\"50 10 20\"");
+    let err = read_boom(&typo).unwrap_err().to_string();
+    assert!(
+        err.contains("the centre of mass is") && err.contains("j1"),
+        "{err}"
+    );
+}

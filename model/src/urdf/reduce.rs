@@ -60,15 +60,18 @@ pub(crate) fn chain(
                  owner: &Option<String>,
                  name: &str,
                  part: &Body,
+                 frame: &Transform,
                  reductions: &mut Vec<Reduction>| {
         match (body, owner) {
             (Some(b), Some(into)) => {
                 *b = b.merged(part);
                 if part.mass != 0.0 {
+                    let [x, y, z] = frame.translation;
                     reductions.push(Reduction::Merged {
                         link: name.to_string(),
                         into: into.clone(),
                         mass: part.mass,
+                        distance: (x * x + y * y + z * z).sqrt(),
                     });
                 }
             }
@@ -93,11 +96,18 @@ pub(crate) fn chain(
     for link in &tree.robot.links {
         if !below_base.contains(link.name.as_str()) {
             let part = Body::from_urdf(&link.inertial);
-            merge(None, &None, &link.name, &part, &mut reductions);
+            merge(
+                None,
+                &None,
+                &link.name,
+                &part,
+                &Transform::IDENTITY,
+                &mut reductions,
+            );
         }
     }
-    side_branches(tree, base, &on_path, &locked, &mut |name, part| {
-        merge(None, &None, name, part, &mut reductions);
+    side_branches(tree, base, &on_path, &locked, &mut |name, part, frame| {
+        merge(None, &None, name, part, frame, &mut reductions);
     })?;
     for joint in &path {
         let child = joint.child.link.as_str();
@@ -109,14 +119,16 @@ pub(crate) fn chain(
                 &owner,
                 child,
                 &own.moved(&origin),
+                &origin,
                 &mut reductions,
             );
-            side_branches(tree, child, &on_path, &locked, &mut |name, part| {
+            side_branches(tree, child, &on_path, &locked, &mut |name, part, frame| {
                 merge(
                     bodies.last_mut(),
                     &owner,
                     name,
                     &part.moved(&origin),
+                    &origin.compose(frame),
                     &mut reductions,
                 );
             })?;
@@ -126,8 +138,15 @@ pub(crate) fn chain(
         spec.joints.push(movable(joint, origin)?);
         bodies.push(own);
         owner = Some(child.to_string());
-        side_branches(tree, child, &on_path, &locked, &mut |name, part| {
-            merge(bodies.last_mut(), &owner, name, part, &mut reductions);
+        side_branches(tree, child, &on_path, &locked, &mut |name, part, frame| {
+            merge(
+                bodies.last_mut(),
+                &owner,
+                name,
+                part,
+                frame,
+                &mut reductions,
+            );
         })?;
         pending = Transform::IDENTITY;
     }
@@ -226,7 +245,7 @@ fn side_branches(
     from: &str,
     on_path: &HashSet<&str>,
     locked: &HashMap<&str, (f64, LockSource)>,
-    visit: &mut dyn FnMut(&str, &Body),
+    visit: &mut dyn FnMut(&str, &Body, &Transform),
 ) -> Result<(), UrdfError> {
     let mut stack = vec![(from, Transform::IDENTITY)];
     while let Some((at, pose_at)) = stack.pop() {
@@ -243,6 +262,7 @@ fn side_branches(
             visit(
                 child,
                 &Body::from_urdf(&tree.links[child].inertial).moved(&placement),
+                &placement,
             );
             stack.push((child, placement));
         }
