@@ -117,6 +117,26 @@ fn default_locks_are_zero_clamped_into_the_limits() {
             source: LockSource::Default
         }
     );
+    // Limits that hold a joint at one position lock it there; [0, 0] is
+    // "unlimited" (urdf-rs's reading of a missing <limit>, and files'): zero.
+    let held = r#"<limit lower="0.3" upper="0.3" effort="1" velocity="1"/>"#;
+    same_dynamics(
+        &read(&arm(&side("revolute", held, "0 0 0")), &[]).unwrap(),
+        &read(&arm(&side("fixed", "", "0 0 0.3")), &[]).unwrap(),
+    );
+    let zero = r#"<limit lower="0" upper="0" effort="1" velocity="1"/>"#;
+    same_dynamics(
+        &read(&arm(&side("revolute", zero, "0 0 0")), &[]).unwrap(),
+        &read(&arm(&side("fixed", "", "0 0 0")), &[]).unwrap(),
+    );
+    // On the chain such a joint cannot move: an error naming it.
+    let err = read(&arm("").replacen(LIMIT, held, 1), &[])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("joint `j1` on the chain has the limits [0.3, 0.3]"),
+        "{err}"
+    );
     // A continuous joint has no limits: zero.
     let continuous = read(&arm(&side("continuous", "", "0 0 0")), &[]).unwrap();
     same_dynamics(

@@ -197,7 +197,18 @@ fn movable(joint: &urdf_rs::Joint, origin: Transform) -> Result<Joint, UrdfError
     };
     let axis = unit_axis(joint)?;
     let limit = &joint.limit;
-    let bounded = joint.joint_type != urdf_rs::JointType::Continuous && limit.lower < limit.upper;
+    if let Some([lo, hi]) = bounds(joint)
+        && lo == hi
+    {
+        return Err(UrdfError::at_joint(
+            &joint.name,
+            format!(
+                "joint `{}` on the chain has the limits [{lo}, {hi}], which leave it no motion: make it a fixed joint at that position, or end the chain before it",
+                joint.name
+            ),
+        ));
+    }
+    let bounded = bounds(joint).is_some();
     let positive = |v: f64| (v > 0.0).then_some(v);
     let dynamics = joint.dynamics.as_ref();
     let friction = dynamics.map_or(0.0, |d| d.friction);
@@ -422,13 +433,17 @@ fn resolve(
     Ok((value, LockSource::Default))
 }
 
-/// `[lower, upper]` of a limited joint (revolute or prismatic with
-/// `lower < upper`; urdf-rs reads a missing `<limit>` as `[0, 0]`).
+/// `[lower, upper]` of a limited joint: revolute or prismatic with
+/// `lower < upper`, or `lower = upper` other than 0 (a joint held at one
+/// position). `[0, 0]` is what urdf-rs reads for a missing `<limit>` and
+/// what files write for "unlimited" (example-robot-data's pendulums and
+/// wheels), so it bounds nothing.
 fn bounds(joint: &urdf_rs::Joint) -> Option<[f64; 2]> {
     let l = &joint.limit;
+    let held = l.lower == l.upper && l.lower != 0.0;
     (matches!(
         joint.joint_type,
         urdf_rs::JointType::Revolute | urdf_rs::JointType::Prismatic
-    ) && l.lower < l.upper)
+    ) && (l.lower < l.upper || held))
         .then_some([l.lower, l.upper])
 }
