@@ -357,19 +357,6 @@ fn structural_faults_name_their_element() {
             "form a cycle",
         ),
         (
-            arm(&format!(
-                "{}<link name=\"x\"/>",
-                joint(
-                    "m",
-                    "revolute",
-                    "l2",
-                    "x",
-                    &format!("{LIMIT}<mimic joint=\"nobody\"/>")
-                )
-            )),
-            "joint `m` mimics `nobody`, which the URDF does not define",
-        ),
-        (
             "<robot name=\"x\"><link></robot>".to_string(),
             "cannot parse the URDF",
         ),
@@ -378,6 +365,48 @@ fn structural_faults_name_their_element() {
         let err = read(&xml, &[]).unwrap_err().to_string();
         assert!(err.contains(needle), "`{err}` lacks `{needle}`");
     }
+}
+
+/// A `<mimic>` naming a joint the file does not define (Alex's psyonic
+/// hand writes `index_q1` for `Left_index_q1`) leaves the joint without a
+/// value: an error where the chain needs one (off the chain, to lock it),
+/// naming the fix; with a `lock` it is locked there like any joint; and a
+/// chain that does not need it reads.
+#[test]
+fn a_mimic_of_an_undefined_joint_needs_a_lock() {
+    let hand = |mimic: &str| {
+        arm(&format!(
+            "{}{}",
+            joint("m", "revolute", "l2", "x", &format!("{LIMIT}{mimic}")),
+            link("x", 3.0)
+        ))
+    };
+    let broken = hand(r#"<mimic joint="nobody" multiplier="2"/>"#);
+    let err = read(&broken, &[]).unwrap_err().to_string();
+    assert!(
+        err.contains("joint `m` mimics `nobody`, which the URDF does not define")
+            && err.contains("--lock m=VALUE"),
+        "{err}"
+    );
+    let locked = read(&broken, &[("m", 0.4)]).unwrap();
+    same_dynamics(&locked, &read(&hand(""), &[("m", 0.4)]).unwrap());
+    assert!(locked.reduction_lines()[0].contains("locked joint `m` at 0.4 (given)"));
+    // The chain base → x runs through m: the mimic is on the chain.
+    let err = urdf::read(&broken, &urdf::Options::new("base", "x"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("joint `m` on the chain mimics `nobody`"),
+        "{err}"
+    );
+    // Hung from the base link, above the chain l1 → tip: no value needed.
+    let above = broken.replacen(
+        r#"<parent link="l2"/><child link="x"/>"#,
+        r#"<parent link="base"/><child link="x"/>"#,
+        1,
+    );
+    assert_ne!(above, broken);
+    urdf::read(&above, &urdf::Options::new("l1", "tip")).unwrap();
 }
 
 #[test]

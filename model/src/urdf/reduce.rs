@@ -331,7 +331,11 @@ fn lock_values<'a>(
             Some("it is on the chain and keeps its coordinate")
         } else if !lockable.contains(name.as_str()) {
             Some("it is not below the base link")
-        } else if joint.mimic.is_some() {
+        } else if joint
+            .mimic
+            .as_ref()
+            .is_some_and(|m| tree.joints.contains_key(m.joint.as_str()))
+        {
             Some("it is a <mimic> joint: lock its master instead")
         } else {
             None
@@ -401,7 +405,19 @@ fn resolve(
 ) -> Result<(f64, LockSource), UrdfError> {
     let name = joint.name.as_str();
     if let Some(mimic) = &joint.mimic {
-        let master = tree.joints[mimic.joint.as_str()];
+        let Some(&master) = tree.joints.get(mimic.joint.as_str()) else {
+            // Its master is not in the file, so only a given value places it.
+            return match given.get(name) {
+                Some(&v) => Ok((v, LockSource::User)),
+                None => Err(UrdfError::at_joint(
+                    name,
+                    format!(
+                        "joint `{name}` mimics `{}`, which the URDF does not define: give its value with `lock` (`--lock {name}=VALUE`), or delete its <mimic>",
+                        mimic.joint
+                    ),
+                )),
+            };
+        };
         if is_movable(master) && on_path.contains(master.name.as_str()) {
             return Err(UrdfError::at_joint(
                 name,

@@ -1,7 +1,8 @@
 //! The URDF as a checked kinematic tree: unique link and joint names, every
 //! referenced link defined, one parent per link, no cycles, ordered limits,
-//! movable mimic joints naming a joint that exists (a fixed master is at
-//! its zero; a fixed joint's `<mimic>` cannot move it and is only listed).
+//! finite mimic multipliers and offsets (a fixed master is at its zero; a
+//! fixed joint's `<mimic>` cannot move it and is only listed; an undefined
+//! master is the reduction's to report, where the value is needed).
 //! Each error names its element.
 
 use std::collections::HashMap;
@@ -116,16 +117,9 @@ impl<'a> Tree<'a> {
             let Some(mimic) = joint.mimic.as_ref().filter(|_| is_movable(joint)) else {
                 continue;
             };
+            // An undefined master matters only where the joint's value is
+            // needed: the reduction asks for a `lock` then.
             let name = &joint.name;
-            if !self.joints.contains_key(mimic.joint.as_str()) {
-                return Err(UrdfError::at_joint(
-                    name,
-                    format!(
-                        "joint `{name}` mimics `{}`, which the URDF does not define",
-                        mimic.joint
-                    ),
-                ));
-            }
             for (what, v) in [("multiplier", mimic.multiplier), ("offset", mimic.offset)] {
                 if let Some(v) = v
                     && !v.is_finite()
