@@ -425,7 +425,8 @@ pub struct Spec {
     /// What a front end removed to reach this serial chain (URDF: locked
     /// joints and merged links), in the order it did so; empty for DH specs.
     /// Plain data for the generated doc comment and `symdyn generate`'s
-    /// header: see [`Spec::reduction_lines`].
+    /// header (see [`Spec::reduction_lines`]); validation reads the merged
+    /// links' distances.
     pub reductions: Vec<Reduction>,
 }
 
@@ -461,8 +462,10 @@ pub enum Reduction {
         into: String,
         /// Its mass (kg).
         mass: f64,
-        /// How far its frame is from `into`'s (m): the chain is that much
-        /// longer where the centre-of-mass plausibility check looks.
+        /// How much longer it makes the chain (m), for the centre-of-mass
+        /// plausibility check: the distance of its frame from the path link
+        /// its branch hangs from, 0 for a link on the path (whose offset the
+        /// chain already counts).
         distance: f64,
     },
     /// A link rigid with the fixed base (before the first movable joint, or

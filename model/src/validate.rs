@@ -10,7 +10,7 @@
 //! virtual link between two joints) is physical while the joints moving it
 //! still move inertia beyond it.
 
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 
 use nalgebra::Matrix3;
 
@@ -104,7 +104,8 @@ pub const KEEP_NONPHYSICAL: &str = "set `allow_nonphysical`";
 /// the farthest frame merged into it: a URDF's locked branches), at least 1 m.
 fn reach(spec: &Spec) -> f64 {
     let norm = |v: &[f64; 3]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
-    let mut merged: HashMap<&str, f64> = HashMap::new();
+    // Ordered, so that the sum rounds the same way every run.
+    let mut merged: BTreeMap<&str, f64> = BTreeMap::new();
     for reduction in &spec.reductions {
         if let Reduction::Merged { into, distance, .. } = reduction {
             let farthest = merged.entry(into.as_str()).or_insert(0.0);

@@ -129,6 +129,11 @@ fn default_locks_are_zero_clamped_into_the_limits() {
         &read(&arm(&side("revolute", zero, "0 0 0")), &[]).unwrap(),
         &read(&arm(&side("fixed", "", "0 0 0")), &[]).unwrap(),
     );
+    // A lock elsewhere is outside them.
+    let err = read(&arm(&side("revolute", held, "0 0 0")), &[("side", 0.5)])
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("outside its limits [0.3, 0.3]"), "{err}");
     // On the chain such a joint cannot move: an error naming it.
     let err = read(&arm("").replacen(LIMIT, held, 1), &[])
         .unwrap_err()
@@ -464,13 +469,11 @@ fn a_welded_branch_lengthens_the_chain_for_the_centre_of_mass_check() {
     let end = r#"<joint name="boom_end" type="fixed"><parent link="boom5"/><child link="boom_end"/><origin xyz="0 0 0"/></joint>"#;
     let read_boom = |end_link: &str| read(&arm(&format!("{boom}{end}{end_link}")), &[]);
     let spec = read_boom(&link("boom_end", 50.0)).unwrap();
-    let com = spec.joints[0].link.com;
-    let distance = com.iter().map(|x| x * x).sum::<f64>().sqrt();
-    let chain_length: f64 = 2.0 * 0.1f64.hypot(0.2).hypot(0.3);
-    assert!(
-        distance > 2.0 * chain_length.max(0.5),
-        "the boom must take the centre of mass past the chain's own reach: {distance}"
-    );
+    // Without the merged links' distances the chain alone is too short.
+    let mut chain_only = spec.clone();
+    chain_only.reductions.clear();
+    let err = chain_only.validate().unwrap_err().to_string();
+    assert!(err.contains("the centre of mass is"), "{err}");
     let typo = link("boom_end", 50.0).replace("xyz=\"0.05 0.01 0.02\"", "xyz=\"50 10 20\"");
     let err = read_boom(&typo).unwrap_err().to_string();
     assert!(

@@ -60,18 +60,17 @@ pub(crate) fn chain(
                  owner: &Option<String>,
                  name: &str,
                  part: &Body,
-                 frame: &Transform,
+                 lengthens: f64,
                  reductions: &mut Vec<Reduction>| {
         match (body, owner) {
             (Some(b), Some(into)) => {
                 *b = b.merged(part);
                 if part.mass != 0.0 {
-                    let [x, y, z] = frame.translation;
                     reductions.push(Reduction::Merged {
                         link: name.to_string(),
                         into: into.clone(),
                         mass: part.mass,
-                        distance: (x * x + y * y + z * z).sqrt(),
+                        distance: lengthens,
                     });
                 }
             }
@@ -96,18 +95,11 @@ pub(crate) fn chain(
     for link in &tree.robot.links {
         if !below_base.contains(link.name.as_str()) {
             let part = Body::from_urdf(&link.inertial);
-            merge(
-                None,
-                &None,
-                &link.name,
-                &part,
-                &Transform::IDENTITY,
-                &mut reductions,
-            );
+            merge(None, &None, &link.name, &part, 0.0, &mut reductions);
         }
     }
     side_branches(tree, base, &on_path, &locked, &mut |name, part, frame| {
-        merge(None, &None, name, part, frame, &mut reductions);
+        merge(None, &None, name, part, reach(frame), &mut reductions);
     })?;
     for joint in &path {
         let child = joint.child.link.as_str();
@@ -119,7 +111,8 @@ pub(crate) fn chain(
                 &owner,
                 child,
                 &own.moved(&origin),
-                &origin,
+                // On the path: the chain already counts its offset.
+                0.0,
                 &mut reductions,
             );
             side_branches(tree, child, &on_path, &locked, &mut |name, part, frame| {
@@ -128,7 +121,7 @@ pub(crate) fn chain(
                     &owner,
                     name,
                     &part.moved(&origin),
-                    &origin.compose(frame),
+                    reach(frame),
                     &mut reductions,
                 );
             })?;
@@ -144,7 +137,7 @@ pub(crate) fn chain(
                 &owner,
                 name,
                 part,
-                frame,
+                reach(frame),
                 &mut reductions,
             );
         })?;
@@ -197,7 +190,8 @@ fn movable(joint: &urdf_rs::Joint, origin: Transform) -> Result<Joint, UrdfError
     };
     let axis = unit_axis(joint)?;
     let limit = &joint.limit;
-    if let Some([lo, hi]) = bounds(joint)
+    let bounds = bounds(joint);
+    if let Some([lo, hi]) = bounds
         && lo == hi
     {
         return Err(UrdfError::at_joint(
@@ -208,7 +202,6 @@ fn movable(joint: &urdf_rs::Joint, origin: Transform) -> Result<Joint, UrdfError
             ),
         ));
     }
-    let bounded = bounds(joint).is_some();
     let positive = |v: f64| (v > 0.0).then_some(v);
     let dynamics = joint.dynamics.as_ref();
     let friction = dynamics.map_or(0.0, |d| d.friction);
@@ -220,7 +213,7 @@ fn movable(joint: &urdf_rs::Joint, origin: Transform) -> Result<Joint, UrdfError
             axis: axis.into_inner().into(),
         },
         limits: Limits {
-            position: bounded.then_some([limit.lower, limit.upper]),
+            position: bounds,
             velocity: positive(limit.velocity),
             effort: positive(limit.effort),
         },
@@ -248,9 +241,17 @@ fn unit_axis(joint: &urdf_rs::Joint) -> Result<Unit<Vector3<f64>>, UrdfError> {
     Ok(Unit::new_unchecked(axis / norm))
 }
 
-/// Calls `visit(link, body)` for every link in the subtrees hanging off
-/// path link `from` through joints off the path, each body in `from`'s
+/// Calls `visit(link, body, frame)` for every link in the subtrees hanging
+/// off path link `from` through joints off the path, `frame` the link's
+/// pose in `from`'s frame at the locks, each body in `from`'s
 /// frame at the locked pose.
+/// How far a frame is from the frame it is expressed in: how much a branch
+/// lengthens the chain where the centre-of-mass plausibility check looks.
+fn reach(frame: &Transform) -> f64 {
+    let [x, y, z] = frame.translation;
+    (x * x + y * y + z * z).sqrt()
+}
+
 fn side_branches(
     tree: &Tree,
     from: &str,
