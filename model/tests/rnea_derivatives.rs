@@ -75,7 +75,11 @@ fn check<const N: usize>(name: &str, spec: &Spec, seed: u64) {
         // mass), which the world inertia takes when `centroidal` is absent.
         let (tau_p, d_q_p, d_qd_p) =
             rnea_derivatives::rnea_derivatives(&first_moment_form(model.chain()), &q, &qd, &qdd);
-        assert_close(&format!("{name} #{k} τ (first moments)"), &tau_p, &tau);
+        assert_close(
+            &format!("{name} #{k} τ (first moments)"),
+            &tau_p,
+            &model.rne(&q, &qd, &qdd),
+        );
         assert_close(
             &format!("{name} #{k} ∂τ/∂q (first moments)"),
             &d_q_p,
