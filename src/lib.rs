@@ -19,6 +19,7 @@
 pub mod analytic;
 pub mod math;
 mod op_count;
+pub mod rnea_derivatives;
 pub mod simd;
 mod traits;
 
@@ -41,7 +42,6 @@ pub use symdyn_core::JointKind;
 /// two scalars elsewhere): generated code computes pairs of statements of
 /// one shape on it.
 pub use symdyn_core::pair::f64x2;
-pub use symdyn_core::rnea_derivatives;
 #[cfg(feature = "std")]
 pub use symdyn_expr as expr;
 #[cfg(feature = "std")]

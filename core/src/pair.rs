@@ -31,6 +31,8 @@ pub trait PairOf<T>: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output
     fn splat(a: T) -> Self;
     /// The two lanes.
     fn lanes(self) -> [T; 2];
+    /// `a` added to the first lane, the second as it is.
+    fn add_first(self, a: T) -> Self;
 }
 
 impl Lanes for f64 {
@@ -51,6 +53,16 @@ impl PairOf<f64> for wide::f64x2 {
     #[inline(always)]
     fn lanes(self) -> [f64; 2] {
         self.to_array()
+    }
+
+    /// Adding `−0.0` is the identity for every `f64` (`+0.0` would turn a
+    /// `−0.0` lane into `+0.0`), so LLVM folds the second lane away and
+    /// this is one scalar addition into the low lane; `[a, +0.0]` would be
+    /// built with the register form of `vmovq` in AVX code, which
+    /// valgrind 3.19 cannot run (`benches/call_instructions.py`).
+    #[inline(always)]
+    fn add_first(self, a: f64) -> Self {
+        self + wide::f64x2::from([a, -0.0])
     }
 }
 
@@ -73,6 +85,11 @@ impl<T: Field> PairOf<T> for Pair<T> {
     #[inline(always)]
     fn lanes(self) -> [T; 2] {
         self.0
+    }
+
+    #[inline(always)]
+    fn add_first(self, a: T) -> Self {
+        Pair([self.0[0] + a, self.0[1]])
     }
 }
 
@@ -121,6 +138,9 @@ mod tests {
         assert_eq!(dot(&a, &b).lanes(), [4.0, 0.0]);
         assert_eq!((a[0] - b[0]).lanes(), [-2.0, 11.0]);
         assert_eq!((a[1] + b[1]).lanes(), [2.5, 20.5]);
+        assert_eq!(a[0].add_first(0.5).lanes(), [1.5, 10.0]);
+        let negative_zero = P::new(-0.0, -0.0).add_first(1.0).lanes()[1];
+        assert!(negative_zero == 0.0 && negative_zero.is_sign_negative());
     }
 
     #[test]

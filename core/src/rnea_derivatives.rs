@@ -229,7 +229,11 @@ fn add<T: Field>(a: [T; 6], b: [T; 6]) -> [T; 6] {
 /// symmetric); above the diagonal (`k < i`) `∂τ_k/∂q_i = S_k · (S_i ×* F_i
 /// + I^C_i Ψ̈_i + B^C_i Ψ̇_i)` and `∂τ_k/∂q̇_i = S_k · (2 I^C_i Ψ̇_i + B^C_i S_i)`,
 /// the subtree of `i` moved by `q_i` and by `q̇_i`.
-#[inline]
+///
+/// Inlined whole into its caller: generated code calls it through the
+/// facade's `symdyn::rnea_derivatives`, a function of its own compiled on
+/// both instruction sets of `symdyn::simd`.
+#[inline(always)]
 #[must_use]
 pub fn assemble<T: Lanes, const N: usize>(
     stage: &Stage<T, N>,
@@ -257,11 +261,12 @@ pub fn assemble<T: Lanes, const N: usize>(
 /// Each `∂τ/∂q` entry is computed with its `∂τ/∂q̇` twin in the two lanes
 /// of a [`Pair`]: the lanes `(Ψ̈_j, 2 Ψ̇_j)` and `(Ψ̇_j, S_j)` against one row
 /// give both entries of `(i, j)`, and one composite applied to them gives
-/// both subtree terms. Not inlined and over slices, so that they stay
-/// loops: unrolled at a fixed `N` they would be a third of a large arm's
-/// derivative function, which is what the staged form keeps out of the
-/// instruction cache.
-#[inline(never)]
+/// both subtree terms. Over slices, so that they stay loops (unrolled at a
+/// fixed `N` they would be a third of a large arm's derivative function);
+/// inlined into [`assemble`] and [`forward_dynamics_derivatives`], which
+/// generated code reaches through the facade's own (not inlined) functions,
+/// so that it is compiled for the instruction set the caller runs on.
+#[inline(always)]
 fn backward<T: Lanes, const N: usize>(
     stage: &Stage<T, N>,
     composites: &[Composite<T>; N],
@@ -304,7 +309,7 @@ fn backward<T: Lanes, const N: usize>(
         let inertial = composite.inertia_pairs(&motion[i]);
         let coriolis = composite.coriolis_pairs(&angular[i]);
         let subtree: [T::Pair; 6] =
-            core::array::from_fn(|k| inertial[k] + coriolis[k] + pair(moved[k], T::zero()));
+            core::array::from_fn(|k| (inertial[k] + coriolis[k]).add_first(moved[k]));
         for k in 0..i {
             let [dq, dqd] = pair::dot(&axis[k], &subtree).lanes();
             d_q[at(k, i)] = dq;
@@ -327,7 +332,9 @@ fn backward<T: Lanes, const N: usize>(
 ///    `∂q̈/∂x = −B⁻¹ ∂τ/∂x` (differentiating `B q̈ + n + τ_f = τ`).
 ///
 /// Every entry is NaN when `B` is not positive definite.
-#[inline(never)]
+///
+/// Inlined whole into its caller, as [`assemble`].
+#[inline(always)]
 #[must_use]
 pub fn forward_dynamics_derivatives<const N: usize>(
     stage: &Stage<f64, N>,
@@ -380,8 +387,37 @@ pub fn forward_dynamics_derivatives<const N: usize>(
     for (i, v) in viscous.iter().enumerate() {
         d_qd[(i, i)] += v;
     }
-    let neg_inv = -b_inv;
-    (neg_inv * d_q, neg_inv * d_qd, b_inv)
+    let (dqdd_dq, dqdd_dqd) = neg_products(&b_inv, &d_q, &d_qd);
+    (dqdd_dq, dqdd_dqd, b_inv)
+}
+
+/// `(−A X, −A Y)`, column by column: each column of `A` is loaded once for
+/// both products and scaled by the entries of `X` and `Y` (whole columns
+/// at a time, which LLVM keeps in SIMD registers; nalgebra's general
+/// product took twice as long on two 6 × 6 products here).
+#[inline(always)]
+fn neg_products<const N: usize>(
+    a: &SMatrix<f64, N, N>,
+    x: &SMatrix<f64, N, N>,
+    y: &SMatrix<f64, N, N>,
+) -> (SMatrix<f64, N, N>, SMatrix<f64, N, N>) {
+    let a = &a.data.0;
+    let (x, y) = (&x.data.0, &y.data.0);
+    let mut ax = [[0.0; N]; N];
+    let mut ay = [[0.0; N]; N];
+    for j in 0..N {
+        for k in 0..N {
+            let (u, v) = (-x[j][k], -y[j][k]);
+            for r in 0..N {
+                ax[j][r] += a[k][r] * u;
+                ay[j][r] += a[k][r] * v;
+            }
+        }
+    }
+    (
+        SMatrix::from_data(nalgebra::ArrayStorage(ax)),
+        SMatrix::from_data(nalgebra::ArrayStorage(ay)),
+    )
 }
 
 /// The arithmetic [`forward_dynamics_derivatives`] does for `n` joints
