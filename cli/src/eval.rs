@@ -274,10 +274,12 @@ fn row(values: &[f64]) -> String {
 }
 
 /// The same quantities from the expressions the generated code computes
-/// (`symdyn_codegen::compiled`: the derivation's cheapest form per entry),
-/// evaluated at the state.
+/// (`symdyn_codegen::compiled_named`: the derivation's cheapest form per
+/// entry, of these functions only), evaluated at the state.
 fn symbolic(spec: &Spec, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<Vec<Vec<f64>>, CliError> {
-    let compiled = symdyn_codegen::compiled(spec).map_err(|e| CliError::Model(e.to_string()))?;
+    let names = QUANTITIES.map(|(name, _)| name);
+    let compiled =
+        symdyn_codegen::compiled_named(spec, &names).map_err(|e| CliError::Model(e.to_string()))?;
     let n = spec.dof();
     let mut env = Env::new();
     for (i, ((q, qd), qdd)) in q.iter().zip(qd).zip(qdd).enumerate() {

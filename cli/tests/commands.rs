@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{robot_file, scratch, symdyn, symdyn_in};
+use common::{eval_entries, eval_quantity, robot_file, scratch, symdyn, symdyn_in};
 
 /// ERRATA.md's independent reference for the study arm at
 /// q = (π/6, −0.15, −π/3), q̇ = (9, 14, −7), q̈ = (−4, 2.5, 5).
@@ -268,31 +268,14 @@ fn eval_matches_the_errata_reference_symbolically_and_numerically() {
         "--json",
     ]);
     let json: serde_json::Value = serde_json::from_str(run.ok()).expect("JSON");
-    let quantity = |name: &str| {
-        json["quantities"]
-            .as_array()
-            .expect("array")
-            .iter()
-            .find(|q| q["name"] == name)
-            .unwrap_or_else(|| panic!("no {name}"))
-            .clone()
-    };
-    let values = |q: &serde_json::Value, key: &str| -> Vec<f64> {
-        q[key]
-            .as_array()
-            .expect(key)
-            .iter()
-            .map(|v| v.as_f64().expect("number"))
-            .collect()
-    };
     for (name, reference) in [
         ("mass_matrix", &ERRATA_B[..]),
         ("gravity", &ERRATA_G[..]),
         ("inverse_dynamics", &ERRATA_TAU[..]),
     ] {
-        let q = quantity(name);
+        let q = eval_quantity(&json, name);
         for key in ["numeric", "symbolic"] {
-            for (got, want) in values(&q, key).iter().zip(reference) {
+            for (got, want) in eval_entries(&q, key).iter().zip(reference) {
                 // ERRATA gives six or seven significant digits.
                 assert!(
                     (got - want).abs() < 1e-5 * want.abs().max(1.0),

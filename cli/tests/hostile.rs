@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{robot_file, scratch, symdyn, symdyn_in};
+use common::{eval_entries, eval_quantity, robot_file, scratch, symdyn, symdyn_in};
 
 /// The lines of stderr, without cargo's or clap's blank lines.
 fn lines(text: &str) -> Vec<&str> {
@@ -48,6 +48,69 @@ fn eval_counts_nan_and_overflow_as_disagreement_and_names_them() {
     assert!(!tau["numeric_not_finite"].as_array().unwrap().is_empty());
     // A finite state still agrees and succeeds.
     symdyn(&["eval", "rpr", "--q", "0,0,0", "--qd", "1,0,0"]).ok();
+}
+
+/// A robot kept with a joint that moves no mass (`allow_nonphysical`): its
+/// `B` is singular at every `q`, so no forward dynamics exists, but the six
+/// quantities `eval` shows do, and it shows them.
+#[test]
+fn eval_shows_a_robot_whose_forward_dynamics_is_undefined() {
+    let dir = scratch("massless-tip");
+    let spec = r#"name = "massless_tip"
+convention = "standard"
+gravity = [0.0, -9.81, 0.0]
+allow_nonphysical = true
+
+[[joint]]
+name = "q1"
+type = "revolute"
+theta = 0.0
+d = 0.0
+a = 0.4
+alpha = 0.0
+mass = 2.0
+com = [-0.2, 0.0, 0.0]
+inertia = [0.001, 0.03, 0.03, 0.0, 0.0, 0.0]
+
+[[joint]]
+name = "q2"
+type = "revolute"
+theta = 0.0
+d = 0.0
+a = 0.3
+alpha = 0.0
+mass = 0.0
+com = [0.0, 0.0, 0.0]
+inertia = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+"#;
+    std::fs::write(dir.join("tip.toml"), spec).expect("write");
+    // The generated code cannot have `forward_dynamics`: `generate` says why.
+    let generate = symdyn_in(&dir, &["generate", "tip.toml"]);
+    let err = generate.user_error();
+    assert!(
+        err.contains("forward_dynamics") && err.contains("singular"),
+        "{err}"
+    );
+    let run = symdyn_in(
+        &dir,
+        &[
+            "eval", "tip.toml", "--q", "0.3,0.5", "--qd", "1,2", "--json",
+        ],
+    );
+    let json: serde_json::Value = serde_json::from_str(run.ok()).expect("JSON");
+    for side in ["symbolic", "numeric"] {
+        // Row-major B: the massless joint's row and column are zero, and
+        // the first joint carries the one link: m (a/2)² + I_zz = 0.11.
+        let b = eval_entries(&eval_quantity(&json, "mass_matrix"), side);
+        assert_eq!(b[1], 0.0, "{side} B12");
+        assert_eq!(b[2], 0.0, "{side} B21");
+        assert_eq!(b[3], 0.0, "{side} B22");
+        assert!((b[0] - 0.11).abs() < 1e-12, "{side} B11 = {}", b[0]);
+        // The tip's pose still follows both joints: x = 0.4 c1 + 0.3 c12.
+        let pose = eval_entries(&eval_quantity(&json, "fkine"), side);
+        let x = 0.4 * 0.3f64.cos() + 0.3 * 0.8f64.cos();
+        assert!((pose[3] - x).abs() < 1e-12, "{side} x = {}", pose[3]);
+    }
 }
 
 #[test]

@@ -400,9 +400,12 @@ pub struct Compiled {
 
 /// Every generated function's [`Compiled`] expressions, in emission order:
 /// what `symdyn eval` evaluates.
-pub fn compiled(out: &Outputs) -> Result<Vec<Compiled>, Error> {
+pub fn compiled(out: &Outputs, wanted: impl Fn(&str) -> bool) -> Result<Vec<Compiled>, Error> {
     let mut all = Vec::new();
-    for d in FUNCTIONS.iter().filter(|d| emitted(d, out)) {
+    for d in FUNCTIONS
+        .iter()
+        .filter(|d| emitted(d, out) && wanted(d.name))
+    {
         if let Content::Exprs(source) | Content::Derivatives(source, _) = d.content {
             let (_, _, outputs) =
                 choose(d, &source(out), out.dof).map_err(|e| e.in_function(d.name))?;

@@ -250,7 +250,30 @@ pub fn op_counts(spec: &Spec, options: &Options) -> Result<Vec<emit::FunctionOps
 pub fn compiled(spec: &Spec) -> Result<Vec<Compiled>, Error> {
     spec.validate().map_err(|e| Error::Invalid(e.to_string()))?;
     let outputs = derive::outputs(spec, false, true)?;
-    emit::compiled(&outputs)
+    emit::compiled(&outputs, |_| true)
+}
+
+/// [`compiled`] for the functions named in `names` only (in emission
+/// order; a name no function has is an error). The others are not
+/// scheduled, so one that cannot be emitted — `forward_dynamics` of a
+/// robot kept with a joint that moves no mass, whose `B` is singular at
+/// every `q` — does not stop the rest, and the derivatives are derived
+/// only when one of them is named.
+pub fn compiled_named(spec: &Spec, names: &[&str]) -> Result<Vec<Compiled>, Error> {
+    if let Some(unknown) = names
+        .iter()
+        .find(|name| !table::FUNCTIONS.iter().any(|d| d.name == **name))
+    {
+        return Err(Error::Invalid(format!(
+            "no generated function is named `{unknown}`"
+        )));
+    }
+    spec.validate().map_err(|e| Error::Invalid(e.to_string()))?;
+    let derivatives = table::FUNCTIONS
+        .iter()
+        .any(|d| d.group == table::Group::Derivatives && names.contains(&d.name));
+    let outputs = derive::outputs(spec, false, derivatives)?;
+    emit::compiled(&outputs, |name| names.contains(&name))
 }
 
 /// [`generate`], formatted as a source file with prettyplease.
@@ -323,6 +346,30 @@ mod tests {
             lexed.to_string(),
             generate(&spec, &options).unwrap().to_string()
         );
+    }
+
+    /// `compiled_named` gives the named functions, in emission order, with
+    /// the expressions `compiled` gives for them; an unknown name is an error.
+    #[test]
+    fn compiled_named_gives_those_functions_only() {
+        let spec = Spec::study_rpr();
+        let mut env = symdyn_expr::Env::new();
+        for (i, x) in [0.3, -0.1, 0.7].iter().enumerate() {
+            env.set(&format!("q{}", i + 1), *x);
+        }
+        // Each call resets the graph: evaluate before the next.
+        let values = |functions: &[Compiled], name: &str| {
+            let function = functions.iter().find(|c| c.name == name).unwrap();
+            symdyn_expr::eval_many(&function.outputs, &env).unwrap()
+        };
+        let all = compiled(&spec).unwrap();
+        let expected = [values(&all, "fkine"), values(&all, "gravity")];
+        let some = compiled_named(&spec, &["gravity", "fkine"]).unwrap();
+        let names: Vec<&str> = some.iter().map(|c| c.name).collect();
+        assert_eq!(names, ["fkine", "gravity"]);
+        assert_eq!([values(&some, "fkine"), values(&some, "gravity")], expected);
+        let err = compiled_named(&spec, &["gravity", "no_such"]).unwrap_err();
+        assert!(err.to_string().contains("`no_such`"), "{err}");
     }
 
     #[test]

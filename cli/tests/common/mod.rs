@@ -92,3 +92,24 @@ pub fn robot_file(name: &str) -> String {
         .display()
         .to_string()
 }
+
+/// The quantity `name` of `symdyn eval --json`'s output.
+pub fn eval_quantity(eval: &serde_json::Value, name: &str) -> serde_json::Value {
+    eval["quantities"]
+        .as_array()
+        .expect("quantities")
+        .iter()
+        .find(|q| q["name"] == name)
+        .unwrap_or_else(|| panic!("no {name}"))
+        .clone()
+}
+
+/// The entries of an eval quantity under `key` (`"numeric"` or `"symbolic"`).
+pub fn eval_entries(quantity: &serde_json::Value, key: &str) -> Vec<f64> {
+    quantity[key]
+        .as_array()
+        .expect(key)
+        .iter()
+        .map(|v| v.as_f64().expect("number"))
+        .collect()
+}
