@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Instructions per call of every generated function, counted by callgrind.
 
-    python3 benches/call_instructions.py [--binary PATH] [--callgrind-out FILE]
+    python3 benches/call_instructions.py [--binary PATH] [--callgrind-out FILE] [--separate]
 
 Builds `call_instructions` (release, the benchmark's profile) unless --binary
 names one, runs it under `valgrind --tool=callgrind`, and prints a Markdown
@@ -9,7 +9,11 @@ table: for each robot and function, the instructions of one call of the
 `RobotModel` method (inclusive: sin_cos_array and the staged derivatives'
 run-time half count), averaged over the calls. Deterministic, unlike the
 timings on a shared machine; it sees register copies and spills, not latency.
-Needs valgrind (Debian: `apt-get install valgrind`).
+Needs valgrind (Debian: `apt-get install valgrind`). On a CPU with AVX2 and FMA
+the functions take their fused x86-64-v3 path, as they do when timed;
+--separate counts the baseline path instead (symdyn::simd::set_fused(false)),
+which is also the way out when valgrind cannot decode an instruction of the
+fused code (the script then says which function holds it).
 """
 
 import argparse
@@ -80,10 +84,24 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--binary", help="a built call_instructions (default: build it)")
     parser.add_argument("--callgrind-out", default=os.path.join(ROOT, "target", "call_instructions.callgrind"))
+    parser.add_argument("--separate", action="store_true",
+                        help="count the separate baseline path, not the fused x86-64-v3 one")
     args = parser.parse_args()
     binary = args.binary or build()
-    subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={args.callgrind_out}", binary],
-                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    command = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={args.callgrind_out}", binary]
+    run = subprocess.run(command + (["--separate"] if args.separate else []),
+                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if run.returncode != 0:
+        undecoded = [l for l in run.stderr.splitlines()
+                     if "unhandled instruction bytes" in l or "Unrecognised instruction" in l
+                     or re.search(r"==\d+==\s+at 0x", l)]
+        print(f"error: callgrind stopped (exit status {run.returncode})", file=sys.stderr)
+        for line in undecoded[:4]:
+            print(f"  {line}", file=sys.stderr)
+        if undecoded and not args.separate:
+            print("valgrind cannot run an instruction of the fused x86-64-v3 code; "
+                  "--separate counts the baseline path", file=sys.stderr)
+        return 1
     table = {}
     for function, (cost, count) in per_call(args.callgrind_out).items():
         m = METHOD.search(function)

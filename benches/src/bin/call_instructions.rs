@@ -9,6 +9,10 @@
 //! ```sh
 //! python3 benches/call_instructions.py
 //! ```
+//!
+//! With the argument `--separate` every function takes its separate
+//! baseline path (`symdyn::simd::set_fused(false)`) instead of the fused
+//! x86-64-v3 one this CPU would run.
 
 use std::hint::black_box;
 
@@ -44,6 +48,9 @@ fn calls<const N: usize>(file: &str, robot: &dyn RobotModel<N>) {
 }
 
 fn main() {
+    if std::env::args().any(|a| a == "--separate") {
+        symdyn::simd::set_fused(false);
+    }
     calls::<3>("rpr", &Rpr);
     calls::<6>("puma560", &Puma560);
     calls::<6>("stanford", &Stanford);

@@ -241,10 +241,6 @@ fn unit_axis(joint: &urdf_rs::Joint) -> Result<Unit<Vector3<f64>>, UrdfError> {
     Ok(Unit::new_unchecked(axis / norm))
 }
 
-/// Calls `visit(link, body, frame)` for every link in the subtrees hanging
-/// off path link `from` through joints off the path, `frame` the link's
-/// pose in `from`'s frame at the locks, each body in `from`'s
-/// frame at the locked pose.
 /// How far a frame is from the frame it is expressed in: how much a branch
 /// lengthens the chain where the centre-of-mass plausibility check looks.
 fn reach(frame: &Transform) -> f64 {
@@ -252,6 +248,10 @@ fn reach(frame: &Transform) -> f64 {
     (x * x + y * y + z * z).sqrt()
 }
 
+/// Calls `visit(link, body, frame)` for every link in the subtrees hanging
+/// off path link `from` through joints off the path, `frame` the link's
+/// pose in `from`'s frame at the locks, each body in `from`'s frame at the
+/// locked pose.
 fn side_branches(
     tree: &Tree,
     from: &str,
