@@ -398,13 +398,13 @@ pub struct Compiled {
     pub outputs: Vec<Expr>,
 }
 
-/// Every generated function's [`Compiled`] expressions, in emission order:
-/// what `symdyn eval` evaluates.
-pub fn compiled(out: &Outputs, wanted: impl Fn(&str) -> bool) -> Result<Vec<Compiled>, Error> {
+/// The [`Compiled`] expressions of the generated functions named in
+/// `names`, in emission order: what `symdyn eval` evaluates.
+pub fn compiled(out: &Outputs, names: &[&str]) -> Result<Vec<Compiled>, Error> {
     let mut all = Vec::new();
     for d in FUNCTIONS
         .iter()
-        .filter(|d| emitted(d, out) && wanted(d.name))
+        .filter(|d| emitted(d, out) && names.contains(&d.name))
     {
         if let Content::Exprs(source) | Content::Derivatives(source, _) = d.content {
             let (_, _, outputs) =

@@ -248,9 +248,8 @@ pub fn op_counts(spec: &Spec, options: &Options) -> Result<Vec<emit::FunctionOps
 /// [`Outputs::friction`]). Runs the derivation on this thread's graph,
 /// which it resets first; the expressions stay valid until the next reset.
 pub fn compiled(spec: &Spec) -> Result<Vec<Compiled>, Error> {
-    spec.validate().map_err(|e| Error::Invalid(e.to_string()))?;
-    let outputs = derive::outputs(spec, false, true)?;
-    emit::compiled(&outputs, |_| true)
+    let every: Vec<&str> = table::FUNCTIONS.iter().map(|d| d.name).collect();
+    compiled_named(spec, &every)
 }
 
 /// [`compiled`] for the functions named in `names` only (in emission
@@ -273,7 +272,7 @@ pub fn compiled_named(spec: &Spec, names: &[&str]) -> Result<Vec<Compiled>, Erro
         .iter()
         .any(|d| d.group == table::Group::Derivatives && names.contains(&d.name));
     let outputs = derive::outputs(spec, false, derivatives)?;
-    emit::compiled(&outputs, |name| names.contains(&name))
+    emit::compiled(&outputs, names)
 }
 
 /// [`generate`], formatted as a source file with prettyplease.
