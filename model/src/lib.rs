@@ -22,6 +22,7 @@ pub mod energy;
 pub mod error;
 pub mod euler;
 pub mod gravity;
+pub mod grouping;
 pub mod ik;
 pub mod jacobian;
 pub mod kinematic_model;

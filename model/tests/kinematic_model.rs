@@ -6,7 +6,10 @@
 //! differences of the pose it returns; the local-frame CRBA behind
 //! `RobotModel::mass_matrix` (`CompositeModel`) against the generic
 //! link-frame CRBA the same way, and the composite-moment gravity behind
-//! `RobotModel::gravity` (and the generated `g`) against `RNE(q, 0, 0)`:
+//! `RobotModel::gravity` (and the generated `g`) against `RNE(q, 0, 0)`,
+//! and the grouped inertial parameters (`grouping.rs`, behind every
+//! generated joint-space quantity) against the physical links: the same
+//! τ, B and g:
 //! standard and modified DH (general7,
 //! modified_seven), prismatic joints (stanford, rpr, modified_seven,
 //! urdf_style), armature (puma560, puma_like, urdf_turns), full inertias and
@@ -19,7 +22,7 @@ mod common;
 use nalgebra::{Matrix3, SVector, Vector3};
 use symdyn_model::{
     Drive, Geometry, Joint, JointKind, Link, NumericModel, RobotModel, Spec, Transform, crba,
-    gravity, jacobian, kinematics, rne, toml_spec,
+    gravity, grouping, jacobian, kinematics, rne, toml_spec,
 };
 
 fn robot(stem: &str) -> Spec {
@@ -69,6 +72,29 @@ fn check<const N: usize>(name: &str, spec: &Spec, seed: u64) {
         let b = crba::mass_matrix(model.chain(), &q);
         let err = common::max_abs(&(model.mass_matrix(&q) - b)) / common::max_abs(&b);
         assert!(err < 1e-12, "{name} #{k} mass matrix: {err:.3e}");
+        let mut grouped = model.chain().clone();
+        grouped.links = grouping::grouped_links(model.chain());
+        let (qd, qdd) = (
+            common::random_vector::<N>(&mut rng, 2.0),
+            common::random_vector::<N>(&mut rng, 5.0),
+        );
+        let tau = rne::rne(model.chain(), &q, &qd, &qdd, true);
+        for (what, physical, value) in [
+            ("τ", tau, rne::rne(&grouped, &q, &qd, &qdd, true)),
+            ("g", g, gravity::gravity_torques(&grouped, &q)),
+        ] {
+            let err = common::max_abs(&(value - physical)) / common::max_abs(&physical).max(1.0);
+            assert!(err < 1e-12, "{name} #{k} grouped {what}: {err:.3e}");
+        }
+        let err = common::max_abs(&(crba::mass_matrix(&grouped, &q) - b)) / common::max_abs(&b);
+        assert!(err < 1e-12, "{name} #{k} grouped mass matrix: {err:.3e}");
+        for (i, (link, joint)) in grouped.links.iter().zip(&grouped.joints).enumerate() {
+            if joint.kind == JointKind::Revolute {
+                assert_eq!(link.mass, 0.0, "{name}: grouped link {i} keeps its mass");
+            } else {
+                assert_eq!(link.inertia, Matrix3::zeros(), "{name}: link {i}'s inertia");
+            }
+        }
         let h = 1e-6;
         for j in 0..N {
             let mut step = SVector::<f64, N>::zeros();

@@ -179,10 +179,10 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::forward_dynamics`], counted on the emitted code: 39 mul, 17 add, 2 div, 1 sin/cos.
+    /// Operations of [`Self::forward_dynamics`], counted on the emitted code: 33 mul, 14 add, 2 div, 1 sin/cos.
     pub const FORWARD_DYNAMICS_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 17,
-        mul: 39,
+        add: 14,
+        mul: 33,
         div: 2,
         trig: 1,
         sqrt: 0,
@@ -197,19 +197,19 @@ impl Rpr {
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::inverse_dynamics_derivatives`], counted on the emitted code: 32 mul, 12 add, 1 sin/cos.
+    /// Operations of [`Self::inverse_dynamics_derivatives`], counted on the emitted code: 29 mul, 11 add, 1 sin/cos.
     pub const INVERSE_DYNAMICS_DERIVATIVES_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 12,
-        mul: 32,
+        add: 11,
+        mul: 29,
         div: 0,
         trig: 1,
         sqrt: 0,
         atan2: 0,
     };
-    /// Operations of [`Self::forward_dynamics_derivatives`], counted on the emitted code: 90 mul, 41 add, 2 div, 1 sin/cos.
+    /// Operations of [`Self::forward_dynamics_derivatives`], counted on the emitted code: 83 mul, 36 add, 2 div, 1 sin/cos.
     pub const FORWARD_DYNAMICS_DERIVATIVES_OPS: ::symdyn::OpCount = ::symdyn::OpCount {
-        add: 41,
-        mul: 90,
+        add: 36,
+        mul: 83,
         div: 2,
         trig: 1,
         sqrt: 0,
@@ -451,12 +451,12 @@ impl Rpr {
     ) -> ::symdyn::nalgebra::SMatrix<f64, 3, 3> {
         let [_, _, q3] = q.data.0[0];
         let s3 = ::symdyn::math::sin(q3);
-        let b11 = 0.04576991666666667 * s3 * s3 - 0.23136 * s3 + 0.921495875;
+        let b11 = 0.04576991666666666 * s3 * s3 - 0.23136 * s3 + 0.921495875;
         let b23 = -(0.2892 * s3);
         ::symdyn::from_columns([
             [b11, 0.0, 0.0],
             [0.0, 4.57, b23],
-            [0.0, b23, 0.046774083333333334],
+            [0.0, b23, 0.04677408333333333],
         ])
     }
     /// Time derivative `Ḃ(q, q̇)` of the inertia matrix (symmetric; `Ḃ − 2C` is skew-symmetric). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of C + Cᵀ.
@@ -470,7 +470,7 @@ impl Rpr {
         let [_, _, qd3] = qd.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
         let t1 = qd3 * c3;
-        let bd11 = 0.09153983333333333 * t1 * s3 - 0.23136 * t1;
+        let bd11 = 0.09153983333333332 * t1 * s3 - 0.23136 * t1;
         let bd23 = -(0.2892 * t1);
         ::symdyn::from_columns([[bd11, 0.0, 0.0], [0.0, 0.0, bd23], [0.0, bd23, 0.0]])
     }
@@ -484,7 +484,7 @@ impl Rpr {
         let [_, _, q3] = q.data.0[0];
         let [qd1, _, qd3] = qd.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let t1 = 0.23136 * c3 - 0.09153983333333333 * c3 * s3;
+        let t1 = 0.23136 * c3 - 0.09153983333333332 * c3 * s3;
         let c31 = 0.5 * qd1 * t1;
         let c11 = -(0.5 * qd3 * t1);
         let c13 = -c31;
@@ -503,9 +503,9 @@ impl Rpr {
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
         let t1 = qd1 * qd3 * c3;
         let t2 = qd1 * qd1 * c3;
-        let h1 = 0.09153983333333333 * t1 * s3 - 0.23136 * t1;
+        let h1 = 0.09153983333333332 * t1 * s3 - 0.23136 * t1;
         let h2 = -(0.2892 * qd3 * qd3 * c3);
-        let h3 = 0.11568 * t2 - 0.04576991666666667 * t2 * s3;
+        let h3 = 0.11568 * t2 - 0.04576991666666666 * t2 * s3;
         ::symdyn::vector([h1, h2, h3])
     }
     /// Gravity torques `g(q) = ∂U/∂q` (the robot's gravity vector in the world frame), from the mass and first moment of each joint's subtree: `g_i = uᵢᵀ (h^C_i × a_i)`, `a_i = −g` in joint `i`'s axes.
@@ -542,11 +542,11 @@ impl Rpr {
         let t1 = qd1 * qd3 * c3;
         let t2 = qdd1 * s3;
         let t3 = qd1 * qd1 * c3;
-        let tau1 = 0.9214958750000001 * qdd1 - 0.23136 * (t1 + t2)
-            + 0.09153983333333332 * t1 * s3 + 0.04576991666666667 * t2 * s3;
+        let tau1 = 0.921495875 * qdd1 - 0.23136 * (t1 + t2)
+            + 0.09153983333333332 * t1 * s3 + 0.04576991666666666 * t2 * s3;
         let tau2 = 4.57 * qdd2 - 0.2892 * (qd3 * qd3 * c3 + qdd3 * s3) + 44.8317;
-        let tau3 = 0.046774083333333334 * qdd3 + 0.11568 * t3
-            - 0.04576991666666667 * t3 * s3 - s3 * (0.2892 * qdd2 + 2.837052);
+        let tau3 = 0.04677408333333333 * qdd3 + 0.11568 * t3
+            - 0.04576991666666666 * t3 * s3 - s3 * (0.2892 * qdd2 + 2.837052);
         ::symdyn::vector([tau1, tau2, tau3])
     }
     /// Kinetic energy `T(q, q̇) = ½ q̇ᵀ B(q) q̇`. Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of ½ q̇ᵀ RNE(q, 0, q̇).
@@ -587,22 +587,19 @@ impl Rpr {
         let [tau1, tau2, tau3] = tau.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
         let t1 = s3 * s3;
-        let t2 = 0.23136 * s3 - 0.04576991666666667 * t1 - 0.921495875;
-        let t3 = 1.7880978960927438 * t1 - 4.57;
-        let t4 = qd1 * qd1 * s3;
-        let t5 = t4 * c3;
-        let t6 = 9.81 * s3 - 0.4 * qd1 * qd1 * c3 + 0.12 * t5;
-        let t7 = tau3 + 0.011065916666666667 * t5 + 0.2892 * t6;
-        let t8 = tau2
-            - 2.41
-                * (s3 * t6 + c3 * (9.81 * c3 + 0.4 * t4 - 0.12 * (t4 * s3 + qd3 * qd3)))
-            + 6.182911120652641 * s3 * t7 - 21.1896;
-        let t9 = 1.0 / t2;
-        let t10 = 1.0 / t3;
-        let qdd1 = 0.09153983333333333 * qd1 * qd3 * c3 * s3 * t9 - tau1 * t9
-            - 0.23136 * qd1 * qd3 * c3 * t9;
-        let qdd2 = -(t10 * t8);
-        let qdd3 = 21.379360721482158 * t7 - 6.182911120652641 * s3 * t10 * t8;
+        let t2 = 0.23136 * s3 - 0.04576991666666666 * t1 - 0.921495875;
+        let t3 = 1.788097896092744 * t1 - 4.57;
+        let t4 = qd1 * qd1 * t1;
+        let t5 = qd1 * qd1 * c3;
+        let t6 = tau3 + 0.04576991666666666 * t5 * s3 + 2.837052 * s3 - 0.11568 * t5;
+        let t7 = tau2 - 0.2892 * (t4 * c3 - c3 * (t4 + qd3 * qd3))
+            + 6.1829111206526415 * s3 * t6 - 44.8317;
+        let t8 = 1.0 / t2;
+        let t9 = 1.0 / t3;
+        let qdd1 = 0.09153983333333332 * qd1 * qd3 * c3 * s3 * t8 - tau1 * t8
+            - 0.23136 * qd1 * qd3 * c3 * t8;
+        let qdd2 = -(t9 * t7);
+        let qdd3 = 21.37936072148216 * t6 - 6.1829111206526415 * s3 * t9 * t7;
         ::symdyn::vector([qdd1, qdd2, qdd3])
     }
     /// Inverse inertia matrix `B⁻¹(q) = L⁻ᵀ D⁻¹ L⁻¹` from the unrolled LDLᵀ factorisation of `B`, tip joint first (symmetric; each pair computed once). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
@@ -614,12 +611,12 @@ impl Rpr {
         let [_, _, q3] = q.data.0[0];
         let s3 = ::symdyn::math::sin(q3);
         let t1 = s3 * s3;
-        let t2 = 1.7880978960927438 * t1 - 4.57;
+        let t2 = 1.788097896092744 * t1 - 4.57;
         let t3 = 1.0 / t2;
-        let bi11 = -(1.0 / (0.23136 * s3 - 0.04576991666666667 * t1 - 0.921495875));
+        let bi11 = -(1.0 / (0.23136 * s3 - 0.04576991666666666 * t1 - 0.921495875));
         let bi22 = -t3;
-        let bi23 = -(6.182911120652641 * s3 * t3);
-        let bi33 = 21.379360721482158 - 38.22838992589009 * t1 * t3;
+        let bi23 = -(6.1829111206526415 * s3 * t3);
+        let bi33 = 21.37936072148216 - 38.228389925890106 * t1 * t3;
         ::symdyn::from_columns([[bi11, 0.0, 0.0], [0.0, bi22, bi23], [0.0, bi23, bi33]])
     }
     /// Partial derivatives `(∂τ/∂q, ∂τ/∂q̇)` of [`Self::inverse_dynamics`] (`∂τ/∂q̈ = B`), both scheduled together so shared terms are computed once; viscous friction on the diagonal of `∂τ/∂q̇` (Coulomb friction is constant in `q̇` away from rest). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) form of the Newton–Euler graph differentiated.
@@ -642,15 +639,14 @@ impl Rpr {
         let t3 = qd1 * c3;
         let t4 = qd3 * c3;
         let t5 = qd1 * qd1 * s3;
-        let t6 = t3 * s3;
-        let dq13 = 0.23136 * (t1 - t2) + 0.09153983333333332 * (t3 * t4 - t1 * s3)
-            + 0.09153983333333333 * t2 * s3;
+        let dqd31 = 0.23136 * t3 - 0.09153983333333332 * t3 * s3;
+        let dq13 = 0.23136 * (t1 - t2)
+            + 0.09153983333333332 * (t3 * t4 - t1 * s3 + t2 * s3);
         let dq23 = -(0.2892 * (qdd3 * c3 - qd3 * s3 * qd3));
-        let dq33 = -(0.11568 * t5 + 0.04576991666666667 * (t3 * t3 - t5 * s3)
+        let dq33 = -(0.11568 * t5 + 0.04576991666666666 * (t3 * t3 - t5 * s3)
             + c3 * (0.2892 * qdd2 + 2.837052));
         let dqd11 = 0.09153983333333332 * t4 * s3 - 0.23136 * t4;
-        let dqd31 = 0.23136 * t3 - 0.09153983333333333 * t6;
-        let dqd13 = 0.09153983333333332 * t6 - 0.23136 * t3;
+        let dqd13 = -dqd31;
         let dqd23 = -(0.5784 * t4);
         (
             ::symdyn::from_columns([
@@ -683,53 +679,50 @@ impl Rpr {
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
         let t1 = s3 * s3;
         let t2 = q2 + 0.3;
-        let t3 = 0.0010041666666666669 * c3 * c3 + 0.046774083333333334 * t1
+        let t3 = 0.09304608333333333 * c3 * c3 + 0.138816 * t1
             + t2 * (0.2892 * c3 - 0.324) + 4.57 * t2 * t2
-            - t2 * (4.57 * t2 + 0.2892 * c3 - 0.324) - 0.23136 * s3 + 0.9204917083333333;
+            - t2 * (4.57 * t2 + 0.2892 * c3 - 0.324) - 0.23136 * s3 + 0.8284497916666667;
         let t4 = qd1 * s3;
         let t5 = t4 * qd3;
         let t6 = qd1 * qd3 * c3;
-        let t7 = 0.23136 * c3 - 0.09153983333333333 * c3 * s3;
+        let t7 = 0.23136 * c3 - 0.09153983333333332 * c3 * s3;
         let bi11 = 1.0 / t3;
         let t8 = bi11 * t7;
-        let t9 = 1.7880978960927438 * t1 - 4.57;
-        let t10 = qd1 * qd1 * c3;
-        let t11 = 9.81 * s3 - 0.4 * t10;
-        let t12 = t4 * qd1;
-        let t13 = t12 * c3;
-        let t14 = t11 + 0.12 * t13;
-        let t15 = 9.81 * c3 + 0.4 * t12;
-        let t16 = t12 * s3;
-        let t17 = t10 * c3 - t16;
-        let t18 = t15 + 0.12 * t17;
-        let t19 = t15 - 0.12 * (t16 + qd3 * qd3);
-        let t20 = tau3 + 0.011065916666666667 * t13 + 0.2892 * t14;
-        let t21 = 1.0 / t9;
-        let t22 = s3 * t21;
-        let t23 = tau2 - 2.41 * (s3 * t14 + c3 * t19) + 6.182911120652641 * s3 * t20
-            - 21.1896;
-        let t24 = 2.41 * (c3 * t14 + s3 * t18 - s3 * t19 - c3 * (t11 + 0.24 * t13))
-            - 0.2892 * c3 * (21.379360721482158 * t20 - 6.182911120652641 * t22 * t23);
-        let t25 = 0.011065916666666667 * t17 + 0.2892 * (t18 - c3 * t21 * t23);
-        let t26 = 38.22838992589009 * t1 * t21 - 21.379360721482158;
-        let t27 = qd1 * t7;
-        let t28 = qd3 * c3;
-        let t29 = 6.182911120652641 * s3 * t21;
+        let t9 = 1.788097896092744 * t1 - 4.57;
+        let t10 = t4 * qd1;
+        let t11 = t10 * s3;
+        let t12 = t11 + qd3 * qd3;
+        let t13 = qd1 * qd1 * c3;
+        let t14 = tau3 + 0.04576991666666666 * t10 * c3 + 2.837052 * s3 - 0.11568 * t13;
+        let t15 = 1.0 / t9;
+        let t16 = s3 * t15;
+        let t17 = tau2 - 0.2892 * (t11 * c3 - c3 * t12) + 6.1829111206526415 * s3 * t14
+            - 44.8317;
+        let t18 = 0.2892
+            * (s3 * t12 - t11 * s3
+                - c3 * (21.37936072148216 * t14 - 6.1829111206526415 * t16 * t17));
+        let t19 = t13 * c3 - t11;
+        let t20 = 0.023638083333333337 * t19
+            - 0.2892 * (9.81 * c3 + 0.4 * t10 + 0.24 * t19 - c3 * t15 * t17);
+        let t21 = 38.228389925890106 * t1 * t15 - 21.37936072148216;
+        let t22 = qd1 * t7;
+        let t23 = qd3 * c3;
+        let t24 = 6.1829111206526415 * s3 * t15;
         let dq13 = -(bi11
-            * (0.23136 * t5 + 0.09153983333333333 * (t6 * c3 - t5 * s3)
-                - t8 * (tau1 + 0.23136 * t6 - 0.09153983333333333 * t5 * c3)));
-        let dq23 = t21 * t24 - 6.182911120652641 * t22 * t25;
-        let dq33 = 6.182911120652641 * t22 * t24 - t26 * t25;
+            * (0.23136 * t5 + 0.09153983333333332 * (t6 * c3 - t5 * s3)
+                - t8 * (tau1 + 0.23136 * t6 - 0.09153983333333332 * t5 * c3)));
+        let dq23 = t15 * t18 + 6.1829111206526415 * t16 * t20;
+        let dq33 = 6.1829111206526415 * t16 * t18 + t21 * t20;
         let dqd11 = qd3 * t8;
-        let dqd21 = 6.182911120652641 * t4 * t7 * t21;
-        let dqd31 = t27 * t26;
-        let dqd13 = t27 * bi11;
-        let dqd23 = -(0.5784 * t28 * t21);
-        let dqd33 = -(3.5761957921854877 * t28 * s3 * t21);
-        let bi22 = -t21;
-        let bi32 = -t29;
-        let bi23 = -t29;
-        let bi33 = -t26;
+        let dqd21 = 6.1829111206526415 * t4 * t7 * t15;
+        let dqd31 = t22 * t21;
+        let dqd13 = t22 * bi11;
+        let dqd23 = -(0.5784 * t23 * t15);
+        let dqd33 = -(3.576195792185488 * t23 * s3 * t15);
+        let bi22 = -t15;
+        let bi32 = -t24;
+        let bi23 = -t24;
+        let bi33 = -t21;
         (
             ::symdyn::from_columns([
                 [0.0, 0.0, 0.0],

@@ -22,7 +22,7 @@ use crate::chain::{Chain, ChainLink, PARAMS_PER_LINK};
 use crate::error::ModelError;
 use crate::kinematics::forward_kinematics;
 use crate::spec::{Drive, MAX_DOF, Spec};
-use crate::{crba, energy, gravity, jacobian, kinematics, rne, rnea_derivatives};
+use crate::{crba, energy, gravity, grouping, jacobian, kinematics, rne, rnea_derivatives};
 
 pub use algorithm::{Algorithm, Forms, PairForms, primary};
 pub use dynamics::{ldl, ldl_inverse, ldl_solve};
@@ -184,6 +184,17 @@ fn christoffel<const N: usize>(
 fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
     use Algorithm::*;
     let chain = Chain::<Expr, N>::from_spec(spec)?;
+    // Joint-space quantities from the grouped parameters (fewer non-zero
+    // ones, the same τ, B, C, g); the energies and the regressor from the
+    // physical links.
+    let grouped = {
+        let mut grouped = chain.clone();
+        let links = grouping::grouped_links(&Chain::<f64, N>::from_spec(spec)?);
+        for (link, g) in grouped.links.iter_mut().zip(links) {
+            *link = ChainLink::from_parameters(&g.parameters().map(Expr::num));
+        }
+        grouped
+    };
     let (q, qd, qdd) = (symbols::<N>("q"), symbols::<N>("qd"), symbols::<N>("qdd"));
     let tau_in = symbols::<N>("tau");
     let zero = SVector::<Expr, N>::zeros();
@@ -201,13 +212,13 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
         (AxisRates, dynamic(&jacobian::jacobian_dot(&chain, &q, &qd))),
     ];
 
-    let b_columns = mass_matrix_by_columns(&chain, &q);
+    let b_columns = mass_matrix_by_columns(&grouped, &q);
     // The composite-rigid-body B carries the composite inertias through the
     // chain's axial placements: fewer operations than the columns on every
     // shipped robot, so the factorisation and ∂B/∂q start from it.
-    let b = crba::mass_matrix(&chain, &q);
+    let b = crba::mass_matrix(&grouped, &q);
     // Velocity torque h(q, q̇) = C q̇ = Γ(q̇, q̇): its q̇-Jacobian is 2C.
-    let velocity_torque = rne::rne(&chain, &q, &qd, &zero, false);
+    let velocity_torque = rne::rne(&grouped, &q, &qd, &zero, false);
     let c_rne = SMatrix::<Expr, N, N>::from_fn(|i, j| velocity_torque[i].diff(qd[j]) * half);
     // ∂B/∂q_k once; Ḃ and the Christoffel symbols share them.
     let db: Vec<SMatrix<Expr, N, N>> = (0..N).map(|k| b.map(|e| e.diff(q[k]))).collect();
@@ -219,8 +230,8 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
     let kinetic_by_momentum =
         Expr::sum_of(&(0..N).map(|i| qd[i] * momentum[i]).collect::<Vec<_>>()) * half;
 
-    let tau = rne::rne(&chain, &q, &qd, &qdd, true);
-    let gravity = gravity::gravity_torques(&chain, &q);
+    let tau = rne::rne(&grouped, &q, &qd, &qdd, true);
+    let gravity = gravity::gravity_torques(&grouped, &q);
     let drives: Vec<Drive> = spec.joints.iter().map(|j| j.drive).collect();
     let with_viscous = |m: SMatrix<Expr, N, N>| {
         SMatrix::<Expr, N, N>::from_fn(|i, k| {
@@ -235,7 +246,7 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
     let tau_dqd = with_viscous(SMatrix::<Expr, N, N>::from_fn(|i, k| tau[i].diff(qd[k])));
     // n = C q̇ + g by one RNE pass with gravity (q̈ = 0), not the sum of
     // the two passes above: one recursion instead of two (~15 % of q̈).
-    let bias = rne::rne(&chain, &q, &qd, &zero, true);
+    let bias = rne::rne(&grouped, &q, &qd, &zero, true);
     let dynamics = dynamics::forward(&b, &bias, &tau_in);
     // τ = B q̈ + n(q, q̇) term by term: ∂τ/∂q_k = (∂B/∂q_k) q̈ + ∂n/∂q_k with
     // the ∂B/∂q the Christoffel symbols already use, and ∂τ/∂q̇ = 2C.
@@ -255,10 +266,10 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
     let fd_dqd = neg_inv * tau_dqd.map(|e| e.subs(&at_qdd));
     let split_fd_dq = neg_inv * split_dq(&dynamics.qdd);
     let split_fd_dqd = neg_inv * split_dqd;
-    let (_, stage) = rnea_derivatives::rnea_derivative_stage(&chain, &q, &qd, &qdd);
+    let (_, stage) = rnea_derivatives::rnea_derivative_stage(&grouped, &q, &qd, &qdd);
     let (analytic_dq, analytic_dqd) = assemble(&stage);
     let analytic_dqd = with_viscous(analytic_dqd);
-    let (_, fd_stage) = rnea_derivatives::rnea_derivative_stage(&chain, &q, &qd, &dynamics.qdd);
+    let (_, fd_stage) = rnea_derivatives::rnea_derivative_stage(&grouped, &q, &qd, &dynamics.qdd);
     let (analytic_fd_dq, analytic_fd_dqd) = assemble(&fd_stage);
     let (analytic_fd_dq, analytic_fd_dqd) = (
         neg_inv * analytic_fd_dq,
@@ -336,7 +347,7 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
         ],
         derivative_stage: stage.entries().collect(),
         forward_dynamics_derivative_stage: rnea_derivatives::rnea_derivative_stage(
-            &chain, &q, &qd, &zero,
+            &grouped, &q, &qd, &zero,
         )
         .1
         .entries()
