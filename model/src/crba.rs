@@ -16,14 +16,14 @@ use crate::spec::JointKind;
 /// origin, in that frame's axes: mass `m`, first moment `h = m c`, and the
 /// rotational inertia `I` about the origin (symmetric).
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Inertia<S: Scalar> {
-    m: S,
-    h: Vector3<S>,
-    i: Matrix3<S>,
+pub(crate) struct Inertia<S: Scalar> {
+    pub(crate) m: S,
+    pub(crate) h: Vector3<S>,
+    pub(crate) i: Matrix3<S>,
 }
 
 impl<S: Scalar> Inertia<S> {
-    fn of_link(link: &ChainLink<S>) -> Self {
+    pub(crate) fn of_link(link: &ChainLink<S>) -> Self {
         Inertia {
             m: link.mass,
             h: link.first_moment,
@@ -31,7 +31,7 @@ impl<S: Scalar> Inertia<S> {
         }
     }
 
-    fn add(&self, other: &Inertia<S>) -> Self {
+    pub(crate) fn add(&self, other: &Inertia<S>) -> Self {
         Inertia {
             m: self.m + other.m,
             h: self.h + other.h,
@@ -41,7 +41,7 @@ impl<S: Scalar> Inertia<S> {
 
     /// The same body about the origin of a frame in which this frame's
     /// origin sits at `p` (same axes): the parallel-axis theorem.
-    fn shifted(&self, p: &Vector3<S>) -> Self {
+    pub(crate) fn shifted(&self, p: &Vector3<S>) -> Self {
         let (h, i) = parallel_axis_shift(self.m, &self.h, &self.i, p);
         Inertia { m: self.m, h, i }
     }
@@ -81,7 +81,7 @@ impl<S: Scalar> Inertia<S> {
     /// about the source origin in source axes: shift by the placement's
     /// offset and undo its rotations, last first; the shift before the
     /// rotations or after them, whichever offset has more zeros.
-    fn to_source(self, placement: &Placement<S>) -> Self {
+    pub(crate) fn to_source(self, placement: &Placement<S>) -> Self {
         let rotate = |inertia: Self| {
             placement.rotations[..placement.count]
                 .iter()

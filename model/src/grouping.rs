@@ -25,57 +25,8 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::chain::{Chain, ChainLink, Placement};
+use crate::crba::Inertia;
 use crate::spec::JointKind;
-
-/// Mass, first moment and inertia about a frame's origin, in its axes.
-#[derive(Clone, Copy, Debug)]
-struct Body {
-    mass: f64,
-    first_moment: Vector3<f64>,
-    inertia: Matrix3<f64>,
-}
-
-impl Body {
-    fn zero() -> Self {
-        Body {
-            mass: 0.0,
-            first_moment: Vector3::zeros(),
-            inertia: Matrix3::zeros(),
-        }
-    }
-
-    /// The same body about another frame, where a point at `x` is at
-    /// `rotation x + translation`:
-    /// `h' = m t + R h`, `I' = R I Rᵀ − m [t]×² − [t]×[R h]× − [R h]×[t]×`.
-    fn moved(&self, rotation: &Matrix3<f64>, translation: &Vector3<f64>) -> Body {
-        let t = translation.cross_matrix();
-        let h = rotation * self.first_moment;
-        let hx = h.cross_matrix();
-        Body {
-            mass: self.mass,
-            first_moment: translation * self.mass + h,
-            inertia: rotation * self.inertia * rotation.transpose()
-                - t * t * self.mass
-                - t * hx
-                - hx * t,
-        }
-    }
-
-    fn add(&mut self, other: &Body) {
-        self.mass += other.mass;
-        self.first_moment += other.first_moment;
-        self.inertia += other.inertia;
-    }
-}
-
-/// `R` of a placement (destination axes → source axes).
-fn rotation(placement: &Placement<f64>) -> Matrix3<f64> {
-    Matrix3::from_columns(&[
-        placement.to_source(&Vector3::x()),
-        placement.to_source(&Vector3::y()),
-        placement.to_source(&Vector3::z()),
-    ])
-}
 
 /// Below this, an off-diagonal entry of `1 − u uᵀ` is too small to solve for
 /// (`a` would be a large multiple of the inertia, cancelled again in the
@@ -85,44 +36,35 @@ const OFF_DIAGONAL_MIN: f64 = 0.1;
 /// The links' grouped parameters, tip to base (first-moment form, no
 /// centroidal data: every mass has moved to the base).
 pub fn grouped_links<const N: usize>(chain: &Chain<f64, N>) -> [ChainLink<f64>; N] {
-    let mut bodies: [Body; N] = std::array::from_fn(|i| {
-        let link = &chain.links[i];
-        Body {
-            mass: link.mass,
-            first_moment: link.first_moment,
-            inertia: link.inertia,
-        }
-    });
+    let mut bodies: [Inertia<f64>; N] = std::array::from_fn(|i| Inertia::of_link(&chain.links[i]));
     for i in (0..N).rev() {
         let joint = &chain.joints[i];
         let (rest, carried) = match joint.kind {
             JointKind::Revolute => split_revolute(&bodies[i], joint.axis.unit(), &joint.post),
             JointKind::Prismatic => {
-                // The link's axes are the joint frame's rotated by `post`:
-                // in joint axes its rotational inertia is `R I Rᵀ`.
-                let r = rotation(&joint.post);
-                let carried = Body {
-                    inertia: r * bodies[i].inertia * r.transpose(),
-                    ..Body::zero()
+                // The rotational inertia alone, in joint axes (no mass, so
+                // the placement's offset does not change it).
+                let rotational = Inertia {
+                    m: 0.0,
+                    h: Vector3::zeros(),
+                    i: bodies[i].i,
                 };
-                let rest = Body {
-                    inertia: Matrix3::zeros(),
+                let rest = Inertia {
+                    i: Matrix3::zeros(),
                     ..bodies[i]
                 };
-                (rest, carried)
+                (rest, rotational.to_source(&joint.post))
             }
         };
         bodies[i] = rest;
         if i > 0 {
-            // Joint axes → parent link axes: `x ↦ R_pre x + source_offset`.
-            let moved = carried.moved(&rotation(&joint.pre), &joint.pre.source_offset);
-            bodies[i - 1].add(&moved);
+            bodies[i - 1] = bodies[i - 1].add(&carried.to_source(&joint.pre));
         }
     }
     bodies.map(|b| ChainLink {
-        mass: b.mass,
-        first_moment: b.first_moment,
-        inertia: b.inertia,
+        mass: b.m,
+        first_moment: b.h,
+        inertia: b.i,
         centroidal: None,
     })
 }
@@ -130,37 +72,41 @@ pub fn grouped_links<const N: usize>(chain: &Chain<f64, N>) -> [ChainLink<f64>; 
 /// A revolute link's body split into what stays (in link axes, mass zero,
 /// one first-moment entry and one inertia entry zero) and what its parent
 /// carries (in joint axes: the mass at the origin, `λ u`, `a (1 − u uᵀ)`).
-fn split_revolute(body: &Body, u: Vector3<f64>, post: &Placement<f64>) -> (Body, Body) {
+fn split_revolute(
+    body: &Inertia<f64>,
+    u: Vector3<f64>,
+    post: &Placement<f64>,
+) -> (Inertia<f64>, Inertia<f64>) {
     // In link axes the axis is `u'` through `p` (the joint frame's origin).
     let u_link = post.to_destination(&u);
     let p = -post.offset;
     let k = u_link.iamax();
-    let shifted = body.first_moment - p * body.mass;
-    let lambda = shifted[k] / u_link[k];
-    let on_axis = Body {
-        mass: body.mass,
-        first_moment: u * lambda,
-        inertia: Matrix3::zeros(),
-    };
-    // The mass and the first moment along the axis, about the link origin.
-    let on_axis_link = on_axis.moved(&rotation(post).transpose(), &p);
-    let mut first_moment = body.first_moment - on_axis_link.first_moment;
+    let lambda = (body.h - p * body.m)[k] / u_link[k];
+    // The mass and the first moment `λ u'` at `p`, about the link origin.
+    let on_axis = Inertia {
+        m: body.m,
+        h: u_link * lambda,
+        i: Matrix3::zeros(),
+    }
+    .shifted(&p);
+    let mut first_moment = body.h - on_axis.h;
     first_moment[k] = 0.0;
-    let inertia = body.inertia - on_axis_link.inertia;
+    let inertia = body.i - on_axis.i;
     let symmetric = Matrix3::identity() - u_link * u_link.transpose();
     let (r, c) = zeroed_entry(&symmetric);
     let a = inertia[(r, c)] / symmetric[(r, c)];
     let mut inertia = inertia - symmetric * a;
     inertia[(r, c)] = 0.0;
     inertia[(c, r)] = 0.0;
-    let rest = Body {
-        mass: 0.0,
-        first_moment,
-        inertia,
+    let rest = Inertia {
+        m: 0.0,
+        h: first_moment,
+        i: inertia,
     };
-    let carried = Body {
-        inertia: (Matrix3::identity() - u * u.transpose()) * a,
-        ..on_axis
+    let carried = Inertia {
+        m: body.m,
+        h: u * lambda,
+        i: (Matrix3::identity() - u * u.transpose()) * a,
     };
     (rest, carried)
 }
