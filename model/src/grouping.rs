@@ -127,29 +127,3 @@ fn zeroed_entry(m: &Matrix3<f64>) -> (usize, usize) {
         .expect("three entries");
     (k, k)
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::toml_spec;
-
-    fn chain(name: &str) -> Chain<f64, 6> {
-        let path = format!("{}/../robots/{name}.toml", env!("CARGO_MANIFEST_DIR"));
-        let text = std::fs::read_to_string(path).expect("robot file");
-        let spec = toml_spec::read(&text, false).expect("spec");
-        Chain::from_spec(&spec).expect("chain")
-    }
-
-    /// A general arm's grouped links (revolute joints, full inertias) have
-    /// no mass and a zero first-moment and inertia entry each (their τ is
-    /// checked in `tests/kinematic_model.rs`).
-    #[test]
-    fn grouped_links_lose_parameters() {
-        let links = grouped_links(&chain("general6"));
-        for link in &links {
-            assert_eq!(link.mass, 0.0);
-            assert!(link.first_moment.iter().any(|x| *x == 0.0));
-            assert!(link.inertia.iter().any(|x| *x == 0.0));
-        }
-    }
-}

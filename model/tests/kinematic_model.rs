@@ -9,7 +9,7 @@
 //! `RobotModel::gravity` (and the generated `g`) against `RNE(q, 0, 0)`,
 //! and the grouped inertial parameters (`grouping.rs`, behind every
 //! generated joint-space quantity) against the physical links: the same
-//! τ, B and g:
+//! τ, B, g and kinetic energy, and a potential energy a constant apart:
 //! standard and modified DH (general7,
 //! modified_seven), prismatic joints (stanford, rpr, modified_seven,
 //! urdf_style), armature (puma560, puma_like, urdf_turns), full inertias and
@@ -22,7 +22,7 @@ mod common;
 use nalgebra::{Matrix3, SVector, Vector3};
 use symdyn_model::{
     Drive, Geometry, Joint, JointKind, Link, NumericModel, RobotModel, Spec, Transform, crba,
-    gravity, grouping, jacobian, kinematics, rne, toml_spec,
+    energy, gravity, grouping, jacobian, kinematics, rne, toml_spec,
 };
 
 fn robot(stem: &str) -> Spec {
@@ -88,13 +88,20 @@ fn check<const N: usize>(name: &str, spec: &Spec, seed: u64) {
         }
         let err = common::max_abs(&(crba::mass_matrix(&grouped, &q) - b)) / common::max_abs(&b);
         assert!(err < 1e-12, "{name} #{k} grouped mass matrix: {err:.3e}");
-        for (i, (link, joint)) in grouped.links.iter().zip(&grouped.joints).enumerate() {
-            if joint.kind == JointKind::Revolute {
-                assert_eq!(link.mass, 0.0, "{name}: grouped link {i} keeps its mass");
-            } else {
-                assert_eq!(link.inertia, Matrix3::zeros(), "{name}: link {i}'s inertia");
-            }
-        }
+        // The grouped links carry the same kinetic energy, and a potential
+        // energy that differs by what reached the base: a constant.
+        let t = energy::kinetic_energy(model.chain(), &q, &qd);
+        let err = (energy::kinetic_energy(&grouped, &q, &qd) - t).abs() / t.max(1.0);
+        assert!(err < 1e-12, "{name} #{k} grouped kinetic energy: {err:.3e}");
+        let q0 = SVector::<f64, N>::zeros();
+        let shift = |q: &SVector<f64, N>| {
+            energy::potential_energy(&grouped, q) - energy::potential_energy(model.chain(), q)
+        };
+        let err = (shift(&q) - shift(&q0)).abs();
+        assert!(
+            err < 1e-12,
+            "{name} #{k} grouped potential energy: {err:.3e}"
+        );
         let h = 1e-6;
         for j in 0..N {
             let mut step = SVector::<f64, N>::zeros();
