@@ -118,7 +118,7 @@ fn default_locks_are_zero_clamped_into_the_limits() {
         }
     );
     // Limits that hold a joint at one position lock it there; [0, 0] is
-    // "unlimited" (urdf-rs's reading of a missing <limit>, and files'): zero.
+    // "unlimited" (a URDF 1.0 <limit> without bounds, and files'): zero.
     let held = r#"<limit lower="0.3" upper="0.3" effort="1" velocity="1"/>"#;
     same_dynamics(
         &read(&arm(&side("revolute", held, "0 0 0")), &[]).unwrap(),
@@ -370,6 +370,81 @@ fn structural_faults_name_their_element() {
         let err = read(&xml, &[]).unwrap_err().to_string();
         assert!(err.contains(needle), "`{err}` lacks `{needle}`");
     }
+}
+
+/// The `<limit>` faults urdfdom refuses (and so Pinocchio and ROS) and
+/// urdf-rs would read as numbers are errors naming the joint and its line:
+/// a revolute or prismatic joint without `<limit>` (urdf-rs: `[0, 0]`, which
+/// reads as unlimited), a `<limit>` without `effort` (urdf-rs: 0) or
+/// `velocity`, and in URDF 1.2 one without `lower` or `upper` (urdf-rs: ±∞).
+#[test]
+fn limits_urdf_requires_are_errors_naming_joint_and_line() {
+    let two_lines = |xml: String| xml.replacen("<joint name=\"j2\"", "\n\n<joint name=\"j2\"", 1);
+    let no_effort = r#"<limit lower="-2" upper="2" velocity="2"/>"#;
+    let no_velocity = r#"<limit lower="-2" upper="2" effort="10"/>"#;
+    let unbounded = r#"<limit effort="10" velocity="2"/>"#;
+    let without_last_limit = |mut xml: String| {
+        let k = xml.rfind(LIMIT).expect("j2 has a limit");
+        xml.replace_range(k..k + LIMIT.len(), "");
+        xml
+    };
+    let version_1_2 = |xml: String| {
+        xml.replacen(
+            "<robot name=\"arm\"",
+            "<robot name=\"arm\" version=\"1.2\"",
+            1,
+        )
+    };
+    let cases: Vec<(String, &str)> = vec![
+        (
+            arm("").replacen(LIMIT, "", 1),
+            "joint `j1` (line 1): a revolute joint needs a `<limit>`",
+        ),
+        (
+            two_lines(arm("")).replace(LIMIT, ""),
+            "joint `j1` (line 1): a revolute joint needs a `<limit>`",
+        ),
+        (
+            without_last_limit(two_lines(arm(""))),
+            "joint `j2` (line 3): a revolute joint needs a `<limit>`",
+        ),
+        (
+            arm(&side("prismatic", "", "0 0 0")),
+            "joint `side` (line 1): a prismatic joint needs a `<limit>`",
+        ),
+        (
+            arm("").replacen(LIMIT, no_effort, 1),
+            "joint `j1` (line 1): its `<limit>` has no `effort`",
+        ),
+        (
+            arm("").replacen(LIMIT, no_velocity, 1),
+            "joint `j1` (line 1): its `<limit>` has no `velocity`",
+        ),
+        (
+            arm(&side("continuous", no_effort, "0 0 0")),
+            "joint `side` (line 1): its `<limit>` has no `effort`",
+        ),
+        (
+            version_1_2(arm("").replacen(LIMIT, unbounded, 1)),
+            "joint `j1` (line 1): its `<limit>` has no `lower`, which URDF 1.2 requires",
+        ),
+    ];
+    for (xml, needle) in cases {
+        let err = read(&xml, &[]).unwrap_err().to_string();
+        assert!(err.contains(needle), "`{err}` lacks `{needle}`");
+    }
+    // Before 1.2 a <limit> without bounds is [0, 0], read as unlimited; in
+    // 1.2 a continuous joint needs no bounds; a complete 1.2 file reads as 1.0.
+    let reference = read(&arm(""), &[]).unwrap();
+    let unlimited = read(&arm("").replace(LIMIT, unbounded), &[]).unwrap();
+    assert!(unlimited.joints.iter().all(|j| j.limits.position.is_none()));
+    assert_eq!(reference.joints[0].limits.position, Some([-2.0, 2.0]));
+    read(
+        &version_1_2(arm(&side("continuous", unbounded, "0 0 0"))),
+        &[],
+    )
+    .unwrap();
+    same_dynamics(&reference, &read(&version_1_2(arm("")), &[]).unwrap());
 }
 
 /// A `<mimic>` naming a joint the file does not define (Alex's psyonic

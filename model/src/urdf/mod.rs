@@ -2,7 +2,10 @@
 //! the rest of the tree reduced into it.
 //!
 //! Stages: [`ignored`] blanks the elements without dynamics (visual,
-//! collision, materials), which urdf-rs would otherwise check; [`tree`] checks the document's structure (unique names, defined
+//! collision, materials), which urdf-rs would otherwise check; [`required`]
+//! refuses the `<limit>` faults urdfdom refuses and urdf-rs would fill in
+//! (a revolute or prismatic joint without one, no `effort` or `velocity`,
+//! in URDF 1.2 no `lower` or `upper`); [`tree`] checks the document's structure (unique names, defined
 //! links, one parent per link, no cycle, ordered limits, valid mimics);
 //! [`reduce`] reads the path `base → tip` and reduces everything else as
 //! Pinocchio's `buildReducedModel` does:
@@ -28,6 +31,7 @@
 mod body;
 mod ignored;
 mod reduce;
+mod required;
 mod tree;
 
 use std::fmt;
@@ -125,6 +129,7 @@ impl From<UrdfError> for ModelError {
 }
 
 fn parse(text: &str) -> Result<urdf_rs::Robot, UrdfError> {
+    required::check_limits(text)?;
     urdf_rs::read_from_string(&ignored::blank_ignored(text))
         .map_err(|e| UrdfError::new(format!("cannot parse the URDF: {e}")))
 }

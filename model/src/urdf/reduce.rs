@@ -452,9 +452,10 @@ fn resolve(
 
 /// `[lower, upper]` of a limited joint: revolute or prismatic with
 /// `lower < upper`, or `lower = upper` other than 0 (a joint held at one
-/// position). `[0, 0]` is what urdf-rs reads for a missing `<limit>` and
-/// what files write for "unlimited" (example-robot-data's pendulums and
-/// wheels), so it bounds nothing.
+/// position). `[0, 0]` is what a URDF 1.0 `<limit>` without `lower` and
+/// `upper` reads as, and what files write for "unlimited"
+/// (example-robot-data's pendulums and wheels), so it bounds nothing (a
+/// revolute joint without any `<limit>` is refused before: see `required`).
 fn bounds(joint: &urdf_rs::Joint) -> Option<[f64; 2]> {
     let l = &joint.limit;
     let held = l.lower == l.upper && l.lower != 0.0;
