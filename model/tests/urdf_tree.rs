@@ -372,13 +372,15 @@ fn structural_faults_name_their_element() {
     }
 }
 
-/// The `<limit>` faults urdfdom refuses (and so Pinocchio and ROS) and
-/// urdf-rs would read as numbers are errors naming the joint and its line:
-/// a revolute or prismatic joint without `<limit>` (urdf-rs: `[0, 0]`, which
-/// reads as unlimited), a `<limit>` without `effort` (urdf-rs: 0) or
-/// `velocity`, and in URDF 1.2 one without `lower` or `upper` (urdf-rs: ±∞).
+/// What urdfdom refuses (and so Pinocchio and ROS) and urdf-rs would read
+/// another way is an error naming the joint and its line: a version other
+/// than 1.0–1.2 (urdf-rs: 1.0 or 1.2), a revolute or prismatic joint
+/// without `<limit>` (urdf-rs: `[0, 0]`, which reads as unlimited), a
+/// `<limit>` without `effort` (urdf-rs: 0) or `velocity`, and in URDF 1.2
+/// one without `lower` or `upper` (urdf-rs: ±∞). A negative effort or
+/// velocity limit (Pinocchio refuses it) is one too.
 #[test]
-fn limits_urdf_requires_are_errors_naming_joint_and_line() {
+fn what_urdfdom_refuses_is_an_error_naming_joint_and_line() {
     let two_lines = |xml: String| xml.replacen("<joint name=\"j2\"", "\n\n<joint name=\"j2\"", 1);
     let no_effort = r#"<limit lower="-2" upper="2" velocity="2"/>"#;
     let no_velocity = r#"<limit lower="-2" upper="2" effort="10"/>"#;
@@ -423,6 +425,22 @@ fn limits_urdf_requires_are_errors_naming_joint_and_line() {
         (
             arm(&side("continuous", no_effort, "0 0 0")),
             "joint `side` (line 1): its `<limit>` has no `effort`",
+        ),
+        (
+            arm("").replacen(
+                "<robot name=\"arm\"",
+                "<robot name=\"arm\" version=\"2.0\"",
+                1,
+            ),
+            "<robot> (line 1): URDF version `2.0` is not one that urdfdom reads",
+        ),
+        (
+            arm("").replacen(r#"effort="10""#, r#"effort="-1""#, 1),
+            "joint `j1`: the effort limit -1 is not a number ≥ 0",
+        ),
+        (
+            arm("").replacen(r#"velocity="2""#, r#"velocity="-2""#, 1),
+            "joint `j1`: the velocity limit -2 is not a number ≥ 0",
         ),
         (
             version_1_2(arm("").replacen(LIMIT, unbounded, 1)),

@@ -3,9 +3,10 @@
 //!
 //! Stages: [`ignored`] blanks the elements without dynamics (visual,
 //! collision, materials), which urdf-rs would otherwise check; [`required`]
-//! refuses the `<limit>` faults urdfdom refuses and urdf-rs would fill in
-//! (a revolute or prismatic joint without one, no `effort` or `velocity`,
-//! in URDF 1.2 no `lower` or `upper`); [`tree`] checks the document's structure (unique names, defined
+//! refuses what urdfdom refuses and urdf-rs would read another way (an
+//! unknown version; a revolute or prismatic joint without `<limit>`, a
+//! `<limit>` without `effort` or `velocity`, in URDF 1.2 without `lower` or
+//! `upper`); [`tree`] checks the document's structure (unique names, defined
 //! links, one parent per link, no cycle, ordered limits, valid mimics);
 //! [`reduce`] reads the path `base → tip` and reduces everything else as
 //! Pinocchio's `buildReducedModel` does:
@@ -129,7 +130,7 @@ impl From<UrdfError> for ModelError {
 }
 
 fn parse(text: &str) -> Result<urdf_rs::Robot, UrdfError> {
-    required::check_limits(text)?;
+    required::check(text)?;
     urdf_rs::read_from_string(&ignored::blank_ignored(text))
         .map_err(|e| UrdfError::new(format!("cannot parse the URDF: {e}")))
 }

@@ -1,11 +1,14 @@
-//! What URDF requires of a joint's `<limit>` and urdf-rs would fill in
-//! instead: urdfdom (the parser ROS and Pinocchio read URDF with) refuses a
-//! revolute or prismatic joint without `<limit>`, a `<limit>` without
-//! `effort` or `velocity`, and, from URDF 1.2 on, a revolute or prismatic
-//! `<limit>` without both `lower` and `upper`. urdf-rs reads the first as
-//! the limits `[0, 0]` (which symdyn takes for "unlimited"), a missing
-//! `effort` as 0 and, in 1.2, missing bounds as ±∞, so these are checked on
-//! the document itself, each naming the joint and its line.
+//! What urdfdom (the parser ROS and Pinocchio read URDF with) requires of a
+//! document and urdf-rs would read another way, checked on the document
+//! itself, each fault naming its joint and line:
+//!
+//! - the `version` is 1.0, 1.1 or 1.2 when given (urdf-rs reads any other
+//!   as 1.0, or a later one as 1.2);
+//! - a revolute or prismatic joint has a `<limit>` (urdf-rs reads none as
+//!   the limits `[0, 0]`, which symdyn takes for "unlimited");
+//! - a `<limit>` has `effort` (urdf-rs: 0) and `velocity`;
+//! - from URDF 1.2 on, a revolute or prismatic `<limit>` has both `lower`
+//!   and `upper` (urdf-rs: ±∞).
 
 use super::UrdfError;
 
@@ -13,10 +16,13 @@ use super::UrdfError;
 /// meaning here, and floating or planar joints are refused later).
 const MOVABLE: [&str; 3] = ["revolute", "prismatic", "continuous"];
 
-/// The first `<limit>` fault of `text`'s movable joints, as urdfdom would
-/// report it. A document this reader cannot parse passes, so that urdf-rs
-/// reports what is wrong with it.
-pub(crate) fn check_limits(text: &str) -> Result<(), UrdfError> {
+/// The URDF versions urdfdom reads.
+const VERSIONS: [&str; 3] = ["1.0", "1.1", "1.2"];
+
+/// The first of the faults above in `text`, as urdfdom would refuse it. A
+/// document this reader cannot parse passes, so that urdf-rs reports what
+/// is wrong with it.
+pub(crate) fn check(text: &str) -> Result<(), UrdfError> {
     let options = roxmltree::ParsingOptions {
         allow_dtd: true,
         ..roxmltree::ParsingOptions::default()
@@ -25,14 +31,14 @@ pub(crate) fn check_limits(text: &str) -> Result<(), UrdfError> {
         return Ok(());
     };
     let robot = document.root_element();
-    // urdf-rs (like urdfdom) reads a missing or malformed version as 1.0.
-    let version_1_2 = robot
-        .attribute("version")
-        .and_then(|v| {
-            let (major, minor) = v.trim().split_once('.')?;
-            Some((major.parse::<u32>().ok()?, minor.parse::<u32>().ok()?))
-        })
-        .is_some_and(|v| v >= (1, 2));
+    let version = robot.attribute("version").unwrap_or("1.0");
+    if !VERSIONS.contains(&version) {
+        return Err(UrdfError::new(format!(
+            "<robot> (line {}): URDF version `{version}` is not one that urdfdom reads (1.0, 1.1 or 1.2)",
+            document.text_pos_at(robot.range().start).row
+        )));
+    }
+    let version_1_2 = version == "1.2";
     for joint in robot.children().filter(|n| n.has_tag_name("joint")) {
         let kind = joint.attribute("type").unwrap_or_default();
         if !MOVABLE.contains(&kind) {

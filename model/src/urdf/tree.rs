@@ -181,11 +181,26 @@ impl<'a> Tree<'a> {
     }
 }
 
-/// `lower ≤ upper` for a limited joint (a continuous joint's limits are
-/// ignored, as URDF says).
+/// `lower ≤ upper` for a limited joint (a continuous joint's position
+/// limits are ignored, as URDF says), and for every movable joint an
+/// `effort` and a `velocity` that are not negative (Pinocchio refuses those
+/// too; 0 is what files write for "not given" and reads as no limit).
 fn check_limits(joint: &urdf_rs::Joint) -> Result<(), UrdfError> {
-    use urdf_rs::JointType::{Prismatic, Revolute};
+    use urdf_rs::JointType::{Continuous, Prismatic, Revolute};
     let l = &joint.limit;
+    if matches!(joint.joint_type, Revolute | Prismatic | Continuous) {
+        for (what, value) in [("effort", l.effort), ("velocity", l.velocity)] {
+            if !(value >= 0.0) {
+                return Err(UrdfError::at_joint(
+                    &joint.name,
+                    format!(
+                        "joint `{}`: the {what} limit {value} is not a number ≥ 0",
+                        joint.name
+                    ),
+                ));
+            }
+        }
+    }
     if matches!(joint.joint_type, Revolute | Prismatic) {
         if !(l.lower.is_finite() && l.upper.is_finite()) {
             return Err(UrdfError::at_joint(
