@@ -190,7 +190,7 @@ fn check_limits(joint: &urdf_rs::Joint) -> Result<(), UrdfError> {
     let l = &joint.limit;
     if matches!(joint.joint_type, Revolute | Prismatic | Continuous) {
         for (what, value) in [("effort", l.effort), ("velocity", l.velocity)] {
-            if !(value >= 0.0) {
+            if value.is_nan() || value < 0.0 {
                 return Err(UrdfError::at_joint(
                     &joint.name,
                     format!(
