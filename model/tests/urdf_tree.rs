@@ -373,7 +373,8 @@ fn structural_faults_name_their_element() {
 }
 
 /// What urdfdom refuses (and so Pinocchio and ROS) and urdf-rs would read
-/// another way is an error naming the joint and its line: a version other
+/// another way, and xacro source (both parsers skip `<xacro:…>` elements in
+/// silence), is an error naming the element and its line: a version other
 /// than 1.0–1.2 (urdf-rs: 1.0 or 1.2), a revolute or prismatic joint
 /// without `<limit>` (urdf-rs: `[0, 0]`, which reads as unlimited), a
 /// `<limit>` without `effort` (urdf-rs: 0) or `velocity`, and in URDF 1.2
@@ -428,6 +429,18 @@ fn what_urdfdom_refuses_is_an_error_naming_joint_and_line() {
         ),
         (
             arm("").replacen(
+                "<robot name=\"arm\">",
+                "<robot name=\"arm\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">\n<xacro:include filename=\"hand.xacro\"/>",
+                1,
+            ),
+            "`<xacro:include>` (line 2) is xacro, not URDF: expand the file first",
+        ),
+        (
+            arm("").replacen(r#"effort="10""#, r#"effort="${effort}""#, 1),
+            "`effort=\"${effort}\"` (line 1) is xacro, not URDF",
+        ),
+        (
+            arm("").replacen(
                 "<robot name=\"arm\"",
                 "<robot name=\"arm\" version=\"2.0\"",
                 1,
@@ -463,6 +476,14 @@ fn what_urdfdom_refuses_is_an_error_naming_joint_and_line() {
     )
     .unwrap();
     same_dynamics(&reference, &read(&version_1_2(arm("")), &[]).unwrap());
+    // A substitution left in a mesh path carries no dynamics: the file reads.
+    let mesh = r#"<visual><geometry><mesh filename="$(find arm)/l1.stl"/></geometry></visual>"#;
+    let with_mesh = arm("").replacen(
+        "<link name=\"tip\"/>",
+        &format!("<link name=\"tip\">{mesh}</link>"),
+        1,
+    );
+    same_dynamics(&reference, &read(&with_mesh, &[]).unwrap());
 }
 
 /// A `<mimic>` naming a joint the file does not define (Alex's psyonic

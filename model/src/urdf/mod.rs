@@ -3,8 +3,8 @@
 //!
 //! Stages: [`ignored`] blanks the elements without dynamics (visual,
 //! collision, materials), which urdf-rs would otherwise check; [`required`]
-//! refuses what urdfdom refuses and urdf-rs would read another way (an
-//! unknown version; a revolute or prismatic joint without `<limit>`, a
+//! refuses what urdfdom refuses and urdf-rs would read another way (xacro
+//! source, an unknown version; a revolute or prismatic joint without `<limit>`, a
 //! `<limit>` without `effort` or `velocity`, in URDF 1.2 without `lower` or
 //! `upper`); [`tree`] checks the document's structure (unique names, defined
 //! links, one parent per link, no cycle, ordered limits, valid mimics);
@@ -130,8 +130,11 @@ impl From<UrdfError> for ModelError {
 }
 
 fn parse(text: &str) -> Result<urdf_rs::Robot, UrdfError> {
-    required::check(text)?;
-    urdf_rs::read_from_string(&ignored::blank_ignored(text))
+    // Checked after blanking: a `$(find pkg)` left in a mesh path carries no
+    // dynamics and does not fail the file.
+    let blanked = ignored::blank_ignored(text);
+    required::check(&blanked)?;
+    urdf_rs::read_from_string(&blanked)
         .map_err(|e| UrdfError::new(format!("cannot parse the URDF: {e}")))
 }
 

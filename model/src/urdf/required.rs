@@ -2,6 +2,9 @@
 //! document and urdf-rs would read another way, checked on the document
 //! itself, each fault naming its joint and line:
 //!
+//! - the document is URDF, not xacro source: urdfdom and urdf-rs both skip
+//!   `<xacro:…>` elements, so an unexpanded macro's links would be missing
+//!   without a word, and a `${…}` value fails as a malformed number;
 //! - the `version` is 1.0, 1.1 or 1.2 when given (urdf-rs reads any other
 //!   as 1.0, or a later one as 1.2);
 //! - a revolute or prismatic joint has a `<limit>` (urdf-rs reads none as
@@ -31,6 +34,7 @@ pub(crate) fn check(text: &str) -> Result<(), UrdfError> {
         return Ok(());
     };
     let robot = document.root_element();
+    check_not_xacro(&document)?;
     let version = robot.attribute("version").unwrap_or("1.0");
     if !VERSIONS.contains(&version) {
         return Err(UrdfError::new(format!(
@@ -56,11 +60,15 @@ pub(crate) fn check(text: &str) -> Result<(), UrdfError> {
             if kind == "continuous" {
                 continue;
             }
+            let hint = if kind == "revolute" {
+                "; a rotation without bounds is a `continuous` joint"
+            } else {
+                ""
+            };
             return Err(fault(
                 joint,
                 format!(
-                    "a {kind} joint needs a `<limit>` with `effort` and `velocity` (and `lower` and `upper`); \
-                     a rotation without bounds is a `continuous` joint"
+                    "a {kind} joint needs a `<limit>` with `effort` and `velocity`, as URDF requires{hint}"
                 ),
             ));
         };
@@ -85,6 +93,31 @@ pub(crate) fn check(text: &str) -> Result<(), UrdfError> {
                 }
             }
         }
+    }
+    Ok(())
+}
+
+/// The first xacro element or `${…}` / `$(…)` substitution in the document,
+/// with the command that expands it.
+fn check_not_xacro(document: &roxmltree::Document) -> Result<(), UrdfError> {
+    for node in document.descendants().filter(roxmltree::Node::is_element) {
+        let line = document.text_pos_at(node.range().start).row;
+        let is_xacro = node
+            .tag_name()
+            .namespace()
+            .is_some_and(|ns| ns.contains("xacro"));
+        let substitution = node
+            .attributes()
+            .find(|a| a.value().contains("${") || a.value().contains("$("));
+        let what = match (is_xacro, substitution) {
+            (true, _) => format!("`<xacro:{}>`", node.tag_name().name()),
+            (false, Some(a)) => format!("`{}=\"{}\"`", a.name(), a.value()),
+            (false, None) => continue,
+        };
+        return Err(UrdfError::new(format!(
+            "{what} (line {line}) is xacro, not URDF: expand the file first \
+             (`xacro robot.urdf.xacro > robot.urdf`)"
+        )));
     }
     Ok(())
 }
