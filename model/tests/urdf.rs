@@ -251,6 +251,10 @@ fn reader_errors() {
     let no_axis = xml.replacen("<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 0\"/>", 1);
     let err = urdf::from_str(&no_axis, "base", "tip").unwrap_err();
     assert!(err.to_string().contains("no direction"), "{err}");
+    let infinite = xml.replacen("<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 inf 1\"/>", 1);
+    let err = urdf::from_str(&infinite, "base", "tip").unwrap_err();
+    assert!(err.to_string().contains("is not a finite vector"), "{err}");
+
     let massless = xml.replacen("<mass value=\"3.5186\"/>", "<mass value=\"0\"/>", 1);
     let err = urdf::from_str(&massless, "base", "tip").unwrap_err();
     assert!(err.to_string().contains("link 1 `mass`: is 0"), "{err}");

@@ -476,6 +476,9 @@ fn what_urdfdom_refuses_is_an_error_naming_joint_and_line() {
     )
     .unwrap();
     same_dynamics(&reference, &read(&version_1_2(arm("")), &[]).unwrap());
+    // A long axis is a direction like any other (its squared norm overflows).
+    let long = arm("").replacen("<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 1e200\"/>", 1);
+    assert_eq!(read(&long, &[]).unwrap(), reference);
     // A substitution left in a mesh path carries no dynamics: the file reads.
     let mesh = r#"<visual><geometry><mesh filename="$(find arm)/l1.stl"/></geometry></visual>"#;
     let with_mesh = arm("").replacen(

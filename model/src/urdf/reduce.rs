@@ -228,17 +228,25 @@ fn movable(joint: &urdf_rs::Joint, origin: Transform) -> Result<Joint, UrdfError
 
 fn unit_axis(joint: &urdf_rs::Joint) -> Result<Unit<Vector3<f64>>, UrdfError> {
     let axis = Vector3::from(joint.axis.xyz.0);
-    let norm = axis.norm();
-    if !(norm.is_finite() && norm > 1e-12) {
-        return Err(UrdfError::at_joint(
+    let fault = |what: &str| {
+        UrdfError::at_joint(
             &joint.name,
             format!(
-                "joint `{}` has the axis {:?}, which has no direction",
+                "joint `{}` has the axis {:?}, which {what}",
                 joint.name, joint.axis.xyz.0
             ),
-        ));
+        )
+    };
+    if !axis.iter().all(|x| x.is_finite()) {
+        return Err(fault("is not a finite vector"));
     }
-    Ok(Unit::new_unchecked(axis / norm))
+    // Scaled by its largest entry first: the norm of an axis above 1e154
+    // (a direction like any other) would overflow.
+    let largest = axis.amax();
+    if !(largest > 0.0 && (axis / largest).norm() * largest > 1e-12) {
+        return Err(fault("has no direction"));
+    }
+    Ok(Unit::new_normalize(axis / largest))
 }
 
 /// How far a frame is from the frame it is expressed in: how much a branch
