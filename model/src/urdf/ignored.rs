@@ -19,37 +19,47 @@ fn is_ignored(parent: &str, child: &str) -> bool {
     )
 }
 
-/// The child elements of `node`.
-fn elements<'a, 'i>(
-    node: roxmltree::Node<'a, 'i>,
-) -> impl Iterator<Item = roxmltree::Node<'a, 'i>> {
-    node.children().filter(roxmltree::Node::is_element)
-}
-
-/// `text` with every ignored element replaced by spaces (newlines kept).
-/// A document this reader cannot parse is returned as it is, so that
-/// urdf-rs reports what is wrong with it.
-pub(crate) fn blank_ignored(text: &str) -> Cow<'_, str> {
+/// The document as roxmltree reads it (a DTD allowed), or `None` when it
+/// cannot: then urdf-rs reports what is wrong with it.
+pub(crate) fn document(text: &str) -> Option<roxmltree::Document<'_>> {
     let options = roxmltree::ParsingOptions {
         allow_dtd: true,
         ..roxmltree::ParsingOptions::default()
     };
-    let Ok(document) = roxmltree::Document::parse_with_options(text, options) else {
+    roxmltree::Document::parse_with_options(text, options).ok()
+}
+
+/// Whether `node` is an element without dynamics: a child of `<robot>` or
+/// of one of its children that [`is_ignored`] names.
+pub(crate) fn is_ignored_element(node: roxmltree::Node) -> bool {
+    let Some(parent) = node.parent_element() else {
+        return false;
+    };
+    let level = if parent.parent_element().is_none() {
+        "robot"
+    } else if parent
+        .parent_element()
+        .and_then(|p| p.parent_element())
+        .is_none()
+    {
+        parent.tag_name().name()
+    } else {
+        return false;
+    };
+    node.is_element() && is_ignored(level, node.tag_name().name())
+}
+
+/// `text` with every ignored element of its `document` replaced by spaces
+/// (newlines kept); without a document, `text` as it is.
+pub(crate) fn blank<'t>(text: &'t str, document: Option<&roxmltree::Document>) -> Cow<'t, str> {
+    let Some(document) = document else {
         return Cow::Borrowed(text);
     };
-    let robot = document.root_element();
-    let mut ranges = Vec::new();
-    for child in elements(robot) {
-        let kind = child.tag_name().name();
-        if is_ignored("robot", kind) {
-            ranges.push(child.range());
-        }
-        for grandchild in elements(child) {
-            if is_ignored(kind, grandchild.tag_name().name()) {
-                ranges.push(grandchild.range());
-            }
-        }
-    }
+    let ranges: Vec<_> = document
+        .descendants()
+        .filter(|n| is_ignored_element(*n))
+        .map(|n| n.range())
+        .collect();
     if ranges.is_empty() {
         return Cow::Borrowed(text);
     }
@@ -68,7 +78,11 @@ pub(crate) fn blank_ignored(text: &str) -> Cow<'_, str> {
 
 #[cfg(test)]
 mod tests {
-    use super::blank_ignored;
+    use super::{blank, document};
+
+    fn blank_ignored(text: &str) -> std::borrow::Cow<'_, str> {
+        blank(text, document(text).as_ref())
+    }
 
     const ARM: &str = r#"<robot name="a">
   <material name="m"><texture/></material>

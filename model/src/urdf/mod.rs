@@ -130,11 +130,11 @@ impl From<UrdfError> for ModelError {
 }
 
 fn parse(text: &str) -> Result<urdf_rs::Robot, UrdfError> {
-    // Checked after blanking: a `$(find pkg)` left in a mesh path carries no
-    // dynamics and does not fail the file.
-    let blanked = ignored::blank_ignored(text);
-    required::check(&blanked)?;
-    urdf_rs::read_from_string(&blanked)
+    let document = ignored::document(text);
+    if let Some(document) = &document {
+        required::check(document)?;
+    }
+    urdf_rs::read_from_string(&ignored::blank(text, document.as_ref()))
         .map_err(|e| UrdfError::new(format!("cannot parse the URDF: {e}")))
 }
 

@@ -243,10 +243,11 @@ fn unit_axis(joint: &urdf_rs::Joint) -> Result<Unit<Vector3<f64>>, UrdfError> {
     // Scaled by its largest entry first: the norm of an axis above 1e154
     // (a direction like any other) would overflow.
     let largest = axis.amax();
-    if !(largest > 0.0 && (axis / largest).norm() * largest > 1e-12) {
+    let scaled = if largest > 0.0 { axis / largest } else { axis };
+    if scaled.norm() * largest <= 1e-12 {
         return Err(fault("has no direction"));
     }
-    Ok(Unit::new_normalize(axis / largest))
+    Ok(Unit::new_normalize(scaled))
 }
 
 /// How far a frame is from the frame it is expressed in: how much a branch

@@ -13,7 +13,7 @@
 //! - from URDF 1.2 on, a revolute or prismatic `<limit>` has both `lower`
 //!   and `upper` (urdf-rs: ±∞).
 
-use super::UrdfError;
+use super::{UrdfError, ignored};
 
 /// The joint types whose `<limit>` symdyn reads (a fixed joint's has no
 /// meaning here, and floating or planar joints are refused later).
@@ -22,24 +22,16 @@ const MOVABLE: [&str; 3] = ["revolute", "prismatic", "continuous"];
 /// The URDF versions urdfdom reads.
 const VERSIONS: [&str; 3] = ["1.0", "1.1", "1.2"];
 
-/// The first of the faults above in `text`, as urdfdom would refuse it. A
-/// document this reader cannot parse passes, so that urdf-rs reports what
-/// is wrong with it.
-pub(crate) fn check(text: &str) -> Result<(), UrdfError> {
-    let options = roxmltree::ParsingOptions {
-        allow_dtd: true,
-        ..roxmltree::ParsingOptions::default()
-    };
-    let Ok(document) = roxmltree::Document::parse_with_options(text, options) else {
-        return Ok(());
-    };
+/// The first of the faults above in `document`, as urdfdom would refuse it.
+pub(crate) fn check(document: &roxmltree::Document) -> Result<(), UrdfError> {
+    let line = |node: roxmltree::Node| document.text_pos_at(node.range().start).row;
     let robot = document.root_element();
-    check_not_xacro(&document)?;
+    check_not_xacro(document)?;
     let version = robot.attribute("version").unwrap_or("1.0");
     if !VERSIONS.contains(&version) {
         return Err(UrdfError::new(format!(
             "<robot> (line {}): URDF version `{version}` is not one that urdfdom reads (1.0, 1.1 or 1.2)",
-            document.text_pos_at(robot.range().start).row
+            line(robot)
         )));
     }
     let version_1_2 = version == "1.2";
@@ -49,7 +41,6 @@ pub(crate) fn check(text: &str) -> Result<(), UrdfError> {
             continue;
         }
         let name = joint.attribute("name").unwrap_or_default();
-        let line = |node: roxmltree::Node| document.text_pos_at(node.range().start).row;
         let fault = |node: roxmltree::Node, what: String| {
             UrdfError::at_joint(
                 name,
@@ -97,10 +88,14 @@ pub(crate) fn check(text: &str) -> Result<(), UrdfError> {
     Ok(())
 }
 
-/// The first xacro element or `${…}` / `$(…)` substitution in the document,
-/// with the command that expands it.
+/// The first xacro element or `${…}` / `$(…)` substitution in the document
+/// outside the elements without dynamics (a `$(find pkg)` left in a mesh
+/// path does not fail the file), with the command that expands it.
 fn check_not_xacro(document: &roxmltree::Document) -> Result<(), UrdfError> {
-    for node in document.descendants().filter(roxmltree::Node::is_element) {
+    let elements = document
+        .descendants()
+        .filter(|n| n.is_element() && !n.ancestors().any(ignored::is_ignored_element));
+    for node in elements {
         let line = document.text_pos_at(node.range().start).row;
         let is_xacro = node
             .tag_name()
