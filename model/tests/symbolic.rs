@@ -7,7 +7,7 @@ use common::{random_vector, rng};
 use nalgebra::{DMatrix, SMatrix, SVector};
 use std::path::PathBuf;
 use symdyn_expr::{Env, Expr, Schedule, eval_many};
-use symdyn_model::symbolic::{Derivation, derive};
+use symdyn_model::symbolic::{Derivation, JointSpaceLinks, derive};
 use symdyn_model::{NumericModel, RegressorModel, RobotModel, Spec, toml_spec};
 
 fn robot(stem: &str) -> Spec {
@@ -259,4 +259,77 @@ fn exact_constants_fold() {
     let b = symdyn_model::symbolic::primary(&d.mass_matrix);
     assert!(b[(0, 1)].is_zero() && b[(0, 2)].is_zero());
     assert!(d.jacobian[(5, 1)].is_zero() && d.jacobian[(3, 0)].is_zero());
+}
+
+/// Solid boxes off their links' axes on joints whose axes are parallel or
+/// perpendicular (as the README's synthetic family): the physical links'
+/// inertias about their centres of mass are diagonal in the link axes,
+/// and the grouping would fill them in, so the joint-space quantities come
+/// from the physical links here (from the grouped ones on the general
+/// arm); every output still equals the `f64` run.
+#[test]
+fn box_links_on_aligned_axes_keep_the_physical_links() {
+    let spec = toml_spec::from_str(
+        r#"
+        name = "boxes"
+        convention = "standard"
+        gravity = [0.0, 0.0, -9.81]
+
+        [[joint]]
+        name = "q1"
+        type = "revolute"
+        theta = 0.0
+        d = 0.35
+        a = 0.05
+        alpha = "pi/2"
+        mass = 4.0
+        com = [0.03, -0.15, 0.02]
+        box = [0.1, 0.35, 0.1]
+
+        [[joint]]
+        name = "q2"
+        type = "revolute"
+        theta = 0.0
+        d = 0.0
+        a = 0.42
+        alpha = 0.0
+        mass = 3.0
+        com = [-0.21, 0.04, -0.03]
+        box = [0.42, 0.08, 0.08]
+
+        [[joint]]
+        name = "q3"
+        type = "revolute"
+        theta = 0.0
+        d = 0.0
+        a = 0.31
+        alpha = "-pi/2"
+        mass = 2.0
+        com = [-0.15, -0.02, 0.05]
+        box = [0.31, 0.06, 0.06]
+
+        [[joint]]
+        name = "q4"
+        type = "prismatic"
+        theta = 0.0
+        d = 0.1
+        a = 0.0
+        alpha = 0.0
+        mass = 1.0
+        com = [0.02, 0.01, -0.05]
+        box = [0.05, 0.05, 0.1]
+        "#,
+    )
+    .unwrap();
+    symdyn_expr::reset();
+    assert_eq!(
+        derive(&spec).unwrap().joint_space_links,
+        JointSpaceLinks::Physical
+    );
+    symdyn_expr::reset();
+    assert_eq!(
+        derive(&robot("general6")).unwrap().joint_space_links,
+        JointSpaceLinks::Grouped
+    );
+    check::<4, 40>(&spec, 16);
 }

@@ -539,11 +539,11 @@ impl Rpr {
         let [qd1, _, qd3] = qd.data.0[0];
         let [qdd1, qdd2, qdd3] = qdd.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let t1 = qd1 * qd3 * c3;
-        let t2 = qdd1 * s3;
+        let t1 = qdd1 * s3;
+        let t2 = qd1 * qd3 * c3;
         let t3 = qd1 * qd1 * c3;
         let tau1 = 0.921495875 * qdd1 - 0.23136 * (t1 + t2)
-            + 0.09153983333333332 * t1 * s3 + 0.04576991666666666 * t2 * s3;
+            + 0.09153983333333332 * t2 * s3 + 0.04576991666666666 * t1 * s3;
         let tau2 = 4.57 * qdd2 - 0.2892 * (qd3 * qd3 * c3 + qdd3 * s3) + 44.8317;
         let tau3 = 0.04677408333333333 * qdd3 + 0.11568 * t3
             - 0.04576991666666666 * t3 * s3 - s3 * (0.2892 * qdd2 + 2.837052);
@@ -571,7 +571,7 @@ impl Rpr {
     pub fn potential_energy(q: &::symdyn::nalgebra::SVector<f64, 3>) -> f64 {
         let [_, q2, q3] = q.data.0[0];
         let c3 = ::symdyn::math::cos(q3);
-        let potential = 44.8317 * q2 + 2.837052 * c3 + 22.173444900000003;
+        let potential = 2.837052 * c3 + 44.8317 * q2 + 22.1734449;
         potential
     }
     /// Forward dynamics: the `q̈` with `inverse_dynamics(q, q̇, q̈) = τ` (friction included exactly as there), `q̈ = B⁻¹ (τ − τ_f − C q̇ − g)` by an unrolled LDLᵀ factorisation of `B`, tip joint first (no pivoting: `B` is positive definite), with `C q̇ + g` from one Newton–Euler pass; straight-line and allocation-free. Emitted entry by entry, each from its cheaper derivation: 2 from the derivation, 1 from the expanded, trigonometry-collected (s² + c² = 1) derivation (of 3).
@@ -591,15 +591,15 @@ impl Rpr {
         let t3 = 1.788097896092744 * t1 - 4.57;
         let t4 = qd1 * qd1 * t1;
         let t5 = qd1 * qd1 * c3;
-        let t6 = tau3 + 0.04576991666666666 * t5 * s3 + 2.837052 * s3 - 0.11568 * t5;
-        let t7 = tau2 - 0.2892 * (t4 * c3 - c3 * (t4 + qd3 * qd3))
-            + 6.1829111206526415 * s3 * t6 - 44.8317;
+        let t6 = 0.11568 * t5 - 0.04576991666666666 * t5 * s3 - tau3 - 2.837052 * s3;
+        let t7 = 0.2892 * (c3 * (t4 + qd3 * qd3) - t4 * c3) + tau2
+            - 6.1829111206526415 * s3 * t6 - 44.8317;
         let t8 = 1.0 / t2;
         let t9 = 1.0 / t3;
-        let qdd1 = 0.09153983333333332 * qd1 * qd3 * c3 * s3 * t8 - tau1 * t8
-            - 0.23136 * qd1 * qd3 * c3 * t8;
+        let qdd1 = 0.09153983333333332 * qd1 * qd3 * c3 * s3 * t8
+            - 0.23136 * qd1 * qd3 * c3 * t8 - tau1 * t8;
         let qdd2 = -(t9 * t7);
-        let qdd3 = 21.37936072148216 * t6 - 6.1829111206526415 * s3 * t9 * t7;
+        let qdd3 = -(21.37936072148216 * t6 + 6.1829111206526415 * s3 * t9 * t7);
         ::symdyn::vector([qdd1, qdd2, qdd3])
     }
     /// Inverse inertia matrix `B⁻¹(q) = L⁻ᵀ D⁻¹ L⁻¹` from the unrolled LDLᵀ factorisation of `B`, tip joint first (symmetric; each pair computed once). Emitted form: the expanded, trigonometry-collected (s² + c² = 1) derivation.
@@ -634,14 +634,14 @@ impl Rpr {
         let [qd1, _, qd3] = qd.data.0[0];
         let [qdd1, qdd2, qdd3] = qdd.data.0[0];
         let (s3, c3) = ::symdyn::math::sin_cos(q3);
-        let t1 = qd1 * qd3 * s3;
-        let t2 = qdd1 * c3;
+        let t1 = qdd1 * c3;
+        let t2 = qd1 * qd3 * s3;
         let t3 = qd1 * c3;
         let t4 = qd3 * c3;
         let t5 = qd1 * qd1 * s3;
         let dqd31 = 0.23136 * t3 - 0.09153983333333332 * t3 * s3;
-        let dq13 = 0.23136 * (t1 - t2)
-            + 0.09153983333333332 * (t3 * t4 - t1 * s3 + t2 * s3);
+        let dq13 = 0.09153983333333332 * (t3 * t4 - t2 * s3 + t1 * s3)
+            - 0.23136 * (t1 - t2);
         let dq23 = -(0.2892 * (qdd3 * c3 - qd3 * s3 * qd3));
         let dq33 = -(0.11568 * t5 + 0.04576991666666666 * (t3 * t3 - t5 * s3)
             + c3 * (0.2892 * qdd2 + 2.837052));
@@ -693,14 +693,14 @@ impl Rpr {
         let t11 = t10 * s3;
         let t12 = t11 + qd3 * qd3;
         let t13 = qd1 * qd1 * c3;
-        let t14 = tau3 + 0.04576991666666666 * t10 * c3 + 2.837052 * s3 - 0.11568 * t13;
+        let t14 = 0.11568 * t13 - 0.04576991666666666 * t10 * c3 - tau3 - 2.837052 * s3;
         let t15 = 1.0 / t9;
         let t16 = s3 * t15;
-        let t17 = tau2 - 0.2892 * (t11 * c3 - c3 * t12) + 6.1829111206526415 * s3 * t14
+        let t17 = 0.2892 * (c3 * t12 - t11 * c3) + tau2 - 6.1829111206526415 * s3 * t14
             - 44.8317;
         let t18 = 0.2892
             * (s3 * t12 - t11 * s3
-                - c3 * (21.37936072148216 * t14 - 6.1829111206526415 * t16 * t17));
+                + c3 * (21.37936072148216 * t14 + 6.1829111206526415 * t16 * t17));
         let t19 = t13 * c3 - t11;
         let t20 = 0.023638083333333337 * t19
             - 0.2892 * (9.81 * c3 + 0.4 * t10 + 0.24 * t19 - c3 * t15 * t17);
@@ -710,7 +710,7 @@ impl Rpr {
         let t24 = 6.1829111206526415 * s3 * t15;
         let dq13 = -(bi11
             * (0.23136 * t5 + 0.09153983333333332 * (t6 * c3 - t5 * s3)
-                - t8 * (tau1 + 0.23136 * t6 - 0.09153983333333332 * t5 * c3)));
+                - t8 * (0.23136 * t6 + tau1 - 0.09153983333333332 * t5 * c3)));
         let dq23 = t15 * t18 + 6.1829111206526415 * t16 * t20;
         let dq33 = 6.1829111206526415 * t16 * t18 + t21 * t20;
         let dqd11 = qd3 * t8;
@@ -756,18 +756,18 @@ impl Rpr {
         let y11 = 0.16 * qdd1;
         let y12 = 0.8 * qdd1;
         let y2_11 = qdd2 + 9.81;
-        let t1 = qd1 * qd3;
-        let t2 = qdd1 * s3;
-        let t3 = 2.0 * t1 * c3 + t2;
+        let t1 = qdd1 * s3;
+        let t2 = qd1 * qd3;
+        let t3 = t1 + 2.0 * t2 * c3;
         let t4 = 0.4 * qdd1 - 0.24 * t3;
         let t5 = qd3 * qd3 * c3 + qdd3 * s3;
         let t6 = qd1 * qd1 * c3;
-        let t7 = 0.4 * t6 - s3 * y2_11;
+        let t7 = 0.4 * t6 - y2_11 * s3;
         let t8 = qd1 * qd1 * s3;
         let y3_25 = t8 * c3;
         let t9 = qdd3 - y3_25;
         let y3_27 = qdd1 * c3;
-        let t10 = 2.0 * t1 * s3 - y3_27;
+        let t10 = y3_27 - 2.0 * t2 * s3;
         let t11 = s3 * t10;
         let y1_27 = qdd3 * c3 - qd3 * qd3 * s3;
         let y3_26 = t6 * c3 - t8 * s3;
@@ -777,17 +777,17 @@ impl Rpr {
         let y1_22 = -(0.4 * t3 + s3 * (0.4 * qdd1 - 0.48 * t3));
         let y2_22 = -t5;
         let y3_22 = t7 + 0.48 * t9;
-        let y1_23 = 0.4 * t10 - 0.24 * t11 - c3 * t4;
+        let y1_23 = 0.24 * t11 - 0.4 * t10 - c3 * t4;
         let y2_23 = -y1_27;
-        let y3_23 = -(0.4 * t8 + 0.24 * y3_26 + c3 * y2_11);
+        let y3_23 = -(y2_11 * c3 + 0.4 * t8 + 0.24 * y3_26);
         let y1_24 = -(0.24 * y1_27);
         let y3_24 = -(0.24 * y3_27);
-        let y1_25 = -(c3 * t10);
-        let y1_26 = t11 - c3 * t3;
+        let y1_25 = c3 * t10;
+        let y1_26 = -(t11 + c3 * t3);
         let y1_28 = s3 * t3;
         let y3_28 = -y3_25;
         let y1_29 = -t5;
-        let y3_29 = -t2;
+        let y3_29 = -t1;
         ::symdyn::from_columns([
             [y11, 0.0, 0.0],
             [y12, 0.0, 0.0],

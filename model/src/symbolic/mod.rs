@@ -44,6 +44,9 @@ pub struct Derivation {
     /// Joint torque symbols `tau1..tauN` of [`Derivation::forward_dynamics`]
     /// (the applied torque less the drive friction `τ_f(q̇)`).
     pub tau_in: Vec<Expr>,
+    /// The links behind the joint-space quantities (τ, C q̇, B, C, g, q̈,
+    /// B⁻¹ and the derivatives): those whose τ is the cheaper.
+    pub joint_space_links: JointSpaceLinks,
     /// End-effector pose `T_E(q)` (4×4, world frame), by the frames'
     /// recursion (whose rotations the Jacobian shares).
     pub end_effector: Matrix4<Expr>,
@@ -109,6 +112,19 @@ pub struct Derivation {
     /// Drive parameters per joint (friction is not polynomial: the generated
     /// code adds `viscous q̇ + coulomb(sign q̇)` itself).
     pub drives: Vec<Drive>,
+}
+
+/// Which links a [`Derivation`]'s joint-space quantities come from: both
+/// give the same functions of `(q, q̇, q̈)`, at different costs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JointSpaceLinks {
+    /// The grouped inertial parameters (`crate::grouping`): fewer non-zero
+    /// parameters, cheaper on most arms.
+    Grouped,
+    /// The physical links in their centroidal form, cheaper where the
+    /// inertias about the centres of mass are diagonal and the grouping
+    /// would fill them in (solid boxes on axis-aligned joints).
+    Physical,
 }
 
 /// The parameter names of link `i` (0-based), in [`ChainLink::parameters`] order.
@@ -184,18 +200,29 @@ fn christoffel<const N: usize>(
 fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
     use Algorithm::*;
     let chain = Chain::<Expr, N>::from_spec(spec)?;
-    // Joint-space quantities from the grouped parameters (fewer non-zero
-    // ones, the same τ, B, C, g); the energies and the regressor from the
-    // physical links.
-    let grouped = {
+    let (q, qd, qdd) = (symbols::<N>("q"), symbols::<N>("qd"), symbols::<N>("qdd"));
+    // Joint-space quantities from the links that give the cheaper τ: the
+    // grouped parameters (fewer non-zero ones, the same τ, B, C, g) or the
+    // physical links, whose centroidal form folds better where the
+    // inertias about the centres of mass are diagonal and the grouping
+    // fills them in (solid boxes on axis-aligned joints). The energies and
+    // the regressor are always from the physical links.
+    let (joint_space, joint_space_links, tau) = {
         let mut grouped = chain.clone();
         let links = grouping::grouped_links(&Chain::<f64, N>::from_spec(spec)?);
         for (link, g) in grouped.links.iter_mut().zip(links) {
             *link = ChainLink::from_parameters(&g.parameters().map(Expr::num));
         }
-        grouped
+        let grouped_tau = rne::rne(&grouped, &q, &qd, &qdd, true);
+        let physical_tau = rne::rne(&chain, &q, &qd, &qdd, true);
+        if symdyn_expr::dag_cost(physical_tau.as_slice())
+            < symdyn_expr::dag_cost(grouped_tau.as_slice())
+        {
+            (chain.clone(), JointSpaceLinks::Physical, physical_tau)
+        } else {
+            (grouped, JointSpaceLinks::Grouped, grouped_tau)
+        }
     };
-    let (q, qd, qdd) = (symbols::<N>("q"), symbols::<N>("qd"), symbols::<N>("qdd"));
     let tau_in = symbols::<N>("tau");
     let zero = SVector::<Expr, N>::zeros();
     let pairs: Vec<(Expr, Expr)> = (0..N).map(|i| (q[i], qd[i])).collect();
@@ -212,13 +239,13 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
         (AxisRates, dynamic(&jacobian::jacobian_dot(&chain, &q, &qd))),
     ];
 
-    let b_columns = mass_matrix_by_columns(&grouped, &q);
+    let b_columns = mass_matrix_by_columns(&joint_space, &q);
     // The composite-rigid-body B carries the composite inertias through the
     // chain's axial placements: fewer operations than the columns on every
     // shipped robot, so the factorisation and ∂B/∂q start from it.
-    let b = crba::mass_matrix(&grouped, &q);
+    let b = crba::mass_matrix(&joint_space, &q);
     // Velocity torque h(q, q̇) = C q̇ = Γ(q̇, q̇): its q̇-Jacobian is 2C.
-    let velocity_torque = rne::rne(&grouped, &q, &qd, &zero, false);
+    let velocity_torque = rne::rne(&joint_space, &q, &qd, &zero, false);
     let c_rne = SMatrix::<Expr, N, N>::from_fn(|i, j| velocity_torque[i].diff(qd[j]) * half);
     // ∂B/∂q_k once; Ḃ and the Christoffel symbols share them.
     let db: Vec<SMatrix<Expr, N, N>> = (0..N).map(|k| b.map(|e| e.diff(q[k]))).collect();
@@ -230,8 +257,7 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
     let kinetic_by_momentum =
         Expr::sum_of(&(0..N).map(|i| qd[i] * momentum[i]).collect::<Vec<_>>()) * half;
 
-    let tau = rne::rne(&grouped, &q, &qd, &qdd, true);
-    let gravity = gravity::gravity_torques(&grouped, &q);
+    let gravity = gravity::gravity_torques(&joint_space, &q);
     let drives: Vec<Drive> = spec.joints.iter().map(|j| j.drive).collect();
     let with_viscous = |m: SMatrix<Expr, N, N>| {
         SMatrix::<Expr, N, N>::from_fn(|i, k| {
@@ -246,7 +272,7 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
     let tau_dqd = with_viscous(SMatrix::<Expr, N, N>::from_fn(|i, k| tau[i].diff(qd[k])));
     // n = C q̇ + g by one RNE pass with gravity (q̈ = 0), not the sum of
     // the two passes above: one recursion instead of two (~15 % of q̈).
-    let bias = rne::rne(&grouped, &q, &qd, &zero, true);
+    let bias = rne::rne(&joint_space, &q, &qd, &zero, true);
     let dynamics = dynamics::forward(&b, &bias, &tau_in);
     // τ = B q̈ + n(q, q̇) term by term: ∂τ/∂q_k = (∂B/∂q_k) q̈ + ∂n/∂q_k with
     // the ∂B/∂q the Christoffel symbols already use, and ∂τ/∂q̇ = 2C.
@@ -266,10 +292,11 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
     let fd_dqd = neg_inv * tau_dqd.map(|e| e.subs(&at_qdd));
     let split_fd_dq = neg_inv * split_dq(&dynamics.qdd);
     let split_fd_dqd = neg_inv * split_dqd;
-    let (_, stage) = rnea_derivatives::rnea_derivative_stage(&grouped, &q, &qd, &qdd);
+    let (_, stage) = rnea_derivatives::rnea_derivative_stage(&joint_space, &q, &qd, &qdd);
     let (analytic_dq, analytic_dqd) = assemble(&stage);
     let analytic_dqd = with_viscous(analytic_dqd);
-    let (_, fd_stage) = rnea_derivatives::rnea_derivative_stage(&grouped, &q, &qd, &dynamics.qdd);
+    let (_, fd_stage) =
+        rnea_derivatives::rnea_derivative_stage(&joint_space, &q, &qd, &dynamics.qdd);
     let (analytic_fd_dq, analytic_fd_dqd) = assemble(&fd_stage);
     let (analytic_fd_dq, analytic_fd_dqd) = (
         neg_inv * analytic_fd_dq,
@@ -304,6 +331,7 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
         qd: qd.iter().copied().collect(),
         qdd: qdd.iter().copied().collect(),
         tau_in: tau_in.iter().copied().collect(),
+        joint_space_links,
         end_effector: ee.to_homogeneous(),
         end_effector_forms,
         frames: kin.links.iter().map(|p| p.to_homogeneous()).collect(),
@@ -347,7 +375,10 @@ fn derive_n<const N: usize>(spec: &Spec) -> Result<Derivation, ModelError> {
         ],
         derivative_stage: stage.entries().collect(),
         forward_dynamics_derivative_stage: rnea_derivatives::rnea_derivative_stage(
-            &grouped, &q, &qd, &zero,
+            &joint_space,
+            &q,
+            &qd,
+            &zero,
         )
         .1
         .entries()
