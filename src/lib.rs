@@ -6,8 +6,8 @@
 //! "Deriving a robot"); the generated code refers to this crate by absolute
 //! paths (`::symdyn::…`).
 //!
-//! Features: `std` (default) adds the model ([`model`], the [`RobotModel`]
-//! and [`RegressorModel`] traits the generated robots implement) and the
+//! Features: `std` (default) adds the model ([`model`], the `RobotModel`
+//! and `RegressorModel` traits the generated robots implement) and the
 //! expression engine ([`expr`]). Without it the crate is `#![no_std]`: the
 //! derive still emits every associated function (nalgebra without `std`,
 //! `libm` for the trigonometry), but no trait impls.

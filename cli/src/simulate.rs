@@ -145,9 +145,9 @@ fn finish_csv(path: &Path, csv: CsvWriter<BufWriter<File>>) -> Result<(), CliErr
 /// What the command line changes in a scenario's set-up.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Overrides {
-    /// Simulated duration [s].
+    /// Simulated duration \[s\].
     pub duration: Option<f64>,
-    /// Controller rate [Hz].
+    /// Controller rate \[Hz\].
     pub rate: Option<f64>,
     /// Proportional gains, per joint.
     pub kp: Option<V3>,
@@ -172,10 +172,10 @@ impl Default for Overrides {
     }
 }
 
-/// The longest simulated duration accepted [s]: beyond it a run would take
+/// The longest simulated duration accepted \[s\]: beyond it a run would take
 /// minutes and its log gigabytes.
 const MAX_DURATION: f64 = 600.0;
-/// Controller rates accepted [Hz].
+/// Controller rates accepted \[Hz\].
 const RATE_RANGE: (f64, f64) = (10.0, 100_000.0);
 /// Samples kept in memory by default: ≈ 224 MB for the study's arm (28
 /// values of 8 bytes per sample), a 10 s run at the highest rate.
@@ -323,8 +323,8 @@ fn pd_defaults() -> (V3, V3, V3, f64) {
     )
 }
 
-/// The inverse-dynamics scenarios' set-up: (settling time [s], model
-/// factor, duration [s]) at 1 kHz.
+/// The inverse-dynamics scenarios' set-up: (settling time \[s\], model
+/// factor, duration \[s\]) at 1 kHz.
 fn inverse_dynamics_defaults(name: &str) -> Option<(f64, f64, f64)> {
     match name {
         "joint-inverse-dynamics-exact" => Some((2.0, 1.0, 4.0)),

@@ -1,6 +1,6 @@
 //! From a robot spec to closed-form Rust source.
 //!
-//! Stages, with plain data between them: [`derive`] runs the model's
+//! Stages, with plain data between them: [`derive`](mod@derive) runs the model's
 //! symbolic derivation into [`Outputs`] (one expression per emitted value);
 //! `lower` schedules each function's outputs into a straight-line
 //! [`code::Body`] (shared subexpressions once, `sin_cos` paired, joint

@@ -19,11 +19,11 @@
 //! 20 % slower for 7 % fewer instructions (the two scalars' stores and the
 //! vector's load do not forward on this kind of core, is the likely
 //! cause), without it they run as before and τ gains twice as much. A
-//! statement is paired with a later one of its shape (within [`WINDOW`]
+//! statement is paired with a later one of its shape (within `WINDOW`
 //! statements, reading nothing defined after it) when its operations
 //! exceed the splats the pair needs; of several, the one needing the
 //! fewest, then the nearest. A body whose pairs save fewer than
-//! [`MIN_SAVED`] operations stays scalar.
+//! `MIN_SAVED` operations stays scalar.
 
 use std::collections::{BTreeMap, BTreeSet};
 

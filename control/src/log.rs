@@ -111,7 +111,7 @@ impl Series {
 /// produce.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Sample<'a> {
-    /// Time [s].
+    /// Time \[s\].
     pub t: f64,
     /// Joint positions q.
     pub q: &'a [f64],
@@ -196,7 +196,7 @@ impl<R: Recorder + ?Sized> Recorder for &mut R {
 /// What a simulation recorded, one row per control sample.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Log {
-    /// Time [s].
+    /// Time \[s\].
     pub t: Vec<f64>,
     /// Joint positions q.
     pub q: Series,

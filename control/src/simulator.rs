@@ -66,21 +66,21 @@ pub enum SimError {
     InvalidSetup(String),
     /// The plant's dynamics failed (singular B).
     Plant {
-        /// Time [s].
+        /// Time \[s\].
         t: f64,
         /// The model's error.
         error: ModelError,
     },
     /// The controller failed (singular J_A, ...).
     Controller {
-        /// Time [s].
+        /// Time \[s\].
         t: f64,
         /// The controller's error.
         error: ControlError,
     },
     /// The state, the torque or the contact force became NaN or infinite.
     NonFinite {
-        /// Time [s].
+        /// Time \[s\].
         t: f64,
         /// Which quantity.
         what: String,
@@ -89,7 +89,7 @@ pub enum SimError {
     /// at every integrator stage, so the run stops before the blown-up state
     /// breaks the plant's dynamics).
     Diverged {
-        /// Time [s] (of the integrator stage).
+        /// Time \[s\] (of the integrator stage).
         t: f64,
         /// Which joint (1-based).
         joint: usize,
@@ -102,14 +102,14 @@ pub enum SimError {
     },
     /// The recorder could not take a sample (writing the CSV failed).
     Record {
-        /// Time [s].
+        /// Time \[s\].
         t: f64,
         /// The I/O error.
         message: String,
     },
     /// The adaptive integrator gave up (step-size underflow, too many steps).
     Integration {
-        /// Time [s].
+        /// Time \[s\].
         t: f64,
         /// What happened.
         message: String,
@@ -166,7 +166,7 @@ pub struct Simulator<'p, P, const N: usize> {
     pub environment: Option<PlanarSurface>,
     /// Plant integrator.
     pub integrator: Integrator,
-    /// Control period T [s] (default 1 ms).
+    /// Control period T \[s\] (default 1 ms).
     pub control_period: f64,
     /// A joint position or velocity magnitude beyond which the run is
     /// stopped as diverged.

@@ -4,7 +4,7 @@
 //!
 //! They are generic over the dimension `D`, so the same types serve joint
 //! space (`D = N`) and operational space (`D = 3` for a position, `D = 6` for
-//! position and Euler angles). [`operational_from_joint`] maps a joint
+//! position and Euler angles). [`OperationalFromJoint`] maps a joint
 //! reference to the operational space through the forward kinematics.
 
 use nalgebra::{SVector, Vector6};

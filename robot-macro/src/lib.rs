@@ -1,9 +1,9 @@
 //! `#[derive(Robot)]`: closed-form robot kinematics and dynamics at compile time.
 //!
-//! A thin entry: [`parse`] reads the attributes into syntax that keeps its
-//! spans, [`check`] gives them meaning (a `symdyn_model::Spec` and codegen
-//! options), [`expand`] validates the spec and runs `symdyn_codegen`, and on
-//! any error [`fallback`] emits a stub beside the `compile_error!`s so the
+//! A thin entry: `parse` reads the attributes into syntax that keeps its
+//! spans, `check` gives them meaning (a `symdyn_model::Spec` and codegen
+//! options), `expand` validates the spec and runs `symdyn_codegen`, and on
+//! any error `fallback` emits a stub beside the `compile_error!`s so the
 //! user sees the real errors, not a cascade. The attribute grammar is in the
 //! crate README ("Deriving a robot").
 

@@ -43,7 +43,7 @@ pub const RICCATI_MAX_STEPS: usize = 60;
 /// solution, the gain and the predicted closed loop (state order `(q, q̇)`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct LqrDesign {
-    /// Control period T [s].
+    /// Control period T \[s\].
     pub period: f64,
     /// Continuous-time `A` (2N × 2N).
     pub a: DMatrix<f64>,

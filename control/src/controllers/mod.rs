@@ -37,9 +37,9 @@ use crate::trajectory::Reference;
 /// What a controller sees at a sampling instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Measurement<const N: usize> {
-    /// Sampling time [s].
+    /// Sampling time \[s\].
     pub t: f64,
-    /// Time since the previous sample (the control period) [s].
+    /// Time since the previous sample (the control period) \[s\].
     pub dt: f64,
     /// Joint positions.
     pub q: SVector<f64, N>,

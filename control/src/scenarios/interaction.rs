@@ -509,11 +509,11 @@ pub(super) const PARALLEL_P: Scenario = Scenario {
 pub struct ContactSetup {
     /// Surface stiffness K [N/m].
     pub stiffness: f64,
-    /// Height z_r of the surface at rest [m].
+    /// Height z_r of the surface at rest \[m\].
     pub surface_z: f64,
-    /// Predicted rest height z_e of the end effector [m].
+    /// Predicted rest height z_e of the end effector \[m\].
     pub predicted_z: f64,
-    /// Desired contact force along z, for force control [N].
+    /// Desired contact force along z, for force control \[N\].
     pub desired_force: Option<f64>,
     /// The stiffness with which the controller pulls the end effector
     /// toward x_d along z: K_P of compliance control, K_Pt of admittance

@@ -154,7 +154,7 @@ impl fmt::Display for CheckResult {
 /// How a scenario samples its controller and integrates its plant.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sampling {
-    /// Control period [s].
+    /// Control period \[s\].
     pub control_period: f64,
     /// RK4 steps per control period.
     pub steps_per_sample: usize,

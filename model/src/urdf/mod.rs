@@ -1,14 +1,14 @@
 //! URDF (via `urdf-rs`): the serial chain from a base link to a tip link,
 //! the rest of the tree reduced into it.
 //!
-//! Stages: [`ignored`] blanks the elements without dynamics (visual,
-//! collision, materials), which urdf-rs would otherwise check; [`required`]
+//! Stages: `ignored` blanks the elements without dynamics (visual,
+//! collision, materials), which urdf-rs would otherwise check; `required`
 //! refuses what urdfdom refuses and urdf-rs would read another way (xacro
 //! source, an unknown version; a revolute or prismatic joint without `<limit>`, a
 //! `<limit>` without `effort` or `velocity`, in URDF 1.2 without `lower` or
-//! `upper`); [`tree`] checks the document's structure (unique names, defined
+//! `upper`); `tree` checks the document's structure (unique names, defined
 //! links, one parent per link, no cycle, ordered limits, valid mimics);
-//! [`reduce`] reads the path `base → tip` and reduces everything else as
+//! `reduce` reads the path `base → tip` and reduces everything else as
 //! Pinocchio's `buildReducedModel` does:
 //!
 //! - revolute, continuous and prismatic path joints become
