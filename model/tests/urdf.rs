@@ -165,12 +165,14 @@ trait BoxHalf {
 
 impl BoxHalf for symdyn_model::Link {
     /// A quarter of the box's length along x, recovered from Iyy − Izz + …:
-    /// for a solid box `Iyy = m(x² + z²)/12`, `Ixx = m(y² + z²)/12`; the
-    /// study's links have y = z, so `x² = 12 Iyy/m − z²` with `z² = 6 Ixx/m`.
+    /// for a solid box `Iyy = m(x² + z²)/12`, `Ixx = m(y² + z²)/12`; for a
+    /// box with y = z (the study's first and last links), `x² = 12 Iyy/m − z²`
+    /// with `z² = 6 Ixx/m`. Zero for a box long in y (the prismatic link),
+    /// whose halves then share the centre of mass.
     fn inertia_box_x(&self) -> f64 {
         let z2 = 6.0 * self.inertia[0][0] / self.mass;
         let x2 = 12.0 * self.inertia[1][1] / self.mass - z2;
-        x2.sqrt() / 4.0
+        x2.max(0.0).sqrt() / 4.0
     }
 }
 
@@ -255,6 +257,18 @@ fn reader_errors() {
     let err = urdf::from_str(&infinite, "base", "tip").unwrap_err();
     assert!(err.to_string().contains("is not a finite vector"), "{err}");
 
+    assert!(urdf::from_str(&xml, "base", "tip").is_ok());
+    // A fault in a merged link is placed on the URDF joint and links.
+    let half = xml.replacen("<mass value=\"1.08\"/>", "<mass value=\"NaN\"/>", 1);
+    let err = urdf::from_str(&half, "base", "tip").unwrap_err();
+    assert_eq!((err.joint(), err.link()), (Some("j1"), Some("l1")));
+    assert!(
+        err.to_string().contains("link 2 `mass`")
+            && err
+                .to_string()
+                .contains("the URDF link `l1` with `l1b` merged into it"),
+        "{err}"
+    );
     let massless = xml.replacen("<mass value=\"3.5186\"/>", "<mass value=\"0\"/>", 1);
     let err = urdf::from_str(&massless, "base", "tip").unwrap_err();
     assert!(err.to_string().contains("link 1 `mass`: is 0"), "{err}");

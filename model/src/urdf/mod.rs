@@ -38,7 +38,7 @@ mod tree;
 use std::fmt;
 
 use crate::error::ModelError;
-use crate::spec::Spec;
+use crate::spec::{Reduction, Spec};
 
 /// Which chain to read from a URDF and how to lock the rest.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -148,20 +148,48 @@ pub fn read_unvalidated(text: &str, options: &Options) -> Result<Spec, UrdfError
     Ok(spec)
 }
 
-/// Reads the chain [`Options`] choose, reduces the rest, and validates.
+/// Reads the chain [`Options`] choose, reduces the rest, and validates. An
+/// error of the chain's joint or link `i` names the URDF joint and the URDF
+/// links it was made of (the joint's child and any link merged into it).
 pub fn read(text: &str, options: &Options) -> Result<Spec, UrdfError> {
     let spec = read_unvalidated(text, options)?;
     spec.validate().map_err(|e| {
-        let name = e.joint().map(|i| spec.joint_name(i)).unwrap_or_default();
-        let which = if name.is_empty() {
+        let Some(i) = e.joint() else {
+            return UrdfError::new(e.to_string());
+        };
+        let joint = spec.joint_name(i);
+        let owner = parse(text).ok().and_then(|robot| {
+            robot
+                .joints
+                .iter()
+                .find(|j| j.name == joint)
+                .map(|j| j.child.link.clone())
+        });
+        let Some(owner) = owner else {
+            return UrdfError::at_joint(&joint, format!("{e} (the URDF joint `{joint}`)"));
+        };
+        let merged: Vec<String> = spec
+            .reductions
+            .iter()
+            .filter_map(|r| match r {
+                Reduction::Merged { link, into, .. } if *into == owner => Some(format!("`{link}`")),
+                _ => None,
+            })
+            .collect();
+        let with = if merged.is_empty() {
             String::new()
         } else {
-            format!(
-                " (it is the chain's joint `{name}`; numbers count movable joints from `{}`)",
-                options.base_link
-            )
+            format!(" with {} merged into it", merged.join(", "))
         };
-        UrdfError::new(format!("{e}{which}"))
+        UrdfError {
+            link: Some(owner.clone()),
+            joint: Some(joint.clone()),
+            message: format!(
+                "{e} (joint {} is the URDF joint `{joint}`, its link the URDF link `{owner}`{with}; numbers count movable joints from `{}`)",
+                i + 1,
+                options.base_link
+            ),
+        }
     })?;
     Ok(spec)
 }
