@@ -96,7 +96,10 @@ impl Scalar for Expr {
 /// nothing numerically: `cos(π/2)` is 0, not 6e-17).
 pub fn angle_sin_cos<S: Scalar>(angle: Angle) -> (S, S) {
     let quarter_turns = match angle.pi_fraction() {
-        Some((p, q)) if q != 0 && (2 * p) % q == 0 => Some((2 * p / q).rem_euclid(4)),
+        // In i128: `2p` of a public `Angle::pi_times(p, q)` may overflow i64.
+        Some((p, q)) if q != 0 && (2 * i128::from(p)) % i128::from(q) == 0 => {
+            Some((2 * i128::from(p) / i128::from(q)).rem_euclid(4) as i64)
+        }
         Some(_) => None,
         None => {
             let k = (angle.value() / std::f64::consts::FRAC_PI_2).round();
@@ -136,6 +139,7 @@ mod tests {
             (Angle::pi_times(1, 2), (1.0, 0.0)),
             (Angle::pi_times(-1, 2), (-1.0, 0.0)),
             (Angle::pi_times(3, 1), (0.0, -1.0)),
+            (Angle::pi_times(i64::MAX - 1, 2), (0.0, -1.0)),
             (Angle::radians(std::f64::consts::FRAC_PI_2), (1.0, 0.0)),
             (Angle::radians(-std::f64::consts::PI), (0.0, -1.0)),
             (Angle::ZERO, (0.0, 1.0)),

@@ -40,8 +40,9 @@ impl Const {
     pub fn sin_cos(&self) -> (f64, f64) {
         if let Some((p, q)) = self.pi_fraction() {
             // p/q · pi = m · pi/2 exactly when 2p is a multiple of q.
-            if (2 * p) % q == 0 {
-                return match (2 * p / q).rem_euclid(4) {
+            let (p, q) = (2 * i128::from(p), i128::from(q));
+            if p % q == 0 {
+                return match (p / q).rem_euclid(4) {
                     0 => (0.0, 1.0),
                     1 => (1.0, 0.0),
                     2 => (0.0, -1.0),
@@ -268,7 +269,7 @@ pub fn affine(value: &Value) -> Result<Affine, ValueError> {
     }
 }
 
-fn gcd(a: i64, b: i64) -> i64 {
+fn gcd(a: i128, b: i128) -> i128 {
     if b == 0 {
         a.abs().max(1)
     } else {
@@ -276,9 +277,24 @@ fn gcd(a: i64, b: i64) -> i64 {
     }
 }
 
-fn ratio(p: i64, q: i64) -> (i64, i64) {
+/// The largest numerator or denominator kept exact: beyond it the fraction
+/// no longer converts to `f64` exactly, and its products could overflow.
+const EXACT_LIMIT: i128 = 1 << 53;
+
+/// `p/q` in lowest terms with `q > 0`, or `None` when a term is too large to
+/// keep exact (the caller then falls back to floating point).
+fn ratio(p: i128, q: i128) -> Option<(i64, i64)> {
     let g = gcd(p, q) * q.signum();
-    (p / g, q / g)
+    let (p, q) = (p / g, q / g);
+    (p.abs() <= EXACT_LIMIT && q <= EXACT_LIMIT).then_some((p as i64, q as i64))
+}
+
+/// `pi · p/q`, exact when [`ratio`] keeps it, else `value` as a float.
+fn pi_times(p: i128, q: i128, value: impl FnOnce() -> f64) -> Const {
+    match ratio(p, q) {
+        Some(pi) => Const { pi, rest: 0.0 },
+        None => Const::number(value()),
+    }
 }
 
 fn neg(c: Const) -> Const {
@@ -289,35 +305,44 @@ fn neg(c: Const) -> Const {
 }
 
 fn add(a: Const, b: Const) -> Const {
-    let (p, q) = (a.pi.0 * b.pi.1 + b.pi.0 * a.pi.1, a.pi.1 * b.pi.1);
-    Const {
-        pi: ratio(p, q),
-        rest: a.rest + b.rest,
+    let (ap, aq) = (i128::from(a.pi.0), i128::from(a.pi.1));
+    let (bp, bq) = (i128::from(b.pi.0), i128::from(b.pi.1));
+    match ratio(ap * bq + bp * aq, aq * bq) {
+        Some(pi) => Const {
+            pi,
+            rest: a.rest + b.rest,
+        },
+        None => Const::number(a.value() + b.value()),
     }
 }
 
 fn mul(a: Const, b: Const) -> Const {
     // Exact when one side is an integer and the other a pure fraction of pi.
+    let product = || a.value() * b.value();
     match (a.as_integer(), b.as_integer()) {
-        (Some(k), _) if b.rest == 0.0 => Const {
-            pi: ratio(k * b.pi.0, b.pi.1),
-            rest: 0.0,
-        },
-        (_, Some(k)) if a.rest == 0.0 => Const {
-            pi: ratio(k * a.pi.0, a.pi.1),
-            rest: 0.0,
-        },
-        _ => Const::number(a.value() * b.value()),
+        (Some(k), _) if b.rest == 0.0 => pi_times(
+            i128::from(k) * i128::from(b.pi.0),
+            i128::from(b.pi.1),
+            product,
+        ),
+        (_, Some(k)) if a.rest == 0.0 => pi_times(
+            i128::from(k) * i128::from(a.pi.0),
+            i128::from(a.pi.1),
+            product,
+        ),
+        _ => Const::number(product()),
     }
 }
 
 fn div(a: Const, b: Const) -> Const {
+    let quotient = || a.value() / b.value();
     match b.as_integer() {
-        Some(k) if a.rest == 0.0 => Const {
-            pi: ratio(a.pi.0, a.pi.1 * k),
-            rest: 0.0,
-        },
-        _ => Const::number(a.value() / b.value()),
+        Some(k) if a.rest == 0.0 => pi_times(
+            i128::from(a.pi.0),
+            i128::from(a.pi.1) * i128::from(k),
+            quotient,
+        ),
+        _ => Const::number(quotient()),
     }
 }
 
@@ -348,6 +373,42 @@ mod tests {
         assert_eq!(eval("PI").offset.sin_cos(), (0.0, -1.0));
         let (s, c) = eval("PI/6").offset.sin_cos();
         assert!((s - 0.5).abs() < 1e-15 && (c - 0.75f64.sqrt()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn fractions_too_large_to_keep_exact_become_floats_of_the_right_value() {
+        use std::f64::consts::PI;
+        let cases = [
+            (
+                "PI/999999937 + PI/999999929 + PI/999999893",
+                PI / 999999937.0 + PI / 999999929.0 + PI / 999999893.0,
+            ),
+            (
+                "PI/999999999/999999999/10",
+                PI / 999999999.0 / 999999999.0 / 10.0,
+            ),
+            (
+                "PI*999999999*999999999*10",
+                PI * 999999999.0 * 999999999.0 * 10.0,
+            ),
+            (
+                "PI*999999999*999999999*10/3",
+                PI * 999999999.0 * 999999999.0 * 10.0 / 3.0,
+            ),
+        ];
+        for (src, expected) in cases {
+            let c = eval(src).offset;
+            assert!(
+                (c.value() - expected).abs() <= 1e-15 * expected.abs(),
+                "{src}: {} instead of {expected}",
+                c.value()
+            );
+            let (s, co) = c.sin_cos();
+            assert!(
+                (s - expected.sin()).abs() < 1e-6 && (co - expected.cos()).abs() < 1e-6,
+                "{src}"
+            );
+        }
     }
 
     #[test]
