@@ -69,8 +69,21 @@ pub fn check(input: &Input) -> Result<Checked, Failed> {
     let mut files = Vec::new();
     let mut urdf_keys = UrdfKeys::default();
     let mut explicit: Vec<RobotKey> = Vec::new();
+    // `keys` catches a key doubled within one attribute; a key given again
+    // in a later `#[robot(…)]` would silently override the first.
+    let mut given: Vec<Symbol> = Vec::new();
     for attr in &input.robot {
         for (key, symbol, entry) in keys(attr, ROBOT_KEYS, "robot", &mut errors) {
+            if given.contains(&symbol) {
+                errors.push(
+                    entry.key.span(),
+                    format!(
+                        "duplicate key `{symbol}`: an earlier #[robot(…)] attribute gives it; give each key once"
+                    ),
+                );
+                continue;
+            }
+            given.push(symbol);
             let span = entry.value_span();
             spans.robot.insert(symbol.as_str(), span);
             let result = match key {
@@ -465,6 +478,25 @@ mod tests {
         assert!(has("expected a number, found the string"), "{m:?}");
         assert!(has("3 numbers, found 2"), "{m:?}");
         assert!(has("joint 2 has no `#[inertial]` row"), "{m:?}");
+    }
+
+    #[test]
+    fn a_robot_key_given_in_two_attributes_is_a_duplicate() {
+        let e = checked(syn::parse_quote! {
+            #[robot(gravity = [0, 0, -9.81], name = "first")]
+            #[robot(gravity = [0, 0, 0], skip(regressor))]
+            #[dh(theta = q1, d = 0, a = 0.4, alpha = 0)]
+            #[inertial(mass = 1.0, com = [-0.2, 0, 0], inertia = box(0.4, 0.05, 0.05))]
+            struct Arm;
+        })
+        .err()
+        .unwrap();
+        let m = messages(e);
+        assert_eq!(m.len(), 1, "{m:?}");
+        assert!(
+            m[0].contains("duplicate key `gravity`: an earlier #[robot(…)] attribute gives it"),
+            "{m:?}"
+        );
     }
 
     #[test]
