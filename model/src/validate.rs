@@ -51,26 +51,39 @@ impl Spec {
         check_transform(&self.base, Location::Base, Field::Rotation, &mut errors);
         check_transform(&self.tool, Location::Tool, Field::Rotation, &mut errors);
         let reach = reach(self);
-        let mut names: HashMap<&str, usize> = HashMap::new();
+        // Unnamed joints are `q1`, `q2`, … (`Spec::joint_name`), which an
+        // explicit name elsewhere can double as well.
+        let mut names: HashMap<String, usize> = HashMap::new();
         for (i, joint) in self.joints.iter().enumerate() {
             let at = Location::Joint(i);
-            if let Some(name) = &joint.name {
-                if name.trim().is_empty() {
-                    errors.push(ValidationError::new(
-                        at,
-                        Field::Name,
-                        "the joint name is empty",
-                    ));
-                } else if let Some(first) = names.insert(name, i) {
-                    errors.push(ValidationError::new(
-                        at,
-                        Field::Name,
+            if joint.name.as_deref().is_some_and(|n| n.trim().is_empty()) {
+                errors.push(ValidationError::new(
+                    at,
+                    Field::Name,
+                    "the joint name is empty",
+                ));
+            } else if let Some(first) = names.insert(self.joint_name(i), i) {
+                let default = |k: usize| {
+                    if self.joints[k].name.is_none() {
                         format!(
-                            "joint variable `{name}` is doubled: joint {} has the same name",
-                            first + 1
-                        ),
-                    ));
-                }
+                            " (the default name of joint {}, which has no `name`)",
+                            k + 1
+                        )
+                    } else {
+                        String::new()
+                    }
+                };
+                errors.push(ValidationError::new(
+                    at,
+                    Field::Name,
+                    format!(
+                        "joint variable `{}`{} is doubled: joint {}{} has the same name",
+                        self.joint_name(i),
+                        default(i),
+                        first + 1,
+                        default(first)
+                    ),
+                ));
             }
             check_geometry(joint, at, &mut errors);
             check_limits(joint, at, &mut errors);

@@ -105,6 +105,21 @@ fn joint_names_doubled_or_empty() {
 }
 
 #[test]
+fn an_explicit_name_doubling_a_default_one() {
+    let mut spec = rpr();
+    for joint in &mut spec.joints {
+        joint.name = None;
+    }
+    spec.joints[1].name = Some("q1".into());
+    expect(
+        &spec,
+        Location::Joint(1),
+        Field::Name,
+        "`q1` is doubled: joint 1 (the default name of joint 1, which has no `name`)",
+    );
+}
+
+#[test]
 fn non_finite_dh_parameters() {
     for (field, geometry) in [
         (Field::Theta, (f64::NAN, 0.0, 0.0, 0.0)),
