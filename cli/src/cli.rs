@@ -186,7 +186,10 @@ pub fn parse_number(text: &str) -> Result<f64, String> {
             .parse::<f64>()
             .map_err(|_| format!("'{s}' is not a number"))?,
         Some(at) => {
-            let coefficient = lower[..at].trim_end_matches('*').trim();
+            // At most one `*` between the coefficient and pi (`2*pi`, `2pi`):
+            // `2**pi` is Python's power, not a multiple.
+            let before = lower[..at].trim_end();
+            let coefficient = before.strip_suffix('*').unwrap_or(before).trim();
             let coefficient = if coefficient.is_empty() {
                 1.0
             } else {
@@ -302,7 +305,7 @@ mod tests {
     fn malformed_numbers_are_rejected_with_the_text() {
         for bad in [
             "", "abc", "pi/0", "pi/x", "3pie", "inf", "NaN", "1e400", "--1", "-+1", "+-1", "++1",
-            "--pi",
+            "--pi", "2**pi", "2 * * pi",
         ] {
             let err = parse_number(bad).unwrap_err();
             assert!(err.contains(bad.trim()), "{bad}: {err}");
