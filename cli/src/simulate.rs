@@ -101,6 +101,19 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         );
         return crate::stdout::print(&out);
     }
+    if let (Some(d), Some(own)) = (overrides.duration, own_duration(entry.name()))
+        && d < own
+    {
+        // The checks measure the settled state (or the decay down to it)
+        // that the scenario's own duration reaches; a shorter run has not.
+        let _ = writeln!(
+            out,
+            "check: not run; it measures the state the scenario reaches in its own {} s, longer than this run's {} s",
+            compact(own),
+            compact(d)
+        );
+        return crate::stdout::print(&out);
+    }
     let _ = write!(out, "{}", outcome.check);
     if outcome.check.passed() {
         let _ = writeln!(out, "check passed");
@@ -209,15 +222,18 @@ impl Overrides {
                 ),
             ));
         }
-        if let (Some(d), Some(r)) = (args.duration, args.rate)
-            && d * r < 2.0
+        let rate = args
+            .rate
+            .unwrap_or(1.0 / Sampling::default().control_period);
+        if let Some(d) = args.duration
+            && d * rate < 2.0
         {
             return Err(CliError::invalid(
                 "--duration",
                 format!(
                     "{} s at {} Hz is less than two control samples",
                     compact(d),
-                    compact(r)
+                    compact(rate)
                 ),
             ));
         }
@@ -340,6 +356,15 @@ fn pd_gravity(name: &str) -> Option<GravityCompensation> {
         "joint-pd-no-gravity" => Some(GravityCompensation::Off),
         "joint-pd-constant-gravity" => Some(GravityCompensation::Desired),
         _ => None,
+    }
+}
+
+/// The duration \[s\] a scenario that takes `--duration` runs by default.
+fn own_duration(name: &str) -> Option<f64> {
+    if pd_gravity(name).is_some() {
+        Some(pd_defaults().3)
+    } else {
+        inverse_dynamics_defaults(name).map(|(_, _, duration)| duration)
     }
 }
 

@@ -80,6 +80,31 @@ fn simulate_writes_csv_and_plots_with_overrides() {
     }
 }
 
+/// The checks measure what a scenario reaches in its own duration: a
+/// shorter run is not checked (it would pass a decay bound without moving,
+/// or fail a steady-state claim it never reached), and a run needs two
+/// control samples at the default rate too.
+#[test]
+fn simulate_checks_only_runs_as_long_as_the_scenarios_own() {
+    for (scenario, duration) in [
+        ("joint-pd-gravity", "0.01"),
+        ("joint-inverse-dynamics-perturbed", "0.002"),
+    ] {
+        let run = symdyn(&["simulate", scenario, "--duration", duration]);
+        let out = run.ok();
+        assert!(
+            out.contains("check: not run") && out.contains("its own") && !out.contains("passed"),
+            "{scenario}: {out}"
+        );
+    }
+    let run = symdyn(&["simulate", "joint-pd-gravity", "--duration", "0.0015"]);
+    let err = run.user_error();
+    assert!(
+        err.contains("--duration") && err.contains("less than two control samples"),
+        "{err}"
+    );
+}
+
 #[test]
 fn simulate_rejects_out_of_range_and_inapplicable_overrides() {
     let run = symdyn(&["simulate", "joint-pd-gravity", "--duration", "-1"]);
