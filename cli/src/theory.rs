@@ -67,12 +67,24 @@ pub fn operational_space(doc: &mut Document, spec: &Spec, study_arm: bool) -> Re
     // J_Pᵀ g_A = g: the static task force maps back to the joint torques.
     let j = model.jacobian(&q);
     let j_p = j.fixed_rows::<3>(0).into_owned();
-    let back = j_p.transpose() * os.gravity - model.gravity(&q);
+    let g = model.gravity(&q);
+    let back = j_p.transpose() * os.gravity - g;
     doc.paragraph(format!(
-        "Checks on these numbers: $J_P^T g_A - g(q)$ has norm {} N m: the static task force maps back to the joint torques.",
-        latex::number(back.norm())
+        "Checks on these numbers: $J_P^T g_A - g(q)$ has norm {} N m against $|g(q)|$ = {} N m: the static task force maps back to the joint torques.",
+        latex::number(scaled_norm(back.as_slice())),
+        latex::number(scaled_norm(g.as_slice()))
     ));
     Ok(())
+}
+
+/// The Euclidean norm without overflow: a spec's gravity may be as large as
+/// 1e300, whose square is not a finite `f64`.
+fn scaled_norm(v: &[f64]) -> f64 {
+    let largest = v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    if largest == 0.0 || !largest.is_finite() {
+        return largest;
+    }
+    largest * v.iter().map(|x| (x / largest).powi(2)).sum::<f64>().sqrt()
 }
 
 /// One control section's law and block diagram; `section` is the study's
@@ -228,5 +240,18 @@ pub fn section_title(section: u8) -> &'static str {
         13 => "Force control with inner position loop",
         14 => "Parallel force/position control",
         _ => "Beyond the study: linear-quadratic regulation",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::scaled_norm;
+
+    #[test]
+    fn the_norm_of_huge_entries_does_not_overflow() {
+        assert_eq!(scaled_norm(&[3e300, -4e300]), 5e300);
+        assert_eq!(scaled_norm(&[3.0, 4.0, 0.0]), 5.0);
+        assert_eq!(scaled_norm(&[0.0, 0.0]), 0.0);
+        assert!(scaled_norm(&[f64::NAN, 1.0]).is_nan());
     }
 }
