@@ -52,12 +52,13 @@ pub fn section(spec: &Spec, target: Option<[f64; 3]>) -> Result<Document, CliErr
         number(target.y),
         number(target.z)
     ));
+    let limited = spec.joints.iter().any(|j| j.limits.position.is_some());
     let rows = solutions
         .iter()
         .enumerate()
         .map(|(k, q)| {
             let reached = model.fkine(q).fixed_view::<3, 1>(0, 3).into_owned();
-            vec![
+            let mut row = vec![
                 format!("{}", k + 1),
                 number(q[0]),
                 number(q[1]),
@@ -69,30 +70,62 @@ pub fn section(spec: &Spec, target: Option<[f64; 3]>) -> Result<Document, CliErr
                     number(reached.z)
                 ),
                 number((reached - target).norm()),
-            ]
+            ];
+            if limited {
+                row.push(within_limits(spec, q));
+            }
+            row
         })
         .collect();
-    doc.table(
-        [
-            "solution",
-            "$q_1$ [rad]",
-            "$q_2$ [m]",
-            "$q_3$ [rad]",
-            "FK position [m]",
-            "|FK − target| [m]",
-        ]
-        .map(String::from)
-        .to_vec(),
-        rows,
-    );
-    limits(&mut doc, &lengths, &model, &target, &solutions);
+    let mut header = vec![
+        "solution",
+        "$q_1$ [rad]",
+        "$q_2$ [m]",
+        "$q_3$ [rad]",
+        "FK position [m]",
+        "|FK − target| [m]",
+    ];
+    if limited {
+        header.push("within the joint limits");
+    }
+    doc.table(header.into_iter().map(String::from).collect(), rows);
+    limits(&mut doc, spec, &lengths, &model, &target, &solutions);
     Ok(doc)
+}
+
+/// Whether a solution lies within the spec's position limits: "yes", "yes,
+/// as …" for a revolute angle a turn away, or which joint it violates.
+fn within_limits(spec: &Spec, q: &SVector<f64, 3>) -> String {
+    let mut turned = Vec::new();
+    for (i, joint) in spec.joints.iter().enumerate() {
+        match joint.limits.admit(joint.kind, q[i]) {
+            None => {
+                let [lo, hi] = joint.limits.position.unwrap_or_default();
+                return format!(
+                    "no: $q_{}$ outside $[{}, {}]$",
+                    i + 1,
+                    number(lo),
+                    number(hi)
+                );
+            }
+            Some(admitted) if admitted != q[i] => {
+                turned.push(format!("$q_{} = {}$", i + 1, number(admitted)));
+            }
+            Some(_) => {}
+        }
+    }
+    if turned.is_empty() {
+        "yes".into()
+    } else {
+        format!("yes, as {}", turned.join(", "))
+    }
 }
 
 /// The workspace's limits (an unreachable target, the base axis) and the
 /// numeric inverse kinematics against the closed form.
 fn limits(
     doc: &mut Document,
+    spec: &Spec,
     lengths: &RprLengths,
     model: &NumericModel<3>,
     target: &Vector3<f64>,
@@ -108,8 +141,16 @@ fn limits(
         Err(e) => format!("fails otherwise: {e}"),
         Ok(s) => format!("unexpectedly gives {} solutions", s.len()),
     };
+    let height = match spec.joints[1].limits.position {
+        None => "at any height (the prismatic joint has no limit in the model)".to_string(),
+        Some([lo, hi]) => format!(
+            "at the heights its prismatic joint's limits $q_2 \\in [{}, {}]$ m allow (the closed form solves without limits; the table marks the solutions within them)",
+            number(lo),
+            number(hi)
+        ),
+    };
     doc.paragraph(format!(
-        "**Unreachable targets.** The arm reaches the radii $|d_1 - \\rho| \\le d_3$, i.e. $\\rho \\in [{}, {}]$ m, at any height (the prismatic joint has no limit in the model). The target $({}, 0, {})$ m {far_answer}.",
+        "**Unreachable targets.** The arm reaches the radii $|d_1 - \\rho| \\le d_3$, i.e. $\\rho \\in [{}, {}]$ m, {height}. The target $({}, 0, {})$ m {far_answer}.",
         number((d1 - d3).max(0.0)),
         number(d1 + d3),
         number(far.x),
@@ -164,4 +205,34 @@ fn limits(
     doc.paragraph(format!(
         "**Numeric inverse kinematics.** Damped least squares on the position rows of $J$, started at $q = 0$, {text}."
     ));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::section;
+    use symdyn_model::Spec;
+
+    /// The closed form solves without limits; the section marks which of its
+    /// solutions the joints' position limits admit, and stops saying the
+    /// prismatic joint is unlimited.
+    #[test]
+    fn solutions_outside_the_position_limits_are_marked() {
+        let mut spec = Spec::study_rpr();
+        spec.joints[1].limits.position = Some([-1.0, 1.0]);
+        let text = section(&spec, Some([0.4, 0.0, 5.0]))
+            .expect("the target is reachable without limits")
+            .to_markdown();
+        assert!(text.contains("within the joint limits"), "{text}");
+        assert!(text.contains("no: $q_2$ outside $[-1, 1]$"), "{text}");
+        assert!(!text.contains("has no limit in the model"), "{text}");
+        let text = section(&spec, None)
+            .expect("the study's target")
+            .to_markdown();
+        assert!(text.contains("| yes"), "{text}");
+        let text = section(&Spec::study_rpr(), None)
+            .expect("the study's target")
+            .to_markdown();
+        assert!(!text.contains("within the joint limits"), "{text}");
+        assert!(text.contains("has no limit in the model"), "{text}");
+    }
 }

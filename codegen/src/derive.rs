@@ -48,6 +48,7 @@ fn from_derivation(spec: &Spec, d: &Derivation, regressor: bool, derivatives: bo
             .iter()
             .map(|j| j.kind == symdyn_model::JointKind::Prismatic)
             .collect(),
+        limits: spec.joints.iter().map(|j| j.limits).collect(),
         frames: d.frames.iter().map(pose).collect(),
         fkine: pose(&d.end_effector),
         fkine_forms: forms(&d.end_effector_forms),

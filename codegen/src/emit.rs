@@ -99,6 +99,18 @@ pub fn robot(
         }
     });
     let nn = Literal::usize_unsuffixed(n);
+    let option = |value: Option<TokenStream>| match value {
+        Some(v) => quote!(::core::option::Option::Some(#v)),
+        None => quote!(::core::option::Option::None),
+    };
+    let position_limits = out.limits.iter().map(|l| {
+        option(l.position.map(|[lo, hi]| {
+            let (lo, hi) = (float(lo), float(hi));
+            quote!([#lo, #hi])
+        }))
+    });
+    let velocity_limits = out.limits.iter().map(|l| option(l.velocity.map(float)));
+    let effort_limits = out.limits.iter().map(|l| option(l.effort.map(float)));
     let header = quote! {
         /// Number of joints (degrees of freedom).
         pub const DOF: usize = #nn;
@@ -106,6 +118,12 @@ pub fn robot(
         pub const JOINT_NAMES: [&'static str; #nn] = [#(#names),*];
         /// Joint kinds, base to tip.
         pub const JOINT_KINDS: [::symdyn::JointKind; #nn] = [#(#kinds),*];
+        /// Position limits `[lower, upper]` (rad or m), base to tip; `None`: unlimited.
+        pub const POSITION_LIMITS: [::core::option::Option<[f64; 2]>; #nn] = [#(#position_limits),*];
+        /// Speed limits (rad/s or m/s), base to tip; `None`: unlimited.
+        pub const VELOCITY_LIMITS: [::core::option::Option<f64>; #nn] = [#(#velocity_limits),*];
+        /// Torque or force limits (N m or N), base to tip; `None`: unlimited.
+        pub const EFFORT_LIMITS: [::core::option::Option<f64>; #nn] = [#(#effort_limits),*];
     };
     let (regressor_consts, p) = match &out.regressor {
         Some(_) => {

@@ -71,6 +71,8 @@ pub struct Outputs {
     pub joint_names: Vec<String>,
     /// `true` for a prismatic joint.
     pub prismatic: Vec<bool>,
+    /// Each joint's position, velocity and effort limits, base to tip.
+    pub limits: Vec<symdyn_model::Limits>,
     /// `T_i^B` for `i = 1..N`, 4×4.
     pub frames: Vec<Mat>,
     /// World → end effector (tool included), 4×4, by the frames' recursion

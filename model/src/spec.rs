@@ -184,6 +184,29 @@ pub struct Limits {
     pub effort: Option<f64>,
 }
 
+impl Limits {
+    /// The position `q` within the position limits, or `None` when it is
+    /// outside them: for a revolute joint, the equivalent `q + 2πk` nearest
+    /// to `q` that lies within them (the same pose of the joint).
+    pub fn admit(&self, kind: JointKind, q: f64) -> Option<f64> {
+        let Some([lo, hi]) = self.position else {
+            return Some(q);
+        };
+        let inside = |x: f64| (lo..=hi).contains(&x);
+        if inside(q) || kind == JointKind::Prismatic {
+            return inside(q).then_some(q);
+        }
+        let turn = 2.0 * PI;
+        let k = if q < lo {
+            ((lo - q) / turn).ceil()
+        } else {
+            -((q - hi) / turn).ceil()
+        };
+        let shifted = q + k * turn;
+        inside(shifted).then_some(shifted)
+    }
+}
+
 /// Drive-train parameters, all on the **joint side** (as the Robotics
 /// Toolbox's `G² Jm`, `G² B`, `|G| Tc`).
 ///
@@ -585,5 +608,34 @@ impl Spec {
             ),
         ];
         spec
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{JointKind, Limits};
+    use std::f64::consts::PI;
+
+    #[test]
+    fn positions_are_admitted_within_the_limits_a_revolute_one_a_turn_away() {
+        let limits = Limits {
+            position: Some([-1.0, 5.0]),
+            ..Limits::default()
+        };
+        assert_eq!(limits.admit(JointKind::Prismatic, 4.31), Some(4.31));
+        assert_eq!(limits.admit(JointKind::Prismatic, 5.5), None);
+        assert_eq!(limits.admit(JointKind::Revolute, 0.5), Some(0.5));
+        // −2 rad is outside [−1, 5]; −2 + 2π = 4.28 is the same pose, inside.
+        let admitted = limits.admit(JointKind::Revolute, -2.0).unwrap();
+        assert!((admitted - (2.0 * PI - 2.0)).abs() < 1e-15);
+        let admitted = limits.admit(JointKind::Revolute, 5.5 + 4.0 * PI).unwrap();
+        assert!((admitted - (5.5 - 2.0 * PI)).abs() < 1e-12);
+        let narrow = Limits {
+            position: Some([0.0, 1.0]),
+            ..Limits::default()
+        };
+        assert_eq!(narrow.admit(JointKind::Revolute, 3.0), None);
+        assert_eq!(narrow.admit(JointKind::Revolute, -3.0), None);
+        assert_eq!(Limits::default().admit(JointKind::Revolute, 1e9), Some(1e9));
     }
 }

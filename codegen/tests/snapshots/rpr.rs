@@ -11,6 +11,24 @@ impl Rpr {
         ::symdyn::JointKind::Prismatic,
         ::symdyn::JointKind::Revolute,
     ];
+    /// Position limits `[lower, upper]` (rad or m), base to tip; `None`: unlimited.
+    pub const POSITION_LIMITS: [::core::option::Option<[f64; 2]>; 3] = [
+        ::core::option::Option::None,
+        ::core::option::Option::None,
+        ::core::option::Option::None,
+    ];
+    /// Speed limits (rad/s or m/s), base to tip; `None`: unlimited.
+    pub const VELOCITY_LIMITS: [::core::option::Option<f64>; 3] = [
+        ::core::option::Option::None,
+        ::core::option::Option::None,
+        ::core::option::Option::None,
+    ];
+    /// Torque or force limits (N m or N), base to tip; `None`: unlimited.
+    pub const EFFORT_LIMITS: [::core::option::Option<f64>; 3] = [
+        ::core::option::Option::None,
+        ::core::option::Option::None,
+        ::core::option::Option::None,
+    ];
     /// The inertial parameters `π` of `τ = Y(q, q̇, q̈) π`, 10 per link in the link's frame: `m, m·cx, m·cy, m·cz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz` (inertia about the link frame's origin).
     pub const PARAMETERS: ::symdyn::nalgebra::SVector<f64, 30> = ::symdyn::vector([
         3.5186,

@@ -26,6 +26,10 @@ macro_rules! against_numeric {
             for i in 0..$n {
                 assert_eq!(<$robot>::JOINT_NAMES[i], spec.joint_name(i));
                 assert_eq!(<$robot>::JOINT_KINDS[i], spec.joints[i].kind);
+                let limits = spec.joints[i].limits;
+                assert_eq!(<$robot>::POSITION_LIMITS[i], limits.position);
+                assert_eq!(<$robot>::VELOCITY_LIMITS[i], limits.velocity);
+                assert_eq!(<$robot>::EFFORT_LIMITS[i], limits.effort);
             }
             for k in 0..STATES {
                 let (q, qd, qdd) = states.next();
