@@ -116,12 +116,22 @@ pub fn compare<const N: usize>(robot: &Robot, state: &FixtureState) -> Result<Do
         g: state.gravload.clone(),
         tau: state.rne.clone(),
     };
+    let friction = if crate::report::has_friction(&robot.spec) {
+        (
+            " + \\tau_f(\\dot q)",
+            " (the drives' friction $\\tau_f$ is in the $\\tau$ rows only, not in $C \\dot q$ or $g$)",
+        )
+    } else {
+        ("", "")
+    };
     let mut doc = Document::default();
     doc.paragraph(format!(
-        "At the state $q = ({})$, $\\dot q = ({})$, $\\ddot q = ({})$ (for the study arm, the study's state). Lagrange: the generated closed-form code, $\\tau = B\\ddot q + C\\dot q + g$. Newton–Euler: the numeric recursion, $B e_i = \\mathrm{{NE}}(q, 0, e_i, 0)$. Toolbox: the Robotics Toolbox for Python, the values written by the repository's pinned fixture script (its record of the model: `{}`).",
+        "At the state $q = ({})$, $\\dot q = ({})$, $\\ddot q = ({})$ (for the study arm, the study's state). Lagrange: the generated closed-form code, $\\tau = B\\ddot q + C\\dot q + g{}${}. Newton–Euler: the numeric recursion, $B e_i = \\mathrm{{NE}}(q, 0, e_i, 0)$. Toolbox: the Robotics Toolbox for Python, the values written by the repository's pinned fixture script (its record of the model: `{}`).",
         join(q),
         join(qd),
         join(qdd),
+        friction.0,
+        friction.1,
         robot
             .fixture
             .as_ref()

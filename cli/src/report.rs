@@ -83,7 +83,7 @@ pub fn run(args: &ReportArgs) -> Result<(), CliError> {
     ik_section(&mut doc, &robot.spec, ik_target)?;
     jacobian_sections(&mut doc, &forms, study_arm);
     energy::section(&mut doc, &robot.spec, &forms, study_arm);
-    lagrange_section(&mut doc, &forms, study_arm);
+    lagrange_section(&mut doc, &forms, study_arm, &robot.spec);
     doc.heading(2, "4 Newton–Euler formulation");
     doc.heading(3, "4.1 The recursion and its uses");
     theory::newton_euler(&mut doc);
@@ -309,10 +309,32 @@ fn jacobian_sections(doc: &mut Document, forms: &ClosedForms, study_arm: bool) {
     doc.math(format!("J_A = {}", latex::matrix(&forms.analytic_jacobian)));
 }
 
+/// Whether a joint's drive has viscous or Coulomb friction, which
+/// `inverse_dynamics` adds to the torque.
+pub fn has_friction(spec: &Spec) -> bool {
+    spec.joints
+        .iter()
+        .any(|j| j.drive.viscous != 0.0 || j.drive.coulomb != [0.0, 0.0])
+}
+
 /// Section 3: B, C, g, the equation of motion and Ḃ − 2C.
-fn lagrange_section(doc: &mut Document, forms: &ClosedForms, study_arm: bool) {
+fn lagrange_section(doc: &mut Document, forms: &ClosedForms, study_arm: bool, spec: &Spec) {
     doc.heading(2, "3 Lagrangian dynamics");
     doc.paragraph("From $\\mathcal{L} = T - U$ (section 2), $\\frac{d}{dt} \\frac{\\partial \\mathcal{L}}{\\partial \\dot q} - \\frac{\\partial \\mathcal{L}}{\\partial q} = \\tau$ gives the equation of motion $B(q) \\ddot q + C(q, \\dot q) \\dot q + g(q) = \\tau$.");
+    let friction = has_friction(spec);
+    let mut drives = Vec::new();
+    if spec.joints.iter().any(|j| j.drive.armature != 0.0) {
+        drives.push("the armature $G^2 J_m$ adds to the diagonal of $B(q)$ below");
+    }
+    if friction {
+        drives.push("the friction $\\tau_f(\\dot q)$, viscous $b_i \\dot q_i$ plus Coulomb $\\tau_{c,i}^{\\pm}$ by the sign of $\\dot q_i$, adds to the torque: $\\tau = B(q)\\, \\ddot q + C(q, \\dot q)\\, \\dot q + g(q) + \\tau_f(\\dot q)$ in the equations and tables below");
+    }
+    if !drives.is_empty() {
+        doc.paragraph(format!(
+            "This robot's joints have drive terms (joint side): {}.",
+            drives.join(", and ")
+        ));
+    }
     doc.heading(3, "3.1 Inertia matrix");
     doc.paragraph("$B(q)$ of section 2.1, the inertia about each centre of mass with the centre-of-mass Jacobian, counted once (erratum 4: the study adds the parallel-axis term twice, which is why its $B_{11}$ and $B_{33}$ differ).");
     doc.math(format!("B(q) = {}", latex::matrix(&forms.mass_matrix)));
@@ -332,7 +354,11 @@ fn lagrange_section(doc: &mut Document, forms: &ClosedForms, study_arm: bool) {
         3,
         "3.4 Equation of motion and the skew-symmetry of $\\dot B - 2C$",
     );
-    doc.math("\\tau = B(q)\\, \\ddot q + C(q, \\dot q)\\, \\dot q + g(q)");
+    doc.math(if friction {
+        "\\tau = B(q)\\, \\ddot q + C(q, \\dot q)\\, \\dot q + g(q) + \\tau_f(\\dot q)"
+    } else {
+        "\\tau = B(q)\\, \\ddot q + C(q, \\dot q)\\, \\dot q + g(q)"
+    });
     match &forms.skew {
         Some((n, zero)) => {
             doc.paragraph("With the Christoffel $C$, $N = \\dot B - 2C$ is skew-symmetric ($\\dot q^T N \\dot q = 0$: the Coriolis forces do no work). Computed from the two matrices above, $\\dot B = \\sum_k \\frac{\\partial B}{\\partial q_k} \\dot q_k$:");

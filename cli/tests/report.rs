@@ -400,3 +400,26 @@ fn a_twelve_joint_report_summarises_what_is_too_large_to_print() {
     let longest = md.lines().map(str::len).max().unwrap_or(0);
     assert!(longest < 40_000, "a line of {longest} characters");
 }
+
+/// The Puma 560's drives have friction, which its τ includes: the report's
+/// equation of motion and comparison say so, and the rigid variant's do not.
+#[test]
+fn the_equation_of_motion_names_the_drives_friction_when_there_is_some() {
+    let dir = scratch("report-friction");
+    for (robot, friction) in [("puma560", true), ("puma560_nodrive", false)] {
+        symdyn_in(
+            &dir,
+            &["report", "--robot", robot, "--no-scenarios", "--out", robot],
+        )
+        .ok();
+        let md = std::fs::read_to_string(dir.join(robot).join("report.md")).expect("report.md");
+        let eom = "g(q) + \\tau_f(\\dot q)";
+        assert_eq!(md.contains(eom), friction, "{robot}: `{eom}`");
+        assert_eq!(
+            md.contains("C\\dot q + g + \\tau_f(\\dot q)"),
+            friction,
+            "{robot}: the comparison's τ"
+        );
+        assert_eq!(md.contains("the armature $G^2 J_m$"), friction, "{robot}");
+    }
+}
