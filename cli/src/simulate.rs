@@ -46,6 +46,18 @@ type V3 = SVector<f64, 3>;
 pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let entry = scenario::find(&args.scenario)?;
     let overrides = Overrides::from_args(args)?;
+    if let Some(stem) = &args.plot
+        && stem.is_dir()
+    {
+        return Err(CliError::invalid(
+            "--plot",
+            format!(
+                "`{}` is a directory; give a file stem in it, such as `{}`",
+                stem.display(),
+                stem.join(entry.name()).display()
+            ),
+        ));
+    }
     let run = run_with(entry, &overrides, args.csv.as_deref())?;
     if let Some(path) = &args.csv {
         eprintln!("wrote {} ({} samples)", path.display(), run.samples);

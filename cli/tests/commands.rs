@@ -106,6 +106,20 @@ fn simulate_checks_only_runs_as_long_as_the_scenarios_own() {
 }
 
 #[test]
+fn simulate_refuses_a_directory_as_the_plot_stem() {
+    let dir = scratch("plot_dir");
+    std::fs::create_dir_all(dir.join("plots")).expect("scratch directory");
+    let run = symdyn_in(&dir, &["simulate", "joint-pd-gravity", "--plot", "plots/"]);
+    let err = run.user_error();
+    assert!(
+        err.contains("--plot") && err.contains("is a directory"),
+        "{err}"
+    );
+    let written: Vec<_> = std::fs::read_dir(&dir).expect("listing").collect();
+    assert_eq!(written.len(), 1, "only the directory itself: {written:?}");
+}
+
+#[test]
 fn simulate_rejects_out_of_range_and_inapplicable_overrides() {
     let run = symdyn(&["simulate", "joint-pd-gravity", "--duration", "-1"]);
     let err = run.user_error();
