@@ -88,6 +88,12 @@ pub fn load_with(arg: &str, chain: &ChainArgs) -> Result<Robot, CliError> {
     if is_file_name || path.is_file() {
         return load_file(path, chain);
     }
+    if path.is_dir() && KNOWN.iter().all(|r| r.name != arg) {
+        return Err(CliError::Spec {
+            path: path.to_path_buf(),
+            message: "is a directory: give a robot name, a TOML spec or a URDF file".into(),
+        });
+    }
     let known = KNOWN
         .iter()
         .find(|r| r.name == arg)

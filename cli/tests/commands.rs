@@ -363,6 +363,10 @@ fn eval_rejects_a_state_of_the_wrong_size_and_unknown_robots() {
         err.contains("unknown robot 'r2d2'") && err.contains("rpr") && err.contains("puma560"),
         "{err}"
     );
+    let dir = scratch("robot_dir");
+    let run = symdyn(&["eval", dir.to_str().expect("UTF-8 path"), "--q", "0"]);
+    let err = run.user_error();
+    assert!(err.contains("is a directory"), "{err}");
 }
 
 #[test]
