@@ -149,7 +149,10 @@ struct TransformText {
 }
 
 #[derive(Deserialize)]
-#[serde(untagged)]
+#[serde(
+    untagged,
+    expecting = "an inertia tensor about the centre of mass: six numbers `[ixx, iyy, izz, ixy, ixz, iyz]` or a 3×3 matrix `[[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]]`"
+)]
 enum InertiaText {
     Entries([Num; 6]),
     Matrix([[Num; 3]; 3]),

@@ -59,6 +59,25 @@ fn schema_errors_are_located() {
             .unwrap()
     );
 
+    let text = RPR.replacen(
+        "box = [0.05, 0.30, 0.05]",
+        "inertia = [0.01, 0.01, 0.01, 0]",
+        1,
+    );
+    let (line, _, message) = toml_error(&text);
+    assert!(
+        message.contains("six numbers `[ixx, iyy, izz, ixy, ixz, iyz]` or a 3×3 matrix")
+            && !message.contains("untagged"),
+        "{message}"
+    );
+    assert_eq!(
+        line,
+        1 + text
+            .lines()
+            .position(|l| l.starts_with("inertia = [0.01, 0.01, 0.01, 0]"))
+            .unwrap()
+    );
+
     let text = RPR.replacen("type = \"prismatic\"", "type = \"helical\"", 1);
     let (_, _, message) = toml_error(&text);
     assert!(
