@@ -338,8 +338,16 @@ pub fn read(text: &str, allow_nonphysical: bool) -> Result<Spec, ModelError> {
                 .get(i)
                 .cloned()
                 .map(|s| field_span(text, s, e.field().key())),
-            Location::Base => spans.base.clone(),
-            Location::Tool => spans.tool.clone(),
+            Location::Base | Location::Tool => {
+                let header = if e.location() == Location::Base {
+                    &spans.base
+                } else {
+                    &spans.tool
+                };
+                header
+                    .clone()
+                    .map(|s| field_span(text, table_region(text, s), e.field().key()))
+            }
             Location::Robot => Some(field_span(text, 0..text.len(), e.field().key())),
         };
         return Err(error_at(text, span, e.to_string()));
@@ -356,6 +364,26 @@ struct Spans {
     joints: Vec<Range<usize>>,
     base: Option<Range<usize>>,
     tool: Option<Range<usize>>,
+}
+
+/// A `[table]`'s header span extended to the next table header (or the end
+/// of the file): the lines that assign its keys.
+fn table_region(text: &str, header: Range<usize>) -> Range<usize> {
+    let body = header.end.min(text.len());
+    let mut offset = body;
+    for line in text[body..].split_inclusive('\n') {
+        // `[tool]`, `[[joint]]`; not a row of a multi-line array (`[1, 0, 0],`).
+        let header_line = line.trim_start().starts_with('[')
+            && line
+                .trim_start()
+                .trim_start_matches('[')
+                .starts_with(|c: char| c.is_alphabetic() || c == '_');
+        if header_line && offset > body {
+            return header.start..offset;
+        }
+        offset += line.len();
+    }
+    header.start..text.len()
 }
 
 /// The span of the line in `within` that assigns `key` (its first segment),

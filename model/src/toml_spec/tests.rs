@@ -197,6 +197,21 @@ fn validation_errors_point_at_the_field_line() {
         message.contains("link 2 `mass`: must be a finite number > 0"),
         "{message}"
     );
+    // A base or tool field's error is at its line, not the table's header.
+    let text = RPR.replacen(
+        "[base]\n",
+        "[base]\n# a reflection\nrotation = [[1, 0, 0], [0, 1, 0], [0, 0, -1]]\n",
+        1,
+    );
+    let (line, _, message) = toml_error(&text);
+    assert!(message.contains("rotation"), "{message}");
+    assert_eq!(
+        line,
+        1 + text
+            .lines()
+            .position(|l| l.starts_with("rotation = [[1, 0, 0]"))
+            .unwrap()
+    );
 }
 
 #[test]
