@@ -289,7 +289,10 @@ pub fn rpr_closed_form(
     }
     if solutions.is_empty() {
         return Err(ModelError::Unreachable(format!(
-            "the position {p:?} is at radius {rho:.4} m from the base axis; the arm reaches radii with |d1 − ρ| ≤ d3, i.e. [{:.4}, {:.4}] m",
+            "the position ({:.4e}, {:.4e}, {:.4e}) m is at radius {rho:.4e} m from the base axis; the arm reaches radii with |d1 − ρ| ≤ d3, i.e. [{:.4}, {:.4}] m",
+            p.x,
+            p.y,
+            p.z,
             (d1 - d3).max(0.0),
             d1 + d3
         )));

@@ -59,6 +59,14 @@ fn study_arm_unreachable_targets() {
             other => panic!("{p:?}: {other:?}"),
         }
     }
+    // A far target is named in a few digits, not Debug's 301 of 1e300.
+    match rpr_closed_form(&lengths, &Vector3::new(1e300, 0.0, 0.0)) {
+        Err(ModelError::Unreachable(m)) => {
+            assert!(m.contains("(1.0000e300, 0.0000e0, 0.0000e0) m"), "{m}");
+            assert!(m.len() < 200, "{m}");
+        }
+        other => panic!("{other:?}"),
+    }
     assert!(matches!(
         rpr_closed_form(&lengths, &Vector3::new(f64::NAN, 0.0, 0.0)),
         Err(ModelError::InvalidInput(_))
