@@ -113,6 +113,63 @@ inertia = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     }
 }
 
+/// Two coaxial revolute joints with a massless link between them move the
+/// tip link the same way: B's two columns are equal, B is singular at every
+/// q, and `generate` names that cause.
+#[test]
+fn coaxial_joints_with_a_massless_link_between_them() {
+    let dir = scratch("coaxial");
+    let spec = r#"name = "coaxial"
+gravity = [0.0, -9.81, 0.0]
+
+[[joint]]
+type = "revolute"
+theta = 0.0
+d = 0.1
+a = 0.0
+alpha = 0.0
+mass = 0.0
+com = [0.0, 0.0, 0.0]
+inertia = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+
+[[joint]]
+type = "revolute"
+theta = 0.0
+d = 0.0
+a = 0.3
+alpha = 0.0
+mass = 2.0
+com = [-0.15, 0.0, 0.0]
+box = [0.3, 0.05, 0.05]
+"#;
+    std::fs::write(dir.join("coaxial.toml"), spec).expect("write");
+    let generate = symdyn_in(&dir, &["generate", "coaxial.toml"]);
+    let err = generate.user_error();
+    assert!(err.contains("coaxial revolute joints"), "{err}");
+    let run = symdyn_in(
+        &dir,
+        &[
+            "eval",
+            "coaxial.toml",
+            "--q",
+            "0.3,0.5",
+            "--qd",
+            "1,2",
+            "--json",
+        ],
+    );
+    let json: serde_json::Value = serde_json::from_str(run.ok()).expect("JSON");
+    let b = eval_entries(&eval_quantity(&json, "mass_matrix"), "numeric");
+    // m (a/2)² + I_zz of the box, in all four entries.
+    let inertia = 2.0 * 0.15f64.powi(2) + 2.0 * (0.3f64.powi(2) + 0.05f64.powi(2)) / 12.0;
+    for (k, entry) in b.iter().enumerate() {
+        assert!(
+            (entry - inertia).abs() < 1e-12,
+            "B[{k}] = {entry}, not {inertia}"
+        );
+    }
+}
+
 #[test]
 fn huge_values_print_in_scientific_form() {
     // q2 = 1e100 m: the state, the pose and (by cancellation) B11 are huge.

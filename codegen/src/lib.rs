@@ -125,7 +125,9 @@ impl fmt::Display for Error {
                 write!(
                     f,
                     "an output of the derivation is undefined (a division by an exact zero; \
-                     one cause is a B(q) singular at every q, from a joint that moves no mass)"
+                     one cause is a B(q) singular at every q: a joint that moves no mass, or two \
+                     joints that move the same bodies the same way, such as coaxial revolute \
+                     joints with a massless link between them)"
                 )
             }
             Error::NonFinite { function, entry } => write!(
