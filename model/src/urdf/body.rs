@@ -3,6 +3,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
+use super::origins::Rotation;
 use crate::spec::{Link, Transform};
 
 /// Mass, centre of mass and inertia about the centre of mass, all in one frame.
@@ -14,10 +15,11 @@ pub(crate) struct Body {
 }
 
 impl Body {
-    /// A URDF `<inertial>` in its link's frame (a missing one is zero).
-    pub fn from_urdf(inertial: &urdf_rs::Inertial) -> Self {
-        let origin = pose(&inertial.origin);
-        let r = rotation(&origin);
+    /// A URDF `<inertial>` in its link's frame (a missing one is zero), its
+    /// origin rotated by `rotation` when a quaternion gives it (see [`pose`]).
+    pub fn from_urdf(inertial: &urdf_rs::Inertial, rotation: Option<&Rotation>) -> Self {
+        let origin = pose(&inertial.origin, rotation);
+        let r = matrix(&origin);
         let i = &inertial.inertia;
         let local = Matrix3::new(
             i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz,
@@ -31,7 +33,7 @@ impl Body {
 
     /// This body seen from a frame in which its own frame has pose `t`.
     pub fn moved(&self, t: &Transform) -> Body {
-        let r = rotation(t);
+        let r = matrix(t);
         Body {
             mass: self.mass,
             com: r * self.com + Vector3::from(t.translation),
@@ -72,11 +74,19 @@ impl Body {
     }
 }
 
-/// A URDF `<origin>` as a transform.
-pub(crate) fn pose(p: &urdf_rs::Pose) -> Transform {
-    Transform::from_rpy(p.rpy.0, p.xyz.0)
+/// A URDF `<origin>` as a transform: its rotation the one read from its
+/// `quat_xyzw` when it has one (urdf-rs's `rpy` for it is inexact near a
+/// pitch of ±90°), else its `rpy`.
+pub(crate) fn pose(p: &urdf_rs::Pose, rotation: Option<&Rotation>) -> Transform {
+    match rotation {
+        Some(&rotation) => Transform {
+            rotation,
+            translation: p.xyz.0,
+        },
+        None => Transform::from_rpy(p.rpy.0, p.xyz.0),
+    }
 }
 
-fn rotation(t: &Transform) -> Matrix3<f64> {
+fn matrix(t: &Transform) -> Matrix3<f64> {
     Matrix3::from_fn(|r, c| t.rotation[r][c])
 }

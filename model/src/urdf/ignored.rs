@@ -9,6 +9,8 @@
 
 use std::borrow::Cow;
 
+use super::{UrdfError, nesting};
+
 /// Whether a `child` element of a `parent` element carries no dynamics.
 fn is_ignored(parent: &str, child: &str) -> bool {
     matches!(
@@ -19,14 +21,24 @@ fn is_ignored(parent: &str, child: &str) -> bool {
     )
 }
 
-/// The document as roxmltree reads it (a DTD allowed), or `None` when it
-/// cannot: then urdf-rs reports what is wrong with it.
-pub(crate) fn document(text: &str) -> Option<roxmltree::Document<'_>> {
+/// The document as roxmltree reads it (a DTD allowed), or what is wrong
+/// with it, at its line and column. A file roxmltree refuses is not
+/// well-formed XML (a `<` in an attribute value, a control character),
+/// which urdfdom's parser refuses too; urdf-rs's more lenient one would read
+/// it without the checks that need the document.
+pub(crate) fn document(text: &str) -> Result<roxmltree::Document<'_>, UrdfError> {
+    // Before roxmltree, which reads nested elements recursively.
+    nesting::check(text)?;
     let options = roxmltree::ParsingOptions {
         allow_dtd: true,
         ..roxmltree::ParsingOptions::default()
     };
-    roxmltree::Document::parse_with_options(text, options).ok()
+    // roxmltree's messages end in the position, `at line:column`.
+    roxmltree::Document::parse_with_options(text, options).map_err(|e| {
+        UrdfError::new(format!(
+            "cannot parse the URDF, which is not well-formed XML: {e} (line:column)"
+        ))
+    })
 }
 
 /// Whether `node` is an element without dynamics: a child of `<robot>` or
@@ -50,11 +62,8 @@ pub(crate) fn is_ignored_element(node: roxmltree::Node) -> bool {
 }
 
 /// `text` with every ignored element of its `document` replaced by spaces
-/// (newlines kept); without a document, `text` as it is.
-pub(crate) fn blank<'t>(text: &'t str, document: Option<&roxmltree::Document>) -> Cow<'t, str> {
-    let Some(document) = document else {
-        return Cow::Borrowed(text);
-    };
+/// (newlines kept).
+pub(crate) fn blank<'t>(text: &'t str, document: &roxmltree::Document) -> Cow<'t, str> {
     let ranges: Vec<_> = document
         .descendants()
         .filter(|n| is_ignored_element(*n))
@@ -81,7 +90,7 @@ mod tests {
     use super::{blank, document};
 
     fn blank_ignored(text: &str) -> std::borrow::Cow<'_, str> {
-        blank(text, document(text).as_ref())
+        blank(text, &document(text).expect("well-formed"))
     }
 
     const ARM: &str = r#"<robot name="a">
@@ -125,9 +134,10 @@ mod tests {
     }
 
     #[test]
-    fn leaves_unparsable_and_plain_documents_alone() {
-        let broken = "<robot name=\"a\"><link name=\"l\"></robot>";
-        assert_eq!(blank_ignored(broken), broken);
+    fn refuses_unparsable_and_leaves_plain_documents_alone() {
+        let broken = "<robot name=\"a\">\n<link name=\"l\"></robot>";
+        let err = document(broken).unwrap_err().to_string();
+        assert!(err.contains("at 2:16 (line:column)"), "{err}");
         let plain = "<robot name=\"a\"><link name=\"l\"/></robot>";
         assert!(matches!(
             blank_ignored(plain),

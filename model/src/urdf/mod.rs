@@ -1,13 +1,19 @@
 //! URDF (via `urdf-rs`): the serial chain from a base link to a tip link,
 //! the rest of the tree reduced into it.
 //!
-//! Stages: `ignored` blanks the elements without dynamics (visual,
+//! Stages: `nesting` refuses elements nested more than 256 deep (the XML
+//! parsers recurse and would overflow the stack); the document must be
+//! well-formed XML (roxmltree's error, with its line and column,
+//! otherwise); `ignored` blanks the elements without dynamics (visual,
 //! collision, materials), which urdf-rs would otherwise check; `required`
 //! refuses what urdfdom refuses and urdf-rs would read another way (xacro
-//! source, an unknown version; a revolute or prismatic joint without `<limit>`, a
-//! `<limit>` without `effort` or `velocity`, in URDF 1.2 without `lower` or
-//! `upper`); `tree` checks the document's structure (unique names, defined
-//! links, one parent per link, no cycle, ordered limits, valid mimics);
+//! source, namespace-prefixed URDF elements, an unknown version; a revolute
+//! or prismatic joint without `<limit>`, a `<limit>` without `effort` or
+//! `velocity`, in URDF 1.2 without `lower` or `upper`); `origins` checks
+//! that every `xyz`, `rpy` and `quat_xyzw` is exactly 3 (or 4) numbers and
+//! reads the quaternions exactly; `tree` checks the document's structure
+//! (unique names, defined links, one parent per link, no cycle, ordered
+//! limits, valid mimics);
 //! `reduce` reads the path `base → tip` and reduces everything else as
 //! Pinocchio's `buildReducedModel` does:
 //!
@@ -31,6 +37,8 @@
 
 mod body;
 mod ignored;
+mod nesting;
+mod origins;
 mod reduce;
 mod required;
 mod tree;
@@ -129,20 +137,23 @@ impl From<UrdfError> for ModelError {
     }
 }
 
-fn parse(text: &str) -> Result<urdf_rs::Robot, UrdfError> {
-    let document = ignored::document(text);
-    if let Some(document) = &document {
-        required::check(document)?;
-    }
-    urdf_rs::read_from_string(&ignored::blank(text, document.as_ref()))
-        .map_err(|e| UrdfError::new(format!("cannot parse the URDF: {e}")))
+/// The robot as urdf-rs reads it, with the origin rotations it would read
+/// inexactly, after the checks on the document (which must be well-formed:
+/// urdf-rs's lenient parser would read what the checks cannot see).
+fn parse(text: &str) -> Result<(urdf_rs::Robot, origins::Rotations), UrdfError> {
+    let document = ignored::document(text)?;
+    required::check(&document)?;
+    let rotations = origins::read(&document)?;
+    let robot = urdf_rs::read_from_string(&ignored::blank(text, &document))
+        .map_err(|e| UrdfError::new(format!("cannot parse the URDF: {e}")))?;
+    Ok((robot, rotations))
 }
 
 /// Reads the chain [`Options`] choose and reduces the rest, without
 /// validating the result (the derive validates it to place each error).
 pub fn read_unvalidated(text: &str, options: &Options) -> Result<Spec, UrdfError> {
-    let robot = parse(text)?;
-    let tree = tree::Tree::new(&robot)?;
+    let (robot, rotations) = parse(text)?;
+    let tree = tree::Tree::new(&robot, rotations)?;
     let mut spec = reduce::chain(&tree, &options.base_link, &options.tip_link, &options.locks)?;
     spec.allow_nonphysical = options.allow_nonphysical;
     Ok(spec)
@@ -158,7 +169,7 @@ pub fn read(text: &str, options: &Options) -> Result<Spec, UrdfError> {
             return UrdfError::new(e.to_string());
         };
         let joint = spec.joint_name(i);
-        let owner = parse(text).ok().and_then(|robot| {
+        let owner = parse(text).ok().and_then(|(robot, _)| {
             robot
                 .joints
                 .iter()
@@ -219,7 +230,7 @@ pub fn from_file(
 /// The root links (no parent joint) and leaf links (no child joint) of a
 /// well-formed URDF, in file order: the candidate chain ends.
 pub fn ends(text: &str) -> Result<(Vec<String>, Vec<String>), UrdfError> {
-    let robot = parse(text)?;
-    let tree = tree::Tree::new(&robot)?;
+    let (robot, rotations) = parse(text)?;
+    let tree = tree::Tree::new(&robot, rotations)?;
     Ok((tree.roots(), tree.leaves()))
 }

@@ -10,7 +10,7 @@ use std::collections::{HashMap, HashSet};
 use nalgebra::{Rotation3, Unit, Vector3};
 
 use super::UrdfError;
-use super::body::{Body, pose};
+use super::body::Body;
 use super::tree::{Tree, is_movable};
 use crate::spec::{
     Drive, Geometry, Joint, JointKind, Limits, Link, LockSource, Reduction, Spec, Transform,
@@ -94,7 +94,7 @@ pub(crate) fn chain(
     }
     for link in &tree.robot.links {
         if !below_base.contains(link.name.as_str()) {
-            let part = Body::from_urdf(&link.inertial);
+            let part = tree.body(&link.name);
             merge(None, &None, &link.name, &part, 0.0, &mut reductions);
         }
     }
@@ -103,8 +103,8 @@ pub(crate) fn chain(
     })?;
     for joint in &path {
         let child = joint.child.link.as_str();
-        let origin = pending.compose(&pose(&joint.origin));
-        let own = Body::from_urdf(&tree.links[child].inertial);
+        let origin = pending.compose(&tree.origin(joint));
+        let own = tree.body(child);
         if !is_movable(joint) {
             merge(
                 bodies.last_mut(),
@@ -274,17 +274,13 @@ fn side_branches(
             if on_path.contains(joint.name.as_str()) {
                 continue;
             }
-            let mut placement = pose_at.compose(&pose(&joint.origin));
+            let mut placement = pose_at.compose(&tree.origin(joint));
             if is_movable(joint) {
                 let (value, _) = locked[joint.name.as_str()];
                 placement = placement.compose(&motion(joint, value)?);
             }
             let child = joint.child.link.as_str();
-            visit(
-                child,
-                &Body::from_urdf(&tree.links[child].inertial).moved(&placement),
-                &placement,
-            );
+            visit(child, &tree.body(child).moved(&placement), &placement);
             stack.push((child, placement));
         }
     }
@@ -380,6 +376,8 @@ fn lock_values<'a>(
         }
     }
     let mut values = HashMap::new();
+    // Every joint's value once, however long the <mimic> chains.
+    let mut resolved: HashMap<&'a str, (f64, LockSource)> = HashMap::new();
     for joint in below_base {
         let name = joint.name.as_str();
         if !lockable.contains(name) {
@@ -399,26 +397,73 @@ fn lock_values<'a>(
                 ),
             ));
         }
-        values.insert(name, resolve(tree, joint, on_path, &given, 0)?);
+        values.insert(name, resolve(tree, joint, on_path, &given, &mut resolved)?);
     }
     Ok(values)
 }
 
+/// What a joint's value is, before the masters it follows are known.
+enum Value<'a> {
+    /// Known: given, a default, or a mimic of a fixed master or one not in
+    /// the file.
+    Known(f64, LockSource),
+    /// `multiplier · master + offset`.
+    Mimics(&'a urdf_rs::Joint, f64, f64),
+}
+
 /// A lockable joint's value: given, mimic of its master (a fixed master is
-/// at its zero), or zero clamped.
-fn resolve(
-    tree: &Tree,
-    joint: &urdf_rs::Joint,
+/// at its zero), or zero clamped. Walks a chain of mimics without
+/// recursion (a file may chain thousands), and `resolved` keeps every
+/// joint's value for the next call, so all of them cost one walk.
+fn resolve<'a>(
+    tree: &Tree<'a>,
+    joint: &'a urdf_rs::Joint,
     on_path: &HashSet<&str>,
     given: &HashMap<&str, f64>,
-    depth: usize,
+    resolved: &mut HashMap<&'a str, (f64, LockSource)>,
 ) -> Result<(f64, LockSource), UrdfError> {
+    let mut followers: Vec<(&'a urdf_rs::Joint, f64, f64)> = Vec::new();
+    let mut in_chain: HashSet<&str> = HashSet::new();
+    let mut at = joint;
+    let mut known = loop {
+        if let Some(&known) = resolved.get(at.name.as_str()) {
+            break known;
+        }
+        match value(tree, at, on_path, given)? {
+            Value::Known(v, source) => break (v, source),
+            Value::Mimics(master, multiplier, offset) => {
+                if !in_chain.insert(at.name.as_str()) {
+                    return Err(UrdfError::at_joint(
+                        &at.name,
+                        format!("the <mimic> joints from `{}` form a cycle", at.name),
+                    ));
+                }
+                followers.push((at, multiplier, offset));
+                at = master;
+            }
+        }
+    };
+    resolved.insert(at.name.as_str(), known);
+    while let Some((follower, multiplier, offset)) = followers.pop() {
+        known = (multiplier * known.0 + offset, LockSource::Mimic);
+        resolved.insert(follower.name.as_str(), known);
+    }
+    Ok(known)
+}
+
+/// A joint's value as far as it is known without its master's.
+fn value<'a>(
+    tree: &Tree<'a>,
+    joint: &'a urdf_rs::Joint,
+    on_path: &HashSet<&str>,
+    given: &HashMap<&str, f64>,
+) -> Result<Value<'a>, UrdfError> {
     let name = joint.name.as_str();
     if let Some(mimic) = &joint.mimic {
         let Some(&master) = tree.joints.get(mimic.joint.as_str()) else {
             // Its master is not in the file, so only a given value places it.
             return match given.get(name) {
-                Some(&v) => Ok((v, LockSource::User)),
+                Some(&v) => Ok(Value::Known(v, LockSource::User)),
                 None => Err(UrdfError::at_joint(
                     name,
                     format!(
@@ -437,26 +482,19 @@ fn resolve(
                 ),
             ));
         }
-        if depth > tree.robot.joints.len() {
-            return Err(UrdfError::at_joint(
-                name,
-                format!("the <mimic> joints from `{name}` form a cycle"),
-            ));
-        }
+        let multiplier = mimic.multiplier.unwrap_or(1.0);
+        let offset = mimic.offset.unwrap_or(0.0);
         // A fixed joint is its origin: the coordinate 0.
-        let m = if is_movable(master) {
-            resolve(tree, master, on_path, given, depth + 1)?.0
-        } else {
-            0.0
-        };
-        let value = mimic.multiplier.unwrap_or(1.0) * m + mimic.offset.unwrap_or(0.0);
-        return Ok((value, LockSource::Mimic));
+        if !is_movable(master) {
+            return Ok(Value::Known(multiplier * 0.0 + offset, LockSource::Mimic));
+        }
+        return Ok(Value::Mimics(master, multiplier, offset));
     }
     if let Some(&v) = given.get(name) {
-        return Ok((v, LockSource::User));
+        return Ok(Value::Known(v, LockSource::User));
     }
     let value = bounds(joint).map_or(0.0, |[lo, hi]| 0.0f64.clamp(lo, hi));
-    Ok((value, LockSource::Default))
+    Ok(Value::Known(value, LockSource::Default))
 }
 
 /// `[lower, upper]` of a limited joint: revolute or prismatic with

@@ -5,9 +5,12 @@
 //! master is the reduction's to report, where the value is needed).
 //! Each error names its element.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 use super::UrdfError;
+use super::body::{Body, pose};
+use super::origins::Rotations;
+use crate::spec::Transform;
 
 /// Index of a URDF's links and joints, built only from a well-formed tree.
 pub(crate) struct Tree<'a> {
@@ -18,6 +21,8 @@ pub(crate) struct Tree<'a> {
     pub parent: HashMap<&'a str, &'a urdf_rs::Joint>,
     /// The joints whose parent a link is, in file order.
     pub children: HashMap<&'a str, Vec<&'a urdf_rs::Joint>>,
+    /// The origin rotations given as quaternions, read from the document.
+    rotations: Rotations,
 }
 
 /// Whether a joint moves (has a coordinate).
@@ -26,8 +31,9 @@ pub(crate) fn is_movable(joint: &urdf_rs::Joint) -> bool {
 }
 
 impl<'a> Tree<'a> {
-    /// Checks the structure and indexes it.
-    pub fn new(robot: &'a urdf_rs::Robot) -> Result<Self, UrdfError> {
+    /// Checks the structure and indexes it, with the `rotations` of the
+    /// origins urdf-rs reads inexactly.
+    pub fn new(robot: &'a urdf_rs::Robot, rotations: Rotations) -> Result<Self, UrdfError> {
         let mut links = HashMap::new();
         for link in &robot.links {
             if links.insert(link.name.as_str(), link).is_some() {
@@ -82,31 +88,36 @@ impl<'a> Tree<'a> {
             joints,
             parent,
             children,
+            rotations,
         };
         tree.check_acyclic()?;
         tree.check_mimics()?;
         Ok(tree)
     }
 
-    /// Every link reaches a root within as many steps as there are joints.
+    /// Every link reaches a root. Each walk up stops at a link an earlier
+    /// walk found rooted, so a long chain costs one walk, not one per link.
     fn check_acyclic(&self) -> Result<(), UrdfError> {
+        let mut rooted: HashSet<&str> = HashSet::new();
         for link in &self.robot.links {
+            let mut walk: HashSet<&str> = HashSet::new();
             let mut at = link.name.as_str();
-            for _ in 0..=self.robot.joints.len() {
+            while !rooted.contains(at) {
+                if !walk.insert(at) {
+                    return Err(UrdfError::at_link(
+                        &link.name,
+                        format!(
+                            "the joints above link `{}` form a cycle: a URDF is a tree",
+                            link.name
+                        ),
+                    ));
+                }
                 match self.parent.get(at) {
                     Some(j) => at = j.parent.link.as_str(),
                     None => break,
                 }
             }
-            if self.parent.contains_key(at) {
-                return Err(UrdfError::at_link(
-                    &link.name,
-                    format!(
-                        "the joints above link `{}` form a cycle: a URDF is a tree",
-                        link.name
-                    ),
-                ));
-            }
+            rooted.extend(walk);
         }
         Ok(())
     }
@@ -132,6 +143,16 @@ impl<'a> Tree<'a> {
             }
         }
         Ok(())
+    }
+
+    /// A joint's `<origin>`: its frame's pose in its parent link's frame.
+    pub fn origin(&self, joint: &urdf_rs::Joint) -> Transform {
+        pose(&joint.origin, self.rotations.joint(&joint.name))
+    }
+
+    /// Link `name`'s `<inertial>`, in the link's frame.
+    pub fn body(&self, name: &str) -> Body {
+        Body::from_urdf(&self.links[name].inertial, self.rotations.inertial(name))
     }
 
     /// The links without a parent joint, in file order.
