@@ -1,7 +1,7 @@
 //! Inverse kinematics (closed form for the study's arm, damped least squares
 //! for any robot) and the operational-space model (ERRATA items 1 and 7).
 
-mod common;
+use crate::common;
 
 use common::{max_abs, random_vector, rng};
 use nalgebra::{Matrix3, SVector, Vector3, Vector6};

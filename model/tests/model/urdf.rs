@@ -2,7 +2,7 @@
 //! (with a link split in two across a fixed joint, which must merge back
 //! exactly), and every reader error is an `Err` naming what is wrong.
 
-mod common;
+use crate::common;
 
 use common::{max_abs, random_vector, rng};
 use nalgebra::{Matrix3, Matrix4, Rotation3, Vector3};

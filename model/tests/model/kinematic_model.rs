@@ -17,7 +17,7 @@
 //! `±y`, `−z` and off the principal axes behind origins that are exact
 //! signed permutations or general rotations (urdf_style, urdf_turns).
 
-mod common;
+use crate::common;
 
 use nalgebra::{Matrix3, SVector, Vector3};
 use symdyn_model::{

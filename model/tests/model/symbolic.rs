@@ -1,7 +1,7 @@
 //! The `Expr` run evaluated equals the `f64` run, output by output, and the
 //! symbolic RNE of the Puma 560 meets its op-count budget.
 
-mod common;
+use crate::common;
 
 use common::{random_vector, rng};
 use nalgebra::{DMatrix, SMatrix, SVector};

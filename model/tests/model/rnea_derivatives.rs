@@ -6,7 +6,7 @@
 //! (standard and modified DH, prismatic joints, general URDF axes). The `τ`
 //! the world-frame recursion returns must also be the link-frame RNE's.
 
-mod common;
+use crate::common;
 
 use nalgebra::{SMatrix, SVector};
 use symdyn_model::chain::ChainLink;

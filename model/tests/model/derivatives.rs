@@ -5,7 +5,7 @@
 //! the Christoffel `C` of the separate Coriolis algorithm, and the
 //! Cholesky solve of the trait's default `forward_dynamics`.
 
-mod common;
+use crate::common;
 
 use nalgebra::{SMatrix, SVector};
 use symdyn_model::{NumericModel, RobotModel, Spec, solve_spd, toml_spec};

@@ -2,7 +2,7 @@
 //! B symmetric positive definite, Ḃ − 2C skew, dE/dt = q̇ᵀτ, J and J̇ against
 //! finite differences of forward kinematics, τ = Y π, forward ∘ inverse dynamics.
 
-mod common;
+use crate::common;
 
 use common::{max_abs, random_vector, rng};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};

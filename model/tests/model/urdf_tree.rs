@@ -7,7 +7,7 @@
 //! are not read; every structural fault and every lock that cannot be
 //! honoured is an error naming its element.
 
-mod common;
+use crate::common;
 
 use common::{max_abs, random_vector, rng};
 use symdyn_model::{LockSource, NumericModel, Reduction, RobotModel, urdf};
