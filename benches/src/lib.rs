@@ -6,6 +6,7 @@
 //! - [`general_arms`]: the seeded random 6- and 7-DoF arms' generator;
 //! - [`rows`]: the row that is a formula over a trait method (`nle`), the
 //!   same on both sides;
+//! - [`calls`]: the trait functions the per-call timing binaries time;
 //! - [`agreement`]: generated vs numeric on the same states, before timing;
 //! - [`references`]: published operation counts (and Pinocchio's given times);
 //! - [`criterion_results`]: criterion's medians read back for the tables;
@@ -17,6 +18,7 @@
 #![warn(missing_docs)]
 
 pub mod agreement;
+pub mod calls;
 pub mod criterion_results;
 pub mod general_arms;
 pub mod growth;

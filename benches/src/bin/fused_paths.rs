@@ -12,6 +12,7 @@
 use std::hint::black_box;
 
 use symdyn::simd::{fused_supported, set_fused};
+use symdyn_benches::calls::{Call, trait_calls};
 use symdyn_benches::robots::numeric;
 use symdyn_benches::states::{SEED, State, states};
 use symdyn_model::{NumericModel, RobotModel};
@@ -20,50 +21,6 @@ use symdyn_testkit::thread_cpu_time;
 
 const RUNS: usize = 15;
 const PASSES: usize = 4;
-
-/// One function of the trait, called on a state.
-type Call<const N: usize> = fn(&dyn RobotModel<N>, &State<N>);
-
-fn functions<const N: usize>() -> [(&'static str, Call<N>); 12] {
-    [
-        ("τ", |m, s| {
-            black_box(m.inverse_dynamics(&s.q, &s.qd, &s.qdd));
-        }),
-        ("B", |m, s| {
-            black_box(m.mass_matrix(&s.q));
-        }),
-        ("g", |m, s| {
-            black_box(m.gravity(&s.q));
-        }),
-        ("C", |m, s| {
-            black_box(m.coriolis(&s.q, &s.qd));
-        }),
-        ("C q̇", |m, s| {
-            black_box(m.coriolis_torque(&s.q, &s.qd));
-        }),
-        ("fkine", |m, s| {
-            black_box(m.fkine(&s.q));
-        }),
-        ("J", |m, s| {
-            black_box(m.jacobian(&s.q));
-        }),
-        ("J̇", |m, s| {
-            black_box(m.jacobian_dot(&s.q, &s.qd));
-        }),
-        ("q̈", |m, s| {
-            black_box(m.forward_dynamics(&s.q, &s.qd, &s.tau).ok());
-        }),
-        ("B⁻¹", |m, s| {
-            black_box(m.mass_matrix_inverse(&s.q));
-        }),
-        ("∂τ", |m, s| {
-            black_box(m.inverse_dynamics_derivatives(&s.q, &s.qd, &s.qdd));
-        }),
-        ("∂q̈", |m, s| {
-            black_box(m.forward_dynamics_derivatives(&s.q, &s.qd, &s.tau));
-        }),
-    ]
-}
 
 /// Nanoseconds per call of `f` over `states`, least of the runs, on each
 /// path: `[separate, fused]`.
@@ -90,7 +47,7 @@ fn robot<const N: usize>(file: &str, robot: &dyn RobotModel<N>) {
     let model: NumericModel<N> = numeric(file).unwrap_or_else(|e| panic!("{e}"));
     let kinds: Vec<_> = model.spec().joints.iter().map(|j| j.kind).collect();
     let states = states::<N>(&kinds, SEED);
-    for (name, f) in functions::<N>() {
+    for (name, f) in trait_calls::<N>() {
         let [separate, fused] = both(robot, &states, f);
         println!(
             "| {file} | {name} | {separate:.1} | {fused:.1} | {:.2} |",

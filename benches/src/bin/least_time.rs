@@ -16,54 +16,11 @@ use std::hint::black_box;
 use std::process::ExitCode;
 use std::time::Instant;
 
+use symdyn_benches::calls::trait_calls;
 use symdyn_benches::robots::numeric;
 use symdyn_benches::states::{SEED, State, states};
 use symdyn_model::{NumericModel, RobotModel};
 use symdyn_robots::{General6, General7, Panda, Puma560, Rpr, Stanford};
-
-/// The rows: a function's name and one call of it on a state.
-type Row<const N: usize> = (&'static str, fn(&dyn RobotModel<N>, &State<N>));
-
-fn rows<const N: usize>() -> [Row<N>; 12] {
-    [
-        ("τ", |m, s| {
-            black_box(m.inverse_dynamics(&s.q, &s.qd, &s.qdd));
-        }),
-        ("B", |m, s| {
-            black_box(m.mass_matrix(&s.q));
-        }),
-        ("g", |m, s| {
-            black_box(m.gravity(&s.q));
-        }),
-        ("C", |m, s| {
-            black_box(m.coriolis(&s.q, &s.qd));
-        }),
-        ("C q̇", |m, s| {
-            black_box(m.coriolis_torque(&s.q, &s.qd));
-        }),
-        ("fkine", |m, s| {
-            black_box(m.fkine(&s.q));
-        }),
-        ("J", |m, s| {
-            black_box(m.jacobian(&s.q));
-        }),
-        ("J̇", |m, s| {
-            black_box(m.jacobian_dot(&s.q, &s.qd));
-        }),
-        ("q̈", |m, s| {
-            black_box(m.forward_dynamics(&s.q, &s.qd, &s.tau).ok());
-        }),
-        ("B⁻¹", |m, s| {
-            black_box(m.mass_matrix_inverse(&s.q));
-        }),
-        ("∂τ", |m, s| {
-            black_box(m.inverse_dynamics_derivatives(&s.q, &s.qd, &s.qdd));
-        }),
-        ("∂q̈", |m, s| {
-            black_box(m.forward_dynamics_derivatives(&s.q, &s.qd, &s.tau));
-        }),
-    ]
-}
 
 /// One robot's column: its states and the least ns per call of each row so far.
 struct Column<const N: usize> {
@@ -87,14 +44,14 @@ impl<const N: usize> Column<N> {
         Column {
             robot,
             states: states::<N>(&kinds, SEED),
-            best: vec![f64::INFINITY; rows::<N>().len()],
+            best: vec![f64::INFINITY; trait_calls::<N>().len()],
         }
     }
 }
 
 impl<const N: usize> Pass for Column<N> {
     fn pass(&mut self) {
-        for ((_, call), best) in rows::<N>().iter().zip(&mut self.best) {
+        for ((_, call), best) in trait_calls::<N>().iter().zip(&mut self.best) {
             let start = Instant::now();
             for s in &self.states {
                 call(black_box(self.robot), s);
@@ -149,7 +106,7 @@ fn main() -> ExitCode {
     let names: Vec<&str> = columns.iter().map(|(n, _)| *n).collect();
     println!("| function | {} |", names.join(" | "));
     println!("|---|{}", "---:|".repeat(names.len()));
-    for (r, (name, _)) in rows::<3>().iter().enumerate() {
+    for (r, (name, _)) in trait_calls::<3>().iter().enumerate() {
         let cells: Vec<String> = columns
             .iter()
             .map(|(_, c)| format_ns(c.best()[r]))
