@@ -312,9 +312,7 @@ fn jacobian_sections(doc: &mut Document, forms: &ClosedForms, study_arm: bool) {
 /// Whether a joint's drive has viscous or Coulomb friction, which
 /// `inverse_dynamics` adds to the torque.
 pub fn has_friction(spec: &Spec) -> bool {
-    spec.joints
-        .iter()
-        .any(|j| j.drive.viscous != 0.0 || j.drive.coulomb != [0.0, 0.0])
+    spec.joints.iter().any(|j| j.drive.has_friction())
 }
 
 /// Section 3: B, C, g, the equation of motion and Ḃ − 2C.

@@ -229,6 +229,11 @@ impl Drive {
     pub fn is_zero(&self) -> bool {
         *self == Drive::default()
     }
+
+    /// Whether it has viscous or Coulomb friction, which adds to the torque.
+    pub fn has_friction(&self) -> bool {
+        self.viscous != 0.0 || self.coulomb != [0.0, 0.0]
+    }
 }
 
 /// Inertial data of one link, in the link's own frame.
